@@ -1,0 +1,98 @@
+cmake_minimum_required(VERSION 3.22)
+project(cmpc VERSION 0.1.0 LANGUAGES CXX)
+
+# Convex MPC locomotion for torque-controlled quadrupeds (Di Carlo et al., IROS 2018).
+# Layout: src/cmpc/<stage>/ is the controller library (no MuJoCo header anywhere in it),
+# src/cmpc/sim and src/cmpc/scenario are the only code that talks to MuJoCo, src/app is the
+# `cmpc` executable, tests/ mirrors src/.
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+option(CMPC_NATIVE "Optimise for the build machine (-march=native)" ON)
+option(CMPC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(CMPC_NATIVE AND NOT CMPC_SANITIZE)
+  add_compile_options(-march=native)
+endif()
+if(CMPC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(mujoco 2.2 REQUIRED CONFIG)
+
+# --- the controller library: every stage folder, no simulator -------------------------------
+set(CMPC_STAGES math qp mpc robot gait plan control estimate util)
+set(CMPC_CORE_SOURCES "")
+foreach(stage ${CMPC_STAGES})
+  file(GLOB stage_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cmpc/${stage}/*.cpp)
+  list(APPEND CMPC_CORE_SOURCES ${stage_sources})
+endforeach()
+add_library(cmpc_core STATIC ${CMPC_CORE_SOURCES})
+target_include_directories(cmpc_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(cmpc_core PUBLIC Eigen3::Eigen yaml-cpp)
+target_compile_definitions(cmpc_core PUBLIC CMPC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# --- the simulation and the scenario runner: the only MuJoCo users ----------------------------
+file(GLOB CMPC_SIM_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_SOURCE_DIR}/src/cmpc/sim/*.cpp ${CMAKE_SOURCE_DIR}/src/cmpc/scenario/*.cpp)
+if(CMPC_SIM_SOURCES)
+  add_library(cmpc_sim STATIC ${CMPC_SIM_SOURCES})
+  target_link_libraries(cmpc_sim PUBLIC cmpc_core mujoco::mujoco nlohmann_json::nlohmann_json)
+else()
+  add_library(cmpc_sim INTERFACE)
+  target_link_libraries(cmpc_sim INTERFACE cmpc_core mujoco::mujoco nlohmann_json::nlohmann_json)
+endif()
+
+# --- the cmpc executable ---------------------------------------------------------------------
+file(GLOB CMPC_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
+add_executable(cmpc ${CMPC_APP_SOURCES})
+target_link_libraries(cmpc PRIVATE cmpc_sim CLI11::CLI11 nlohmann_json::nlohmann_json)
+set_target_properties(cmpc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# --- tests -----------------------------------------------------------------------------------
+enable_testing()
+include(GoogleTest)
+file(GLOB_RECURSE CMPC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*_test.cpp)
+add_executable(cmpc_tests ${CMPC_TEST_SOURCES})
+target_link_libraries(cmpc_tests PRIVATE cmpc_sim GTest::gtest GTest::gtest_main)
+target_compile_definitions(cmpc_tests PRIVATE CMPC_BINARY="$<TARGET_FILE:cmpc>")
+add_dependencies(cmpc_tests cmpc)
+gtest_discover_tests(cmpc_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+
+# Command-line tests: shell scripts in tests/cli/*.sh, each run with the cmpc binary path.
+file(GLOB CMPC_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/cli/*.sh)
+foreach(script ${CMPC_CLI_TESTS})
+  get_filename_component(script_name ${script} NAME_WE)
+  add_test(NAME cli.${script_name} COMMAND bash ${script} $<TARGET_FILE:cmpc>
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endforeach()
+
+# The closed-loop scenario suite: every scenarios/*.yaml is one test (scenarios/wip/ is not).
+file(GLOB CMPC_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.yaml)
+foreach(scenario ${CMPC_SCENARIOS})
+  get_filename_component(scenario_name ${scenario} NAME_WE)
+  add_test(NAME scenario.${scenario_name}
+           COMMAND cmpc run ${scenario} --out ${CMAKE_BINARY_DIR}/scenario-out/${scenario_name}
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(scenario.${scenario_name} PROPERTIES LABELS scenario TIMEOUT 600)
+endforeach()
+
+# --- benchmarks (Google Benchmark) -------------------------------------------------------------
+find_package(benchmark QUIET)
+file(GLOB CMPC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*_bench.cpp)
+if(benchmark_FOUND AND CMPC_BENCH_SOURCES)
+  add_executable(cmpc_gbench ${CMPC_BENCH_SOURCES})
+  target_link_libraries(cmpc_gbench PRIVATE cmpc_core benchmark::benchmark benchmark::benchmark_main)
+endif()
