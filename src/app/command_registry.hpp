@@ -3,7 +3,7 @@
 // tool grows without a central list:
 //   static const bool kRegistered = cmpc::app::register_command(&add_bench_command);
 #include <CLI/CLI.hpp>
-#include <functional>
+#include <string>
 #include <vector>
 
 namespace cmpc::app {
@@ -19,6 +19,16 @@ using CommandAdder = void (*)(CLI::App& app, int* exit_code);
 inline std::vector<CommandAdder>& command_adders() {
   static std::vector<CommandAdder> adders;
   return adders;
+}
+
+/// The subcommand `name` of `app`, created with `description` if no file has added it yet, so that
+/// several files can add children to one group (e.g. `cmpc qp dump` and `cmpc qp solve`).
+inline CLI::App* subcommand_group(CLI::App& app, const std::string& name, const std::string& description) {
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    if (sub->get_name() == name) return sub;
+  CLI::App* group = app.add_subcommand(name, description);
+  group->require_subcommand(1);
+  return group;
 }
 
 inline bool register_command(CommandAdder adder) {
