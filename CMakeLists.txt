@@ -17,6 +17,11 @@ option(CMPC_NATIVE "Optimise for the build machine (-march=native)" ON)
 option(CMPC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 add_compile_options(-Wall -Wextra)
+# GCC 12 reports false -Wmaybe-uninitialized inside its own AVX-512 intrinsics when inlining
+# Eigen kernels; the warning is about the compiler header, not our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-maybe-uninitialized)
+endif()
 if(CMPC_NATIVE AND NOT CMPC_SANITIZE)
   add_compile_options(-march=native)
 endif()

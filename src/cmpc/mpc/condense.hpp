@@ -1,0 +1,84 @@
+#pragma once
+// The condensed QP of Sec. IV-D, eqs. (27)-(32), with the force constraints of eqs. (22)-(24)
+// and the swing feet's forces eliminated (eq. 21 by elimination): the decision vector U holds,
+// step after step, the forces of the feet in stance at that step only.
+//
+//   X = A_qp x0 + B_qp U                                   (27)
+//   min 0.5 U'HU + g'U  s.t.  lb <= C U <= ub              (29)-(30)
+//   H = 2 (B_qp' L B_qp + alpha I)                         (31)
+//   g = 2 B_qp' L (A_qp x0 - X_ref)                        (32)
+//
+// B_qp is never formed. Its block (i, j) is A^(i-j) B[j]; H and g are built by the backward
+// block recursion S_j = L G_j + A' S_{j+1} in O(k^2) 13x12 blocks (fixed-size, no heap).
+#include <Eigen/Core>
+#include <array>
+
+#include "cmpc/mpc/mpc_params.hpp"
+
+namespace cmpc {
+
+/// Which feet are in stance at each step of the horizon (rows beyond the horizon are unused).
+using ContactTable = std::array<std::array<bool, kNumLegs>, kMaxHorizon>;
+
+/// Discrete dynamics over the horizon (Sec. IV-C): one A_d, one B_d[n] per step (all 4 feet).
+struct HorizonModel {
+  int horizon = 0;
+  StateMat A_d = StateMat::Identity();
+  std::array<InputMat, kMaxHorizon> B_d{};
+};
+
+/// Where each step's stance forces sit in U.
+struct VariableLayout {
+  int num_variables = 0;
+  std::array<int, kMaxHorizon> offset{};                  ///< first variable of step n
+  std::array<int, kMaxHorizon> num_feet{};                ///< stance feet at step n
+  std::array<std::array<int, kNumLegs>, kMaxHorizon> leg{};  ///< leg of stance slot s at step n
+};
+
+/// The QP data, sized once for the largest problem (4 feet every step) and filled in place.
+struct CondensedQp {
+  explicit CondensedQp(int max_horizon);
+  int num_variables = 0;
+  int num_constraints = 0;
+  Eigen::MatrixXd H;   ///< (n x n) used part, symmetric positive definite
+  Eigen::VectorXd g;   ///< (n)
+  Eigen::MatrixXd C;   ///< (m x n) used part
+  Eigen::VectorXd lb;  ///< (m)
+  Eigen::VectorXd ub;  ///< (m)
+  VariableLayout layout;
+};
+
+/// Rows per stance foot: f_min <= fz <= f_max, fx - mu fz <= 0, fx + mu fz >= 0, and the same in y.
+inline constexpr int kRowsPerFoot = 5;
+
+/// Scratch blocks of the condensing recursion.
+struct CondenseWorkspace {
+  std::array<InputMat, kMaxHorizon> B_compact{};  ///< stance columns of B_d[n], left-aligned
+  std::array<InputMat, kMaxHorizon> G{};          ///< A^(i-j) B_compact[j] for the current j
+  std::array<StateVec, kMaxHorizon> x_free{};     ///< A^(i+1) x0
+};
+
+/// Variable layout of U from the contact table (eq. 21 by elimination).
+void condense_layout(const ContactTable& contacts, int horizon, VariableLayout& layout);
+
+/// Eq. (31) into qp.H (lower and upper triangle), using qp.layout.
+void condense_hessian(const MpcParams& params, const HorizonModel& model, CondenseWorkspace& ws,
+                      CondensedQp& qp);
+
+/// Eq. (32) into qp.g. x_ref[i] is the reference of the state after step i (i = 0..k-1).
+void condense_gradient(const MpcParams& params, const HorizonModel& model, const StateVec& x0,
+                       const std::array<StateVec, kMaxHorizon>& x_ref, CondenseWorkspace& ws, CondensedQp& qp);
+
+/// Eqs. (22)-(24) for every stance foot at every step into qp.C, qp.lb, qp.ub.
+void force_constraints(const MpcParams& params, CondensedQp& qp);
+
+/// All of the above: the whole QP for one MPC update.
+void condense(const MpcParams& params, const HorizonModel& model, const ContactTable& contacts,
+              const StateVec& x0, const std::array<StateVec, kMaxHorizon>& x_ref, CondenseWorkspace& ws,
+              CondensedQp& qp);
+
+/// Eq. (27) step by step: the predicted states X[i] (after step i) for the forces U.
+void predict_states(const HorizonModel& model, const VariableLayout& layout, const StateVec& x0,
+                    const Eigen::Ref<const Eigen::VectorXd>& U, std::array<StateVec, kMaxHorizon>& X);
+
+}  // namespace cmpc

@@ -1,0 +1,159 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "cmpc/mpc/condense.hpp"
+#include "cmpc/mpc/discretize.hpp"
+
+namespace cmpc {
+namespace {
+
+struct Fixture {
+  MpcParams params = default_mpc_params();
+  HorizonModel model;
+  ContactTable contacts{};
+  StateVec x0;
+  std::array<StateVec, kMaxHorizon> x_ref{};
+};
+
+Fixture random_fixture(int k, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Fixture f;
+  f.params.horizon = k;
+  f.model.horizon = k;
+  const double yaw_avg = 0.3;
+  f.model.A_d = discretize_state_matrix(srbd_A_continuous(yaw_avg), f.params.dt_s);
+  for (int n = 0; n < k; ++n) {
+    std::array<Vec3, kNumLegs> r;
+    for (int leg = 0; leg < 4; ++leg)
+      r[leg] = Vec3(0.3 * leg_front_sign(leg) + 0.05 * u(rng), 0.15 * leg_side_sign(leg), -0.45);
+    const StateMat ac = srbd_A_continuous(yaw_avg + 0.1 * n);
+    f.model.B_d[n] = input_integrator(ac, f.params.dt_s) * srbd_B_continuous(f.params.body, yaw_avg + 0.1 * n, r);
+    for (int leg = 0; leg < 4; ++leg) f.contacts[n][leg] = (u(rng) > -0.3);
+    f.x_ref[n] = StateVec::Random();
+    f.x_ref[n][kGravity] = -9.8;
+  }
+  f.x0 = StateVec::Random();
+  f.x0[kGravity] = -9.8;
+  return f;
+}
+
+// Dense B_qp (13k x n) by its definition: block (i, j) = A^(i-j) B_j(stance columns).
+Eigen::MatrixXd dense_bqp(const Fixture& f, const VariableLayout& layout) {
+  const int k = f.model.horizon;
+  Eigen::MatrixXd bqp = Eigen::MatrixXd::Zero(13 * k, layout.num_variables);
+  for (int j = 0; j < k; ++j) {
+    for (int s = 0; s < layout.num_feet[j]; ++s) {
+      Eigen::Matrix<double, 13, 3> g = f.model.B_d[j].middleCols<3>(3 * layout.leg[j][s]);
+      for (int i = j; i < k; ++i) {
+        bqp.block<13, 3>(13 * i, layout.offset[j] + 3 * s) = g;
+        g = f.model.A_d * g;
+      }
+    }
+  }
+  return bqp;
+}
+
+TEST(Condense, LayoutEliminatesSwingFeet) {
+  ContactTable c{};
+  c[0] = {true, false, false, true};
+  c[1] = {false, false, false, false};
+  c[2] = {true, true, true, true};
+  VariableLayout layout;
+  condense_layout(c, 3, layout);
+  EXPECT_EQ(layout.num_variables, 18);
+  EXPECT_EQ(layout.offset[1], 6);
+  EXPECT_EQ(layout.offset[2], 6);
+  EXPECT_EQ(layout.num_feet[1], 0);
+  EXPECT_EQ(layout.leg[0][1], 3);
+}
+
+TEST(Condense, HessianAndGradientMatchDenseDefinition) {
+  for (int k : {1, 5, 10, 16}) {
+    Fixture f = random_fixture(k, 100 + k);
+    CondenseWorkspace ws;
+    CondensedQp qp(k);
+    condense(f.params, f.model, f.contacts, f.x0, f.x_ref, ws, qp);
+    const int n = qp.num_variables;
+    const Eigen::MatrixXd bqp = dense_bqp(f, qp.layout);
+    Eigen::VectorXd lw(13 * k), aqp_x0(13 * k), xref(13 * k);
+    StateVec x = f.x0;
+    for (int i = 0; i < k; ++i) {
+      lw.segment<13>(13 * i) = f.params.weights;
+      x = f.model.A_d * x;
+      aqp_x0.segment<13>(13 * i) = x;
+      xref.segment<13>(13 * i) = f.x_ref[i];
+    }
+    const Eigen::MatrixXd h = 2.0 * (bqp.transpose() * lw.asDiagonal() * bqp +
+                                     f.params.alpha * Eigen::MatrixXd::Identity(n, n));
+    const Eigen::VectorXd g = 2.0 * bqp.transpose() * lw.asDiagonal() * (aqp_x0 - xref);
+    EXPECT_LT((qp.H.topLeftCorner(n, n) - h).cwiseAbs().maxCoeff(), 1e-12 * (1 + h.cwiseAbs().maxCoeff())) << k;
+    EXPECT_LT((qp.g.head(n) - g).cwiseAbs().maxCoeff(), 1e-12 * (1 + g.cwiseAbs().maxCoeff())) << k;
+  }
+}
+
+TEST(Condense, PredictionMatchesSteppingEq26) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> nd(0.0, 100.0);
+  for (int k : {4, 10, 16}) {
+    Fixture f = random_fixture(k, 7 * k);
+    CondenseWorkspace ws;
+    CondensedQp qp(k);
+    condense(f.params, f.model, f.contacts, f.x0, f.x_ref, ws, qp);
+    const int n = qp.num_variables;
+    Eigen::VectorXd U(n);
+    for (int i = 0; i < n; ++i) U[i] = nd(rng);
+    // Condensed: X = A_qp x0 + B_qp U (eq. 27).
+    const Eigen::MatrixXd bqp = dense_bqp(f, qp.layout);
+    Eigen::VectorXd X = bqp * U;
+    StateVec x = f.x0;
+    for (int i = 0; i < k; ++i) {
+      x = f.model.A_d * x;
+      X.segment<13>(13 * i) += x;
+    }
+    // One step at a time (eq. 26), with the swing feet's forces zero.
+    std::array<StateVec, kMaxHorizon> stepped;
+    predict_states(f.model, qp.layout, f.x0, U, stepped);
+    StateVec y = f.x0;
+    for (int i = 0; i < k; ++i) {
+      Eigen::Matrix<double, 12, 1> u_full = Eigen::Matrix<double, 12, 1>::Zero();
+      for (int s = 0; s < qp.layout.num_feet[i]; ++s)
+        u_full.segment<3>(3 * qp.layout.leg[i][s]) = U.segment<3>(qp.layout.offset[i] + 3 * s);
+      y = f.model.A_d * y + f.model.B_d[i] * u_full;
+      EXPECT_LT((X.segment<13>(13 * i) - y).cwiseAbs().maxCoeff(), 1e-9) << k << " " << i;
+      EXPECT_LT((stepped[i] - y).cwiseAbs().maxCoeff(), 1e-9);
+    }
+  }
+}
+
+TEST(Condense, ForceConstraintRows) {
+  Fixture f = random_fixture(3, 1);
+  f.contacts[0] = {true, false, false, false};
+  f.contacts[1] = {false, false, false, false};
+  f.contacts[2] = {false, true, false, false};
+  CondenseWorkspace ws;
+  CondensedQp qp(3);
+  condense(f.params, f.model, f.contacts, f.x0, f.x_ref, ws, qp);
+  ASSERT_EQ(qp.num_variables, 6);
+  ASSERT_EQ(qp.num_constraints, 10);
+  const double mu = f.params.mu;
+  // A force inside the pyramid satisfies every row; one outside violates one.
+  auto satisfied = [&](const Eigen::VectorXd& u) {
+    const Eigen::VectorXd cu = qp.C.topLeftCorner(10, 6) * u;
+    return ((cu.array() >= qp.lb.head(10).array() - 1e-12) && (cu.array() <= qp.ub.head(10).array() + 1e-12)).all();
+  };
+  Eigen::VectorXd u(6);
+  u << 0.5 * mu * 100, -0.5 * mu * 100, 100, 0, 0, 200;
+  EXPECT_TRUE(satisfied(u));
+  u[0] = 1.01 * mu * 100;
+  EXPECT_FALSE(satisfied(u));
+  u[0] = 0;
+  u[5] = 5.0;  // below f_min
+  EXPECT_FALSE(satisfied(u));
+  u[5] = 700.0;  // above f_max
+  EXPECT_FALSE(satisfied(u));
+}
+
+}  // namespace
+}  // namespace cmpc
