@@ -1,0 +1,105 @@
+#pragma once
+// The convex MPC of Sec. IV: from the current state, the reference trajectory, the contact
+// table and the foot positions over the horizon to the ground reaction forces of the first step.
+//
+// Model/Data split (MuJoCo's mjModel/mjData, Pinocchio's Model/Data): MpcParams are fixed at
+// construction, which validates them and sizes every buffer for the largest problem (all four
+// feet in stance at every step). update() then never allocates, throws or does I/O.
+//
+// One update (mirrors the paper's pipeline):
+//   srbd model (eqs. 16-17)  ->  discretise (eq. 25)  ->  condense (eqs. 27-32, 21-24)
+//   ->  QP solve (our dual active set, warm-started from the previous working set shifted)
+//   ->  forces of the first step, predicted forces and states.
+#include <array>
+#include <cstdint>
+
+#include "cmpc/mpc/condense.hpp"
+#include "cmpc/mpc/qp_backend.hpp"
+
+namespace cmpc {
+
+/// Outcome of an MPC update.
+enum class MpcStatus : int {
+  kOk = 0,            ///< QP solved to optimality; forces valid
+  kNoStanceFeet = 1,  ///< no foot in stance at any step: nothing to optimise, forces zero
+  kQpFailed = 2,      ///< the QP solver did not return an optimum (see qp_status); forces zero
+  kInvalidInput = 3,  ///< non-finite state, reference or foot position, or bad horizon; forces zero
+};
+const char* mpc_status_name(MpcStatus status);
+
+/// One update's input. x_ref[i] is the reference for the state after step i (i = 0..k-1);
+/// r_world_m[i][leg] is foot `leg`'s position relative to the COM during step i, world frame
+/// (r_world_m[0] from the current state, later steps from the footholds and the reference).
+struct MpcInput {
+  StateVec x0 = StateVec::Zero();
+  std::array<StateVec, kMaxHorizon> x_ref{};
+  ContactTable contacts{};
+  std::array<std::array<Vec3, kNumLegs>, kMaxHorizon> r_world_m{};
+  /// Steps elapsed since the previous update, for the warm start's shift (usually 1).
+  int warm_start_shift_steps = 1;
+};
+
+/// Builds the 13-state of eq. (17) from its parts; the gravity state is -gravity_mps2.
+StateVec make_srbd_state(const Vec3& rpy_rad, const Vec3& p_world_m, const Vec3& omega_world_radps,
+                         const Vec3& v_world_mps, double gravity_mps2);
+
+struct MpcSolveInfo {
+  MpcStatus status = MpcStatus::kInvalidInput;
+  QpStatus qp_status = QpStatus::kInvalidInput;
+  int variables = 0;
+  int constraints = 0;
+  int active_constraints = 0;
+  int iterations = 0;
+  double build_us = 0.0;   ///< model, discretisation and condensing
+  double solve_us = 0.0;   ///< QP solve
+  double total_us = 0.0;
+  double stationarity = 0.0;
+  double primal_infeasibility = 0.0;
+  double objective = 0.0;
+};
+
+struct MpcOutput {
+  std::array<Vec3, kNumLegs> f_world_N{};  ///< first step's forces (zero for swing feet)
+  std::array<std::array<Vec3, kNumLegs>, kMaxHorizon> forces_world_N{};  ///< per step
+  std::array<StateVec, kMaxHorizon> states{};  ///< predicted state after each step
+  MpcSolveInfo info;
+};
+
+class ConvexMpc {
+ public:
+  /// Validates params (std::invalid_argument naming the parameter) and allocates everything.
+  explicit ConvexMpc(const MpcParams& params);
+
+  /// One MPC update. Never allocates or throws; on failure the output's forces are zero and
+  /// info.status says why.
+  const MpcOutput& update(const MpcInput& input);
+
+  const MpcParams& params() const { return params_; }
+  /// The QP of the last update (for `cmpc qp dump` and debugging).
+  const CondensedQp& last_qp() const { return qp_; }
+  const Eigen::VectorXd& last_solution() const { return U_; }
+  const MpcOutput& last_output() const { return out_; }
+  /// Forget the previous working set (the next update starts cold).
+  void reset_warm_start();
+
+ private:
+  bool input_is_finite(const MpcInput& input) const;
+  void build_horizon_model(const MpcInput& input);
+  void build_warm_start(int shift);
+  void store_working_set();
+  void expand_solution();
+  void clear_output(MpcStatus status);
+
+  MpcParams params_;
+  HorizonModel model_;
+  CondenseWorkspace ws_;
+  CondensedQp qp_;
+  QpBackend solver_;
+  Eigen::VectorXd U_;
+  std::array<std::int8_t, kMaxHorizon * kNumLegs * kRowsPerFoot> warm_{};     ///< per QP row
+  std::array<std::int8_t, kMaxHorizon * kNumLegs * kRowsPerFoot> previous_{}; ///< [step][leg][row]
+  bool have_previous_ = false;
+  MpcOutput out_;
+};
+
+}  // namespace cmpc

@@ -1,0 +1,40 @@
+#pragma once
+// The MPC's narrow view of a QP solver (STYLE.md "a narrow QpBackend interface"): one object
+// sized at construction, solve() on a CondensedQp, the final working set for the next warm start.
+// The solver is chosen by MpcParams::solver; both are ours (src/cmpc/qp).
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "cmpc/mpc/mpc_params.hpp"
+#include "cmpc/qp/qp_types.hpp"
+
+namespace cmpc {
+
+struct CondensedQp;
+class DualActiveSetSolver;
+class InteriorPointSolver;
+
+class QpBackend {
+ public:
+  QpBackend(QpSolverKind kind, int max_variables, int max_constraints, int max_iterations);
+  ~QpBackend();
+  QpBackend(const QpBackend&) = delete;
+  QpBackend& operator=(const QpBackend&) = delete;
+
+  /// Solves qp (its used top-left part). `warm` is empty (cold start) or one int8 per row.
+  QpInfo solve(const CondensedQp& qp, Eigen::Ref<Eigen::VectorXd> U, std::span<const std::int8_t> warm);
+  /// Working set of the last solve, one int8 per row (kRowInactive / kRowAtLower / kRowAtUpper).
+  std::span<const std::int8_t> working_set() const;
+  QpSolverKind kind() const { return kind_; }
+
+ private:
+  QpSolverKind kind_;
+  std::unique_ptr<DualActiveSetSolver> active_set_;
+  std::unique_ptr<InteriorPointSolver> interior_point_;
+  Eigen::VectorXd lambda_;
+  std::vector<std::int8_t> ipm_working_set_;
+};
+
+}  // namespace cmpc

@@ -1,0 +1,66 @@
+#include <gtest/gtest.h>
+
+#include "cmpc/plan/footholds.hpp"
+#include "cmpc/plan/reference.hpp"
+
+namespace cmpc {
+namespace {
+
+TEST(Reference, IntegratesYawAndPositionFromTheCurrentState) {
+  BodyState now;
+  now.p_world_m = Vec3(1.0, 2.0, 0.4);
+  now.rpy_rad = Vec3(0.1, -0.05, M_PI / 2);
+  BodyMotionCommand cmd;
+  cmd.v_heading_mps = Vec3(1.0, 0.0, 0.0);
+  cmd.z_world_m = 0.45;
+  std::array<StateVec, kMaxHorizon> x;
+  reference_trajectory(now, cmd, 10, 0.03, 9.8, x);
+  // Facing +y: forward 1 m/s moves +y by 0.3 m over the horizon.
+  EXPECT_NEAR(x[9][kPos + 1], 2.3, 1e-12);
+  EXPECT_NEAR(x[9][kPos + 0], 1.0, 1e-12);
+  EXPECT_NEAR(x[9][kVel + 1], 1.0, 1e-12);
+  EXPECT_DOUBLE_EQ(x[3][kTheta + 0], 0.0);  // roll and pitch references are zero
+  EXPECT_DOUBLE_EQ(x[3][kPos + 2], 0.45);
+  EXPECT_DOUBLE_EQ(x[3][kGravity], -9.8);
+  cmd.v_heading_mps.setZero();
+  cmd.yaw_rate_radps = 1.0;
+  reference_trajectory(now, cmd, 10, 0.03, 9.8, x);
+  EXPECT_NEAR(x[9][kTheta + 2], M_PI / 2 + 0.3, 1e-12);
+  EXPECT_DOUBLE_EQ(x[9][kOmega + 2], 1.0);
+}
+
+TEST(Footholds, Eq33AtCommandedSpeed) {
+  FootholdParams p;
+  FootholdInput in;
+  in.p_hip_world_at_touchdown_m = Vec3(1.0, -0.15, 0.45);
+  in.v_com_world_mps = Vec3(1.0, 0.0, 0.0);
+  in.v_cmd_world_mps = Vec3(1.0, 0.0, 0.0);
+  in.stance_duration_s = 0.165;
+  in.ground_z_m = 0.02;
+  const Vec3 f = foothold(p, in);
+  EXPECT_NEAR(f.x(), 1.0 + 1.0 * 0.165 / 2, 1e-12);  // p_ref + v dt / 2
+  EXPECT_NEAR(f.y(), -0.15, 1e-12);
+  EXPECT_DOUBLE_EQ(f.z(), 0.02);
+}
+
+TEST(Footholds, VelocityErrorAndTurningTerms) {
+  FootholdParams p;
+  p.velocity_feedback_gain_s = 0.1;
+  FootholdInput in;
+  in.p_hip_world_at_touchdown_m = Vec3::Zero();
+  in.v_com_world_mps = Vec3(0.5, 0.0, 0.0);
+  in.v_cmd_world_mps = Vec3(0.0, 0.0, 0.0);
+  in.stance_duration_s = 0.0;
+  EXPECT_NEAR(foothold(p, in).x(), 0.05, 1e-12);  // faster than commanded: step further out
+  in.v_cmd_world_mps = in.v_com_world_mps;
+  in.yaw_rate_cmd_radps = 1.0;  // turning left while moving forward: step outward to the right
+  EXPECT_LT(foothold(p, in).y(), 0.0);
+  p.centripetal_gain = 0.0;
+  EXPECT_DOUBLE_EQ(foothold(p, in).y(), 0.0);
+  in.v_com_world_mps = Vec3(10, 0, 0);
+  in.stance_duration_s = 1.0;
+  EXPECT_NEAR(foothold(p, in).head<2>().norm(), p.max_step_from_hip_m, 1e-12);  // clamped
+}
+
+}  // namespace
+}  // namespace cmpc
