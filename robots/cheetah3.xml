@@ -1,0 +1,115 @@
+<mujoco model="cheetah3">
+<!-- generated from cheetah3.yaml by cmpc::sim::build_mjcf; do not edit -->
+<compiler autolimits="true" angle="radian"/>
+<option timestep="0.001" gravity="0 0 -9.81" cone="elliptic" solver="Newton" iterations="50" integrator="Euler"/>
+<size nconmax="500" njmax="2000"/>
+<visual><global offwidth="1280" offheight="720"/><quality offsamples="0"/></visual>
+<default>
+<geom contype="0" conaffinity="0" condim="3"/>
+<default class="visual"><geom group="1" rgba="0.7 0.2 0.2 1"/></default>
+<default class="robot_collision"><geom contype="1" conaffinity="0" group="2" rgba="0.1 0.1 0.1 1"/></default>
+<default class="terrain"><geom contype="1" conaffinity="1" group="0" friction="0.8 0.005 0.0001" rgba="0.55 0.6 0.65 1"/></default>
+</default>
+<asset>
+<texture name="grid" type="2d" builtin="checker" rgb1="0.35 0.4 0.45" rgb2="0.45 0.5 0.55" width="512" height="512"/>
+<material name="grid" texture="grid" texrepeat="1 1" texuniform="true"/>
+</asset>
+<worldbody>
+<light name="sun" pos="0 0 5" dir="0 0 -1" directional="true"/>
+<geom name="floor" class="terrain" type="plane" size="0 0 1" material="grid"/>
+<body name="trunk" pos="0 0 0.45" quat="1 0 0 0">
+<freejoint name="root"/>
+<inertial pos="0 0 0" mass="26.6" fullinertia="0.234 0.887 0.943 0 0 0"/>
+<geom name="trunk" class="robot_collision" type="box" size="0.3 0.128 0.1" rgba="0.3 0.3 0.35 1"/>
+<site name="imu" pos="0 0 0" size="0.01"/>
+<camera name="track" mode="trackcom" pos="0 -2.5 0.6" xyaxes="1 0 0 0 0.25 1"/>
+<body name="FR_abad_rotor" pos="0.3 -0.128 0"><inertial pos="0 0 0" mass="0.5267" fullinertia="0.001 0.0005 0.0005 0 0 0"/></body>
+<body name="FR_abad" pos="0.3 -0.128 0">
+<joint name="FR_abad" type="hinge" axis="1 0 0" range="-1 1" armature="0.058" damping="0.1" frictionloss="1"/><inertial pos="0 -0.064 -0.004" mass="1.645" fullinertia="0.00014 0.00024 0.00011 0 0 0"/>
+<geom class="visual" type="cylinder" size="0.05 0.03" pos="0 -0.045 0" zaxis="0 1 0"/>
+<body name="FR_hip_rotor" pos="0 -0.045 0"><inertial pos="0 0 0" mass="0.5267" fullinertia="0.0005 0.001 0.0005 0 0 0"/></body>
+<body name="FR_knee_rotor" pos="0 -0.045 0"><inertial pos="0 0 0" mass="0.5267" fullinertia="0.0005 0.001 0.0005 0 0 0"/></body>
+<body name="FR_thigh" pos="0 -0.045 0">
+<joint name="FR_hip" type="hinge" axis="0 -1 0" range="-3.1 3.1" armature="0.06" damping="0.1" frictionloss="1"/><inertial pos="-0.001 0.03 -0.098" mass="1.071" fullinertia="0.009 0.0083 0.0022 0 0 0"/>
+<geom class="visual" type="capsule" size="0.025" fromto="0 0 0 0 0 -0.342"/>
+<body name="FR_shank" pos="0 0 -0.342">
+<joint name="FR_knee" type="hinge" axis="0 -1 0" range="0 2.95" armature="0.068" damping="0.1" frictionloss="1"/><inertial pos="0.025 -0.004 -0.049" mass="0.902" fullinertia="0.0205 0.0244 0.005 0 0 0"/>
+<geom class="visual" type="capsule" size="0.018" fromto="0 0 0 0 0 -0.345"/>
+<geom name="FR_foot" class="robot_collision" type="sphere" size="0.02" pos="0 0 -0.345" friction="0.8 0.005 0.0001"/>
+<site name="FR_foot" pos="0 0 -0.345" size="0.005"/>
+</body>
+</body>
+</body>
+<body name="FL_abad_rotor" pos="0.3 0.128 0"><inertial pos="0 0 0" mass="0.5267" fullinertia="0.001 0.0005 0.0005 0 0 0"/></body>
+<body name="FL_abad" pos="0.3 0.128 0">
+<joint name="FL_abad" type="hinge" axis="1 0 0" range="-1 1" armature="0.058" damping="0.1" frictionloss="1"/><inertial pos="0 0.064 -0.004" mass="1.645" fullinertia="0.00014 0.00024 0.00011 0 0 0"/>
+<geom class="visual" type="cylinder" size="0.05 0.03" pos="0 0.045 0" zaxis="0 1 0"/>
+<body name="FL_hip_rotor" pos="0 0.045 0"><inertial pos="0 0 0" mass="0.5267" fullinertia="0.0005 0.001 0.0005 0 0 0"/></body>
+<body name="FL_knee_rotor" pos="0 0.045 0"><inertial pos="0 0 0" mass="0.5267" fullinertia="0.0005 0.001 0.0005 0 0 0"/></body>
+<body name="FL_thigh" pos="0 0.045 0">
+<joint name="FL_hip" type="hinge" axis="0 -1 0" range="-3.1 3.1" armature="0.06" damping="0.1" frictionloss="1"/><inertial pos="-0.001 -0.03 -0.098" mass="1.071" fullinertia="0.009 0.0083 0.0022 0 0 0"/>
+<geom class="visual" type="capsule" size="0.025" fromto="0 0 0 0 0 -0.342"/>
+<body name="FL_shank" pos="0 0 -0.342">
+<joint name="FL_knee" type="hinge" axis="0 -1 0" range="0 2.95" armature="0.068" damping="0.1" frictionloss="1"/><inertial pos="0.025 0.004 -0.049" mass="0.902" fullinertia="0.0205 0.0244 0.005 0 0 0"/>
+<geom class="visual" type="capsule" size="0.018" fromto="0 0 0 0 0 -0.345"/>
+<geom name="FL_foot" class="robot_collision" type="sphere" size="0.02" pos="0 0 -0.345" friction="0.8 0.005 0.0001"/>
+<site name="FL_foot" pos="0 0 -0.345" size="0.005"/>
+</body>
+</body>
+</body>
+<body name="HR_abad_rotor" pos="-0.3 -0.128 0"><inertial pos="0 0 0" mass="0.5267" fullinertia="0.001 0.0005 0.0005 0 0 0"/></body>
+<body name="HR_abad" pos="-0.3 -0.128 0">
+<joint name="HR_abad" type="hinge" axis="1 0 0" range="-1 1" armature="0.058" damping="0.1" frictionloss="1"/><inertial pos="0 -0.064 -0.004" mass="1.645" fullinertia="0.00014 0.00024 0.00011 0 0 0"/>
+<geom class="visual" type="cylinder" size="0.05 0.03" pos="0 -0.045 0" zaxis="0 1 0"/>
+<body name="HR_hip_rotor" pos="0 -0.045 0"><inertial pos="0 0 0" mass="0.5267" fullinertia="0.0005 0.001 0.0005 0 0 0"/></body>
+<body name="HR_knee_rotor" pos="0 -0.045 0"><inertial pos="0 0 0" mass="0.5267" fullinertia="0.0005 0.001 0.0005 0 0 0"/></body>
+<body name="HR_thigh" pos="0 -0.045 0">
+<joint name="HR_hip" type="hinge" axis="0 -1 0" range="-3.1 3.1" armature="0.06" damping="0.1" frictionloss="1"/><inertial pos="-0.001 0.03 -0.098" mass="1.071" fullinertia="0.009 0.0083 0.0022 0 0 0"/>
+<geom class="visual" type="capsule" size="0.025" fromto="0 0 0 0 0 -0.342"/>
+<body name="HR_shank" pos="0 0 -0.342">
+<joint name="HR_knee" type="hinge" axis="0 -1 0" range="0 2.95" armature="0.068" damping="0.1" frictionloss="1"/><inertial pos="0.025 -0.004 -0.049" mass="0.902" fullinertia="0.0205 0.0244 0.005 0 0 0"/>
+<geom class="visual" type="capsule" size="0.018" fromto="0 0 0 0 0 -0.345"/>
+<geom name="HR_foot" class="robot_collision" type="sphere" size="0.02" pos="0 0 -0.345" friction="0.8 0.005 0.0001"/>
+<site name="HR_foot" pos="0 0 -0.345" size="0.005"/>
+</body>
+</body>
+</body>
+<body name="HL_abad_rotor" pos="-0.3 0.128 0"><inertial pos="0 0 0" mass="0.5267" fullinertia="0.001 0.0005 0.0005 0 0 0"/></body>
+<body name="HL_abad" pos="-0.3 0.128 0">
+<joint name="HL_abad" type="hinge" axis="1 0 0" range="-1 1" armature="0.058" damping="0.1" frictionloss="1"/><inertial pos="0 0.064 -0.004" mass="1.645" fullinertia="0.00014 0.00024 0.00011 0 0 0"/>
+<geom class="visual" type="cylinder" size="0.05 0.03" pos="0 0.045 0" zaxis="0 1 0"/>
+<body name="HL_hip_rotor" pos="0 0.045 0"><inertial pos="0 0 0" mass="0.5267" fullinertia="0.0005 0.001 0.0005 0 0 0"/></body>
+<body name="HL_knee_rotor" pos="0 0.045 0"><inertial pos="0 0 0" mass="0.5267" fullinertia="0.0005 0.001 0.0005 0 0 0"/></body>
+<body name="HL_thigh" pos="0 0.045 0">
+<joint name="HL_hip" type="hinge" axis="0 -1 0" range="-3.1 3.1" armature="0.06" damping="0.1" frictionloss="1"/><inertial pos="-0.001 -0.03 -0.098" mass="1.071" fullinertia="0.009 0.0083 0.0022 0 0 0"/>
+<geom class="visual" type="capsule" size="0.025" fromto="0 0 0 0 0 -0.342"/>
+<body name="HL_shank" pos="0 0 -0.342">
+<joint name="HL_knee" type="hinge" axis="0 -1 0" range="0 2.95" armature="0.068" damping="0.1" frictionloss="1"/><inertial pos="0.025 0.004 -0.049" mass="0.902" fullinertia="0.0205 0.0244 0.005 0 0 0"/>
+<geom class="visual" type="capsule" size="0.018" fromto="0 0 0 0 0 -0.345"/>
+<geom name="HL_foot" class="robot_collision" type="sphere" size="0.02" pos="0 0 -0.345" friction="0.8 0.005 0.0001"/>
+<site name="HL_foot" pos="0 0 -0.345" size="0.005"/>
+</body>
+</body>
+</body>
+</body>
+</worldbody>
+<actuator>
+<motor name="FR_abad" joint="FR_abad" gear="1" ctrlrange="-250 250"/>
+<motor name="FR_hip" joint="FR_hip" gear="1" ctrlrange="-250 250"/>
+<motor name="FR_knee" joint="FR_knee" gear="1" ctrlrange="-250 250"/>
+<motor name="FL_abad" joint="FL_abad" gear="1" ctrlrange="-250 250"/>
+<motor name="FL_hip" joint="FL_hip" gear="1" ctrlrange="-250 250"/>
+<motor name="FL_knee" joint="FL_knee" gear="1" ctrlrange="-250 250"/>
+<motor name="HR_abad" joint="HR_abad" gear="1" ctrlrange="-250 250"/>
+<motor name="HR_hip" joint="HR_hip" gear="1" ctrlrange="-250 250"/>
+<motor name="HR_knee" joint="HR_knee" gear="1" ctrlrange="-250 250"/>
+<motor name="HL_abad" joint="HL_abad" gear="1" ctrlrange="-250 250"/>
+<motor name="HL_hip" joint="HL_hip" gear="1" ctrlrange="-250 250"/>
+<motor name="HL_knee" joint="HL_knee" gear="1" ctrlrange="-250 250"/>
+</actuator>
+<sensor>
+<framequat name="imu_quat" objtype="site" objname="imu"/>
+<gyro name="imu_gyro" site="imu"/>
+<accelerometer name="imu_accel" site="imu"/>
+</sensor>
+</mujoco>

@@ -1,0 +1,162 @@
+#include "cmpc/robot/leg_model.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+
+#include "cmpc/math/rotation.hpp"
+
+namespace cmpc {
+
+namespace {
+
+/// Kinematic state of the chain at (q, dq, ddq) with a base acceleration, body frame.
+struct ChainKinematics {
+  std::array<Vec3, 3> axis;     ///< joint axes
+  std::array<Vec3, 3> origin;   ///< joint points (link frame origins)
+  std::array<Mat3, 3> R;        ///< link frame -> body
+  std::array<Vec3, 3> w, dw;    ///< link angular velocity and acceleration
+  std::array<Vec3, 3> a_origin; ///< acceleration of each link origin
+  Vec3 foot = Vec3::Zero();
+};
+
+Mat3 rotation_about(const Vec3& local_axis, double angle) {
+  return Eigen::AngleAxisd(angle, local_axis).toRotationMatrix();
+}
+
+/// Joint axis in the parent link frame (which is the body frame at q = 0).
+Vec3 local_axis(int joint) { return joint == kAbad ? Vec3::UnitX() : Vec3(-Vec3::UnitY()); }
+
+/// Offset of joint k's point from joint k-1's point, in link k-1's frame (k >= 1), and of the foot.
+Vec3 joint_offset(const RobotModel& m, int leg, int joint) {
+  if (joint == kHip) return Vec3(0.0, leg_side_sign(leg) * m.abad_link_m, 0.0);
+  if (joint == kKnee) return Vec3(0.0, 0.0, -m.thigh_m);
+  return Vec3(0.0, 0.0, -m.shank_m);  // foot, from the knee
+}
+
+/// Forward recursion: positions, velocities and accelerations; a_base is the trunk-frame
+/// acceleration imposed on the base (minus gravity for the gravity trick).
+void forward_pass(const RobotModel& m, int leg, const Vec3& q, const Vec3& dq, const Vec3& ddq, const Vec3& a_base,
+                  ChainKinematics& k) {
+  Mat3 R_parent = Mat3::Identity();
+  Vec3 p_parent = m.p_abad_body_m[leg];
+  Vec3 w_parent = Vec3::Zero(), dw_parent = Vec3::Zero(), a_parent = a_base;
+  for (int j = 0; j < 3; ++j) {
+    const Vec3 d = j == 0 ? Vec3::Zero() : Vec3(R_parent * joint_offset(m, leg, j));
+    k.origin[j] = p_parent + d;
+    k.a_origin[j] = a_parent + dw_parent.cross(d) + w_parent.cross(w_parent.cross(d));
+    k.axis[j] = R_parent * local_axis(j);
+    k.R[j] = R_parent * rotation_about(local_axis(j), q[j]);
+    k.w[j] = w_parent + k.axis[j] * dq[j];
+    k.dw[j] = dw_parent + k.axis[j] * ddq[j] + w_parent.cross(k.axis[j] * dq[j]);
+    R_parent = k.R[j];
+    p_parent = k.origin[j];
+    w_parent = k.w[j];
+    dw_parent = k.dw[j];
+    a_parent = k.a_origin[j];
+  }
+  k.foot = k.origin[2] + k.R[2] * joint_offset(m, leg, 3);
+}
+
+/// Inverse dynamics tau(q, dq, ddq) with base acceleration a_base (= -gravity for gravity).
+Vec3 rnea(const RobotModel& m, int leg, const Vec3& q, const Vec3& dq, const Vec3& ddq, const Vec3& a_base) {
+  ChainKinematics k;
+  forward_pass(m, leg, q, dq, ddq, a_base, k);
+  Vec3 f_child = Vec3::Zero(), n_child = Vec3::Zero(), child_origin = Vec3::Zero();
+  Vec3 tau;
+  for (int j = 2; j >= 0; --j) {
+    const Inertial& in = m.link_inertial[leg][j];
+    const Vec3 r_com = k.R[j] * in.com_m;
+    const Vec3 a_com = k.a_origin[j] + k.dw[j].cross(r_com) + k.w[j].cross(k.w[j].cross(r_com));
+    const Mat3 I_body = k.R[j] * in.inertia_kgm2 * k.R[j].transpose();
+    const Vec3 F = in.mass_kg * a_com;
+    const Vec3 N = I_body * k.dw[j] + k.w[j].cross(I_body * k.w[j]);
+    // force and moment (about this joint's point) that the parent exerts on link j
+    const Vec3 f = F + f_child;
+    const Vec3 n = N + r_com.cross(F) + n_child + (j < 2 ? Vec3((child_origin - k.origin[j]).cross(f_child)) : Vec3::Zero());
+    tau[j] = k.axis[j].dot(n) + m.armature_kgm2[j] * ddq[j];
+    f_child = f;
+    n_child = n;
+    child_origin = k.origin[j];
+  }
+  return tau;
+}
+
+Mat3 jacobian_from(const ChainKinematics& k) {
+  Mat3 J;
+  for (int j = 0; j < 3; ++j) J.col(j) = k.axis[j].cross(k.foot - k.origin[j]);
+  return J;
+}
+
+/// (J M^-1 J^T)^-1 with the eigenvalues of J M^-1 J^T floored (see the header).
+Mat3 operational_space_inertia(const Mat3& J, const Mat3& M) {
+  const Mat3 A = J * M.ldlt().solve(J.transpose());
+  Eigen::SelfAdjointEigenSolver<Mat3> eig(0.5 * (A + A.transpose()));
+  const Vec3 inv = eig.eigenvalues().cwiseMax(1e-3).cwiseInverse();
+  return eig.eigenvectors() * inv.asDiagonal() * eig.eigenvectors().transpose();
+}
+
+}  // namespace
+
+Vec3 foot_position_body(const RobotModel& model, int leg, const Vec3& q_rad) {
+  ChainKinematics k;
+  forward_pass(model, leg, q_rad, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), k);
+  return k.foot;
+}
+
+Mat3 foot_jacobian_body(const RobotModel& model, int leg, const Vec3& q_rad) {
+  ChainKinematics k;
+  forward_pass(model, leg, q_rad, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), k);
+  return jacobian_from(k);
+}
+
+void compute_leg_dynamics(const RobotModel& model, int leg, const Vec3& q, const Vec3& dq,
+                          const Vec3& gravity_body_mps2, LegDynamics& out) {
+  ChainKinematics k;
+  forward_pass(model, leg, q, dq, Vec3::Zero(), Vec3::Zero(), k);
+  out.p_foot_body_m = k.foot;
+  out.J = jacobian_from(k);
+  out.v_foot_body_mps = out.J * dq;
+  // foot acceleration at ddq = 0: origin acceleration of the shank plus rigid-body terms
+  const Vec3 r = k.foot - k.origin[2];
+  out.Jdot_qdot = k.a_origin[2] + k.dw[2].cross(r) + k.w[2].cross(k.w[2].cross(r));
+  for (int j = 0; j < 3; ++j) out.M.col(j) = rnea(model, leg, q, Vec3::Zero(), Vec3::Unit(j), Vec3::Zero());
+  out.M = 0.5 * (out.M + out.M.transpose());
+  out.c_Nm = rnea(model, leg, q, dq, Vec3::Zero(), Vec3::Zero());
+  out.g_Nm = rnea(model, leg, q, Vec3::Zero(), Vec3::Zero(), -gravity_body_mps2);
+  out.Lambda = operational_space_inertia(out.J, out.M);
+}
+
+bool inverse_kinematics(const RobotModel& model, int leg, const Vec3& p_foot_body_m, Vec3& q_out) {
+  const double side = leg_side_sign(leg);
+  const double l1 = model.abad_link_m, l2 = model.thigh_m, l3 = model.shank_m;
+  const Vec3 p = p_foot_body_m - model.p_abad_body_m[leg];
+  bool reachable = true;
+  // ab/ad: in the y-z plane the foot is Rx(q0) (side*l1, z_leg) with z_leg < 0 (leg below)
+  double r_yz2 = p.y() * p.y() + p.z() * p.z();
+  if (r_yz2 < l1 * l1 + 1e-12) {
+    reachable = false;
+    r_yz2 = l1 * l1 + 1e-12;
+  }
+  const double z_leg = -std::sqrt(r_yz2 - l1 * l1);
+  const double q0 = wrap_angle(std::atan2(p.z(), p.y()) - std::atan2(z_leg, side * l1));
+  // sagittal plane of the leg: foot at (x, z_leg) from the hip
+  double dist = std::hypot(p.x(), z_leg);
+  const double d_max = (l2 + l3) * (1.0 - 1e-9), d_min = std::abs(l2 - l3) + 1e-9;
+  if (dist > d_max || dist < d_min) reachable = false;
+  dist = std::clamp(dist, d_min, d_max);
+  const double cos_knee = std::clamp((dist * dist - l2 * l2 - l3 * l3) / (2.0 * l2 * l3), -1.0, 1.0);
+  const double q2 = std::acos(cos_knee);
+  const double phi = std::atan2(p.x(), -z_leg);  // foot direction from straight down, forward positive
+  const double q1 = phi - std::atan2(l3 * std::sin(q2), l2 + l3 * std::cos(q2));
+  q_out = Vec3(q0, q1, q2);
+  return reachable;
+}
+
+Vec3 nominal_joint_angles(const RobotModel& model, int leg) {
+  Vec3 q;
+  inverse_kinematics(model, leg, model.p_foot_nominal_body_m[leg], q);
+  return q;
+}
+
+}  // namespace cmpc

@@ -1,0 +1,181 @@
+#include "cmpc/robot/yaml_fields.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+namespace cmpc {
+
+namespace {
+
+std::string format_message(const std::string& file, const std::string& field, const std::string& problem,
+                           int line) {
+  std::ostringstream s;
+  s << file;
+  if (line > 0) s << ":" << line;
+  s << ": ";
+  if (!field.empty()) s << "field `" << field << "`: ";
+  s << problem;
+  return s.str();
+}
+
+std::string describe(const YAML::Node& n) {
+  if (!n.IsDefined() || n.IsNull()) return "nothing";
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsSequence()) return "a list";
+  return "a mapping";
+}
+
+}  // namespace
+
+YamlError::YamlError(const std::string& file, const std::string& field, const std::string& problem, int line)
+    : std::runtime_error(format_message(file, field, problem, line)), file_(file), field_(field) {}
+
+int yaml_line(const YAML::Node& n) {
+  if (!n.IsDefined()) return -1;
+  const YAML::Mark m = n.Mark();
+  return m.line >= 0 ? m.line + 1 : -1;
+}
+
+YAML::Node load_yaml_file(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw YamlError(path, "", "no such file");
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw YamlError(path, "", "malformed YAML: " + e.msg, e.mark.line >= 0 ? e.mark.line + 1 : -1);
+  }
+}
+
+double yaml_number(const YAML::Node& n, const std::string& file, const std::string& field) {
+  if (!n.IsScalar()) throw YamlError(file, field, "expected a number, got " + describe(n), yaml_line(n));
+  const std::string& text = n.Scalar();
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(v))
+    throw YamlError(file, field, "expected a number, got '" + text + "'", yaml_line(n));
+  return v;
+}
+
+YamlMap::YamlMap(const YAML::Node& node, std::string file, std::string path)
+    : node_(node), file_(std::move(file)), path_(std::move(path)) {
+  if (!node_.IsDefined() || node_.IsNull()) {
+    node_ = YAML::Node(YAML::NodeType::Map);
+    return;
+  }
+  if (!node_.IsMap())
+    throw YamlError(file_, path_, "expected a mapping (key: value), got " + describe(node_), yaml_line(node_));
+}
+
+bool YamlMap::has(const std::string& key) const { return node_[key].IsDefined() && !node_[key].IsNull(); }
+
+std::string YamlMap::field(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+void YamlMap::fail(const std::string& key, const std::string& problem) const {
+  const YAML::Node n = has(key) ? node_[key] : node_;
+  throw YamlError(file_, field(key), problem, yaml_line(n));
+}
+
+void YamlMap::check_keys(std::initializer_list<const char*> allowed) const {
+  std::vector<std::string> v;
+  for (const char* a : allowed) v.emplace_back(a);
+  check_keys(v);
+}
+
+void YamlMap::check_keys(const std::vector<std::string>& allowed) const {
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    bool ok = false;
+    for (const auto& a : allowed) ok = ok || (a == key);
+    if (ok) continue;
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    throw YamlError(file_, field(key), "unknown key; expected one of: " + list, yaml_line(kv.first));
+  }
+}
+
+double YamlMap::number(const std::string& key) const {
+  if (!has(key)) fail(key, "missing; expected a number");
+  return yaml_number(node_[key], file_, field(key));
+}
+
+double YamlMap::number(const std::string& key, double fallback) const {
+  return has(key) ? number(key) : fallback;
+}
+
+double YamlMap::number_at_least(const std::string& key, double lo, bool strict) const {
+  const double v = number(key);
+  if (strict ? !(v > lo) : !(v >= lo)) {
+    std::ostringstream s;
+    s << "expected a number " << (strict ? "> " : ">= ") << lo << ", got " << v;
+    fail(key, s.str());
+  }
+  return v;
+}
+
+double YamlMap::number_at_least(const std::string& key, double lo, bool strict, double fallback) const {
+  return has(key) ? number_at_least(key, lo, strict) : fallback;
+}
+
+int YamlMap::integer(const std::string& key, int fallback) const {
+  if (!has(key)) return fallback;
+  const double v = number(key);
+  if (v != std::floor(v) || std::abs(v) > 2e9) fail(key, "expected an integer");
+  return static_cast<int>(v);
+}
+
+bool YamlMap::boolean(const std::string& key, bool fallback) const {
+  if (!has(key)) return fallback;
+  const YAML::Node n = node_[key];
+  if (n.IsScalar()) {
+    const std::string& t = n.Scalar();
+    if (t == "true" || t == "True" || t == "yes") return true;
+    if (t == "false" || t == "False" || t == "no") return false;
+  }
+  fail(key, "expected true or false, got " + describe(n));
+}
+
+std::string YamlMap::string(const std::string& key) const {
+  if (!has(key)) fail(key, "missing; expected a string");
+  const YAML::Node n = node_[key];
+  if (!n.IsScalar()) fail(key, "expected a string, got " + describe(n));
+  return n.Scalar();
+}
+
+std::string YamlMap::string(const std::string& key, const std::string& fallback) const {
+  return has(key) ? string(key) : fallback;
+}
+
+std::vector<double> YamlMap::numbers(const std::string& key, std::size_t n) const {
+  if (!has(key)) fail(key, "missing; expected a list of " + std::to_string(n) + " numbers");
+  const YAML::Node list = node_[key];
+  if (!list.IsSequence() || list.size() != n)
+    fail(key, "expected a list of " + std::to_string(n) + " numbers, got " + describe(list) +
+                  (list.IsSequence() ? " of " + std::to_string(list.size()) : ""));
+  std::vector<double> out;
+  for (std::size_t i = 0; i < n; ++i)
+    out.push_back(yaml_number(list[i], file_, field(key) + "[" + std::to_string(i) + "]"));
+  return out;
+}
+
+Vec3 YamlMap::vec3(const std::string& key) const {
+  const std::vector<double> v = numbers(key, 3);
+  return Vec3(v[0], v[1], v[2]);
+}
+
+Vec3 YamlMap::vec3(const std::string& key, const Vec3& fallback) const {
+  return has(key) ? vec3(key) : fallback;
+}
+
+YamlMap YamlMap::map(const std::string& key) const {
+  if (!has(key)) fail(key, "missing; expected a mapping");
+  return YamlMap(node_[key], file_, field(key));
+}
+
+YAML::Node YamlMap::child(const std::string& key) const { return node_[key]; }
+
+}  // namespace cmpc

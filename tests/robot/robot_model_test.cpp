@@ -1,0 +1,80 @@
+// robots/cheetah3.yaml loads, matches the data sheet (/work/shared/robots/cheetah3.md) and rejects
+// bad files with a message naming the field.
+#include "cmpc/robot/robot_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "cmpc/robot/leg_model.hpp"
+
+namespace cmpc {
+namespace {
+
+const std::string kRobotYaml = std::string(CMPC_SOURCE_DIR) + "/robots/cheetah3.yaml";
+
+TEST(RobotModel, LoadsTheDataSheetValues) {
+  const RobotModel r = load_robot_model(kRobotYaml);
+  EXPECT_EQ(r.name, "cheetah3");
+  EXPECT_NEAR(r.total_mass_kg(), 47.4, 0.01);
+  EXPECT_DOUBLE_EQ(r.trunk_mass_kg, 26.6);
+  EXPECT_DOUBLE_EQ(r.joint_torque_limit_Nm, 250.0);
+  EXPECT_DOUBLE_EQ(r.joint_velocity_limit_radps, 21.0);
+  EXPECT_NEAR(r.thigh_m + r.shank_m, 0.687, 1e-12);
+  EXPECT_EQ(r.p_abad_body_m[kFrontRight], Vec3(0.3, -0.128, 0.0));
+  EXPECT_EQ(r.p_abad_body_m[kHindLeft], Vec3(-0.3, 0.128, 0.0));
+  // the rotors ride on the ab/ad link: 1.645 + 2 x 0.5267 kg
+  EXPECT_NEAR(r.link_inertial[0][kAbad].mass_kg, 1.645 + 2 * 0.5267, 1e-12);
+  EXPECT_LT(r.link_inertial[0][kAbad].com_m.y(), 0.0);  // right leg mirrored
+  EXPECT_GT(r.link_inertial[1][kAbad].com_m.y(), 0.0);
+}
+
+TEST(RobotModel, NominalStanceIsAtTheNominalHeight) {
+  const RobotModel r = load_robot_model(kRobotYaml);
+  EXPECT_DOUBLE_EQ(r.nominal_body_height_m, 0.45);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3 q = nominal_joint_angles(r, leg);
+    const Vec3 p = foot_position_body(r, leg, q);
+    EXPECT_NEAR(p.z() - r.foot_radius_m, -0.45, 1e-9);  // sphere bottom on the ground
+    EXPECT_NEAR(p.x(), leg_front_sign(leg) * 0.3, 1e-9);
+    EXPECT_NEAR(p.y(), leg_side_sign(leg) * 0.173, 1e-9);
+    // the data sheet's "roughly hip -0.8, knee 1.6" (for a slightly higher stance), knee backward
+    EXPECT_NEAR(q[kAbad], 0.0, 1e-9);
+    EXPECT_NEAR(q[kHip], -0.9, 0.1);
+    EXPECT_NEAR(q[kKnee], 1.8, 0.2);
+  }
+}
+
+std::string write_variant(const std::string& from, const std::string& to, const std::string& name) {
+  std::ifstream in(kRobotYaml);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  text.replace(pos, from.size(), to);
+  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(RobotModel, BadFilesNameTheField) {
+  auto message = [](const std::string& path) {
+    try {
+      load_robot_model(path);
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("/nonexistent/robot.yaml").find("no such file"), std::string::npos);
+  const std::string neg = write_variant("thigh_m: 0.342", "thigh_m: -0.342", "cmpc_robot_neg.yaml");
+  EXPECT_NE(message(neg).find("`leg.thigh_m`"), std::string::npos) << message(neg);
+  const std::string typo = write_variant("shank_m: 0.345", "shank_m: 0.345\n  shank_mm: 1", "cmpc_robot_typo.yaml");
+  EXPECT_NE(message(typo).find("`leg.shank_mm`: unknown key"), std::string::npos) << message(typo);
+  const std::string type = write_variant("mass_kg: 26.6", "mass_kg: heavy", "cmpc_robot_type.yaml");
+  EXPECT_NE(message(type).find("`trunk.mass_kg`: expected a number, got 'heavy'"), std::string::npos)
+      << message(type);
+}
+
+}  // namespace
+}  // namespace cmpc
