@@ -1,0 +1,392 @@
+#include "cmpc/qp/dual_active_set.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace cmpc {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// H is refused when min_i L_ii^2 < kPdTolerance * max_i H_ii (numerically not positive definite).
+constexpr double kPdTolerance = 1e-14;
+// Dual-direction entries below this (relative to max |r|) count as zero in the ratio test.
+constexpr double kRatioTolerance = 1e-14;
+
+}  // namespace
+
+DualActiveSetSolver::DualActiveSetSolver(int max_variables, int max_constraints, const QpSettings& settings)
+    : settings_(settings),
+      max_n_(std::max(1, max_variables)),
+      max_m_(std::max(0, max_constraints)),
+      L_(max_n_, max_n_),
+      J0_(max_n_, max_n_),
+      J_(max_n_, max_n_),
+      R_(max_n_, max_n_),
+      x_(max_n_),
+      cx_(max_m_),
+      row_norm_(max_m_),
+      normal_(max_n_),
+      d_(max_n_),
+      z_(max_n_),
+      r_(max_n_),
+      u_(max_n_),
+      work_n_(max_n_),
+      work_n2_(max_n_),
+      lambda_(max_m_),
+      active_row_(max_n_),
+      active_side_(max_n_),
+      working_set_(max_m_),
+      ignored_row_(max_m_),
+      equality_row_(max_m_) {}
+
+QpInfo DualActiveSetSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
+                                  const Eigen::Ref<const Eigen::VectorXd>& g,
+                                  const Eigen::Ref<const Eigen::MatrixXd>& C,
+                                  const Eigen::Ref<const Eigen::VectorXd>& lb,
+                                  const Eigen::Ref<const Eigen::VectorXd>& ub, Eigen::Ref<Eigen::VectorXd> U,
+                                  WorkingSetView warm_start) {
+  if (C.rows() > max_m_) {
+    m_ = 0;
+    return QpInfo{};  // kInvalidInput
+  }
+  return solve(H, g, C, lb, ub, U, lambda_.head(C.rows()), warm_start);
+}
+
+QpInfo DualActiveSetSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
+                                  const Eigen::Ref<const Eigen::VectorXd>& g,
+                                  const Eigen::Ref<const Eigen::MatrixXd>& C,
+                                  const Eigen::Ref<const Eigen::VectorXd>& lb,
+                                  const Eigen::Ref<const Eigen::VectorXd>& ub, Eigen::Ref<Eigen::VectorXd> U,
+                                  Eigen::Ref<Eigen::VectorXd> lambda, WorkingSetView warm_start) {
+  QpInfo info;
+  n_ = m_ = q_ = 0;
+  if (validate_qp(H, g, C, lb, ub, U.size(), max_n_, max_m_) != QpStatus::kOptimal) return info;
+  if (lambda.size() != C.rows()) return info;
+  if (!warm_start.empty() && static_cast<Eigen::Index>(warm_start.size()) != C.rows()) return info;
+  n_ = static_cast<int>(H.rows());
+  m_ = static_cast<int>(C.rows());
+  std::fill_n(working_set_.begin(), m_, kRowInactive);
+  info.status = prepare(H, g, C, lb, ub);
+  if (info.status == QpStatus::kNumericalFailure) {
+    U.setZero();
+    lambda.setZero();
+    return info;
+  }
+  int iterations = 0;
+  if (info.status == QpStatus::kOptimal) {
+    if (!warm_start.empty()) apply_warm_start(C, lb, ub, g, warm_start, &iterations);
+    info.status = iterate(C, lb, ub, &iterations);
+  }
+  info.iterations = iterations;
+  finish(H, g, C, lb, ub, U, lambda, &info);
+  return info;
+}
+
+QpStatus DualActiveSetSolver::prepare(const Eigen::Ref<const Eigen::MatrixXd>& H,
+                                      const Eigen::Ref<const Eigen::VectorXd>& g,
+                                      const Eigen::Ref<const Eigen::MatrixXd>& C,
+                                      const Eigen::Ref<const Eigen::VectorXd>& lb,
+                                      const Eigen::Ref<const Eigen::VectorXd>& ub) {
+  const int n = n_, m = m_;
+  if (!(settings_.reuse_factorization && factored_n_ == n) && !factorize(H)) return QpStatus::kNumericalFailure;
+  auto J = J_.topLeftCorner(n, n);
+  J.triangularView<Eigen::Upper>() = J0_.topLeftCorner(n, n).triangularView<Eigen::Upper>();
+  J.triangularView<Eigen::StrictlyLower>().setZero();
+  q_ = 0;
+  // unconstrained minimiser x = -H^-1 g = -J J' g
+  work_n_.head(n).noalias() = J.triangularView<Eigen::Upper>().transpose() * g;
+  x_.head(n).noalias() = J.triangularView<Eigen::Upper>() * work_n_.head(n);
+  x_.head(n) *= -1.0;
+  if (m == 0) return QpStatus::kOptimal;
+  cx_.head(m).noalias() = C * x_.head(n);
+  QpStatus status = QpStatus::kOptimal;
+  for (int i = 0; i < m; ++i) {
+    row_norm_[i] = C.row(i).norm();
+    equality_row_[i] = lb[i] == ub[i];
+    ignored_row_[i] = row_norm_[i] <= std::numeric_limits<double>::min();
+    if (lb[i] > ub[i]) status = QpStatus::kInfeasible;
+    // a zero row constrains nothing but must admit 0 between its bounds
+    if (ignored_row_[i] && (lb[i] > settings_.primal_tolerance || ub[i] < -settings_.primal_tolerance))
+      status = QpStatus::kInfeasible;
+  }
+  return status;
+}
+
+bool DualActiveSetSolver::factorize(const Eigen::Ref<const Eigen::MatrixXd>& H) {
+  const int n = n_;
+  factored_n_ = -1;
+  Eigen::Ref<Eigen::MatrixXd> L(L_.topLeftCorner(n, n));
+  L.triangularView<Eigen::Lower>() = H.triangularView<Eigen::Lower>();
+  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(L);  // in place, no allocation
+  if (llt.info() != Eigen::Success) return false;
+  const double max_h = H.diagonal().maxCoeff();
+  const double min_pivot = L.diagonal().minCoeff();
+  if (!(max_h > 0.0) || !(min_pivot * min_pivot >= kPdTolerance * max_h)) return false;
+  // J0 = L^-T: column k solves L(0:k,0:k)' j = e_k (upper triangular result)
+  auto J0 = J0_.topLeftCorner(n, n);
+  J0.setZero();
+  for (int k = 0; k < n; ++k) {
+    J0(k, k) = 1.0;
+    L.topLeftCorner(k + 1, k + 1).transpose().triangularView<Eigen::Upper>().solveInPlace(J0.col(k).head(k + 1));
+  }
+  factored_n_ = n;
+  return true;
+}
+
+void DualActiveSetSolver::load_normal(const Eigen::Ref<const Eigen::MatrixXd>& C, int row, std::int8_t side) {
+  // side -1 (lower): c_i U >= lb_i, normal +c_i; side +1 (upper): -c_i U >= -ub_i, normal -c_i
+  normal_.head(n_) = C.row(row).transpose();
+  if (side > 0) normal_.head(n_) *= -1.0;
+}
+
+void DualActiveSetSolver::compute_directions() {
+  const int n = n_, q = q_, nq = n - q;
+  auto J = J_.topLeftCorner(n, n);
+  d_.head(n).noalias() = J.transpose() * normal_.head(n);
+  if (nq > 0) z_.head(n).noalias() = J.rightCols(nq) * d_.segment(q, nq);
+  else z_.head(n).setZero();
+  r_.head(q) = d_.head(q);
+  R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(r_.head(q));
+}
+
+bool DualActiveSetSolver::normal_is_dependent() const {
+  const int n = n_, q = q_;
+  const double d2 = d_.segment(q, n - q).norm();
+  return d2 <= settings_.dependence_tolerance * d_.head(n).norm();
+}
+
+void DualActiveSetSolver::append_to_working_set(int row, std::int8_t side, double multiplier) {
+  const int n = n_, q = q_, nq = n - q;
+  auto J = J_.topLeftCorner(n, n);
+  // Householder reflection P = I - beta v v' on the columns q.. of J with P d2 = alpha e1
+  auto d2 = d_.segment(q, nq);
+  const double sigma = d2.norm();
+  // with one trailing column there is nothing to reflect: d2 = (d2[0])
+  const double alpha = nq == 1 ? d2[0] : (d2[0] > 0.0 ? -sigma : sigma);
+  if (nq > 1) {
+    const double beta = 1.0 / (sigma * (sigma + std::abs(d2[0])));
+    d2[0] -= alpha;  // d2 now holds v
+    // J2 v = J2 d2 - alpha J2 e1 = z - alpha J(:, q)
+    work_n_.head(n) = z_.head(n) - alpha * J.col(q);
+    for (int j = 0; j < nq; ++j) J.col(q + j) -= (beta * d2[j]) * work_n_.head(n);
+  }
+  R_.col(q).head(q) = d_.head(q);
+  R_(q, q) = alpha;
+  active_row_[q] = row;
+  active_side_[q] = side;
+  u_[q] = multiplier;
+  working_set_[row] = side;
+  ++q_;
+}
+
+void DualActiveSetSolver::drop_from_working_set(int position) {
+  const int n = n_;
+  working_set_[active_row_[position]] = kRowInactive;
+  for (int j = position; j < q_ - 1; ++j) {
+    R_.col(j).head(j + 2) = R_.col(j + 1).head(j + 2);
+    active_row_[j] = active_row_[j + 1];
+    active_side_[j] = active_side_[j + 1];
+    u_[j] = u_[j + 1];
+  }
+  --q_;
+  const int q = q_;
+  auto J = J_.topLeftCorner(n, n);
+  // R is upper Hessenberg from column `position`: Givens rotations on rows (i, i+1)
+  for (int i = position; i < q; ++i) {
+    const double a = R_(i, i), b = R_(i + 1, i);
+    const double rho = std::hypot(a, b);
+    if (rho == 0.0) continue;
+    const double c = a / rho, s = b / rho;
+    R_(i, i) = rho;
+    R_(i + 1, i) = 0.0;
+    for (int k = i + 1; k < q; ++k) {
+      const double ri = R_(i, k), rn = R_(i + 1, k);
+      R_(i, k) = c * ri + s * rn;
+      R_(i + 1, k) = -s * ri + c * rn;
+    }
+    double* ji = J.col(i).data();
+    double* jn = J.col(i + 1).data();
+    for (int t = 0; t < n; ++t) {
+      const double a_t = ji[t], b_t = jn[t];
+      ji[t] = c * a_t + s * b_t;
+      jn[t] = -s * a_t + c * b_t;
+    }
+  }
+}
+
+void DualActiveSetSolver::solve_equality_subproblem(const Eigen::Ref<const Eigen::VectorXd>& lb,
+                                                    const Eigen::Ref<const Eigen::VectorXd>& ub,
+                                                    const Eigen::Ref<const Eigen::VectorXd>& g) {
+  // In y = J^-1 x the subproblem is min 0.5|y|^2 + (J'g)'y s.t. R'y1 = b_W, so
+  // y1 = R^-T b_W, x = J1 y1 - J2 J2' g, and H x + g = N_W u with u = R^-1 (y1 + J1' g).
+  const int n = n_, q = q_, nq = n - q;
+  auto J = J_.topLeftCorner(n, n);
+  auto Rq = R_.topLeftCorner(q, q);
+  for (int j = 0; j < q; ++j) work_n_[j] = active_side_[j] < 0 ? lb[active_row_[j]] : -ub[active_row_[j]];
+  Rq.triangularView<Eigen::Upper>().transpose().solveInPlace(work_n_.head(q));
+  x_.head(n).noalias() = J.leftCols(q) * work_n_.head(q);
+  if (nq > 0) {
+    work_n2_.head(nq).noalias() = J.rightCols(nq).transpose() * g;
+    x_.head(n).noalias() -= J.rightCols(nq) * work_n2_.head(nq);
+  }
+  u_.head(q) = work_n_.head(q);
+  u_.head(q).noalias() += J.leftCols(q).transpose() * g;
+  Rq.triangularView<Eigen::Upper>().solveInPlace(u_.head(q));
+}
+
+int DualActiveSetSolver::most_negative_multiplier() const {
+  const double threshold = -settings_.dual_tolerance * std::max(1.0, u_.head(q_).lpNorm<Eigen::Infinity>());
+  int worst = -1;
+  double worst_value = threshold;
+  for (int j = 0; j < q_; ++j) {
+    if (equality_row_[active_row_[j]]) continue;
+    if (u_[j] < worst_value) {
+      worst_value = u_[j];
+      worst = j;
+    }
+  }
+  return worst;
+}
+
+void DualActiveSetSolver::apply_warm_start(const Eigen::Ref<const Eigen::MatrixXd>& C,
+                                           const Eigen::Ref<const Eigen::VectorXd>& lb,
+                                           const Eigen::Ref<const Eigen::VectorXd>& ub,
+                                           const Eigen::Ref<const Eigen::VectorXd>& g, WorkingSetView warm_start,
+                                           int* iterations) {
+  for (int pass = 0; pass < 2; ++pass) {  // equality rows first
+    for (int i = 0; i < m_ && q_ < n_; ++i) {
+      const std::int8_t side = warm_start[i];
+      if (side == kRowInactive || ignored_row_[i] || (pass == 0) != (equality_row_[i] != 0)) continue;
+      if ((side < 0 && !std::isfinite(lb[i])) || (side > 0 && !std::isfinite(ub[i]))) continue;
+      if (side != kRowAtLower && side != kRowAtUpper) continue;
+      load_normal(C, i, side);
+      compute_directions();
+      if (normal_is_dependent()) continue;
+      append_to_working_set(i, side, 0.0);
+    }
+  }
+  if (q_ == 0) return;
+  solve_equality_subproblem(lb, ub, g);
+  for (int k = most_negative_multiplier(); k >= 0; k = most_negative_multiplier()) {
+    drop_from_working_set(k);
+    solve_equality_subproblem(lb, ub, g);
+    ++*iterations;
+  }
+  cx_.head(m_).noalias() = C * x_.head(n_);
+}
+
+int DualActiveSetSolver::most_violated_row(const Eigen::Ref<const Eigen::VectorXd>& lb,
+                                           const Eigen::Ref<const Eigen::VectorXd>& ub, std::int8_t* side) const {
+  int best = -1;
+  double best_violation = 0.0;
+  const double tol = settings_.primal_tolerance;
+  for (int i = 0; i < m_; ++i) {
+    if (working_set_[i] != kRowInactive || ignored_row_[i]) continue;
+    const double cx = cx_[i], inv_norm = 1.0 / row_norm_[i];
+    const double below = (lb[i] - cx) * inv_norm, above = (cx - ub[i]) * inv_norm;
+    const double v = std::max(below, above);
+    if (!(v > best_violation)) continue;
+    // relative test in the row-normalised metric
+    double scale = std::max(1.0, std::abs(cx) * inv_norm);
+    scale = std::max(scale, std::abs(below > above ? lb[i] : ub[i]) * inv_norm);
+    if (v <= tol * scale) continue;
+    best_violation = v;
+    best = i;
+    *side = below > above ? kRowAtLower : kRowAtUpper;
+  }
+  return best;
+}
+
+DualActiveSetSolver::StepKind DualActiveSetSolver::add_row(int row, std::int8_t side, double bound,
+                                                           double* violation, int* iterations) {
+  // Goldfarb-Idnani step 2: partial steps drop blocking rows until the full step adds `row`.
+  const int n = n_;
+  double u_plus = 0.0;
+  *violation = 0.0;
+  while (*iterations < settings_.max_iterations) {
+    compute_directions();
+    const int q = q_;
+    const double r_scale = kRatioTolerance * std::max(1.0, r_.head(q).lpNorm<Eigen::Infinity>());
+    double t1 = kInf;
+    int block = -1;
+    for (int j = 0; j < q; ++j) {
+      if (equality_row_[active_row_[j]] || !(r_[j] > r_scale)) continue;
+      const double t = u_[j] / r_[j];
+      if (t < t1) {
+        t1 = t;
+        block = j;
+      }
+    }
+    ++*iterations;
+    if (normal_is_dependent()) {
+      if (block < 0) return StepKind::kInfeasible;
+      u_.head(q) -= t1 * r_.head(q);  // pure dual step
+      u_plus += t1;
+      drop_from_working_set(block);
+      continue;
+    }
+    const double slack = std::max(0.0, bound - normal_.head(n).dot(x_.head(n)));
+    const double t2 = slack / d_.segment(q, n - q).squaredNorm();
+    const double t = std::min(t1, t2);
+    x_.head(n) += t * z_.head(n);
+    u_.head(q) -= t * r_.head(q);
+    u_plus += t;
+    if (t2 <= t1) {
+      append_to_working_set(row, side, u_plus);
+      return StepKind::kFull;
+    }
+    drop_from_working_set(block);
+  }
+  *violation = 1.0;  // not added within the iteration budget
+  return StepKind::kPartial;
+}
+
+QpStatus DualActiveSetSolver::iterate(const Eigen::Ref<const Eigen::MatrixXd>& C,
+                                      const Eigen::Ref<const Eigen::VectorXd>& lb,
+                                      const Eigen::Ref<const Eigen::VectorXd>& ub, int* iterations) {
+  if (m_ == 0) return QpStatus::kOptimal;
+  for (;;) {
+    std::int8_t side = kRowInactive;
+    const int p = most_violated_row(lb, ub, &side);
+    if (p < 0) return QpStatus::kOptimal;
+    if (*iterations >= settings_.max_iterations) return QpStatus::kIterationLimit;
+    const double bound = side < 0 ? lb[p] : -ub[p];
+    load_normal(C, p, side);
+    double not_added = 0.0;
+    const StepKind step = add_row(p, side, bound, &not_added, iterations);
+    if (step == StepKind::kInfeasible) return QpStatus::kInfeasible;
+    if (!x_.head(n_).allFinite()) return QpStatus::kNumericalFailure;
+    cx_.head(m_).noalias() = C * x_.head(n_);
+    if (not_added != 0.0) return QpStatus::kIterationLimit;
+  }
+}
+
+void DualActiveSetSolver::finish(const Eigen::Ref<const Eigen::MatrixXd>& H,
+                                 const Eigen::Ref<const Eigen::VectorXd>& g,
+                                 const Eigen::Ref<const Eigen::MatrixXd>& C,
+                                 const Eigen::Ref<const Eigen::VectorXd>& lb,
+                                 const Eigen::Ref<const Eigen::VectorXd>& ub, Eigen::Ref<Eigen::VectorXd> U,
+                                 Eigen::Ref<Eigen::VectorXd> lambda, QpInfo* info) {
+  const int n = n_, m = m_;
+  if (!x_.head(n).allFinite()) {
+    x_.head(n).setZero();
+    info->status = QpStatus::kNumericalFailure;
+  }
+  U = x_.head(n);
+  lambda.setZero();
+  for (int j = 0; j < q_; ++j) lambda[active_row_[j]] = active_side_[j] * u_[j];
+  work_n_.head(n).noalias() = H.selfadjointView<Eigen::Lower>() * x_.head(n);  // H U
+  d_.head(n).setZero();
+  if (m > 0) {
+    cx_.head(m).noalias() = C * x_.head(n);
+    d_.head(n).noalias() = C.transpose() * lambda;  // C' lambda
+  }
+  info->objective = 0.5 * x_.head(n).dot(work_n_.head(n)) + g.dot(x_.head(n));
+  kkt_residuals(g, lb, ub, work_n_.head(n), cx_.head(m), d_.head(n), lambda, info);
+  info->active_constraints = q_;
+}
+
+}  // namespace cmpc
