@@ -18,6 +18,31 @@ mpc:
     p: [0.0, 0.0, 50.0]
     omega: [0.0, 0.0, 1.0]
     v: [1.0, 1.0, 1.0]
-  horizon: 10                               # steps; one gait cycle (10 to 16, Sec. V-A)
-  dt_s: 0.03                                # MPC time step; the horizon spans horizon * dt_s
+  # The horizon (steps) and step length come from each gait: one gait cycle (config/gaits.yaml).
   qp_max_iterations: 500
+
+# Swing and stance leg control (Sec. II-D, II-E).
+leg_control:
+  swing_natural_frequency_hz: 8.0   # omega of eq. (3): Kp_ii = omega^2 Lambda_ii
+  swing_damping_ratio: 0.8          # Kd_ii = 2 zeta omega Lambda_ii (same scaling, for damping)
+  stance_damping_Ns_per_m: 0.0      # optional foot-velocity damping in stance (paper: none)
+  default_swing_height_m: 0.10
+  late_contact_reach_speed_mps: 0.6 # a foot not down at its touch-down time keeps reaching down
+
+# Footholds (eq. 33 and the documented extra terms in src/cmpc/plan/footholds.hpp).
+footholds:
+  velocity_feedback_gain_s: 0.10
+  centripetal_gain: 1.0
+  max_step_from_hip_m: 0.30
+
+# Proprioceptive contact detection (src/cmpc/estimate/contact_detector.hpp).
+contact:
+  observer_gain_per_s: 80.0         # generalized-momentum observer bandwidth
+  force_threshold_N: 60.0           # estimated vertical ground force that means contact
+  min_swing_phase: 0.5              # no early touch-down before this fraction of the swing
+
+# Locomotion loop.
+locomotion:
+  mpc_update_period_s: 0.03         # MPC rate (25-50 Hz); the horizon step comes from the gait
+  max_accel_mps2: 3.0               # command rate limit, forward and lateral
+  max_yaw_accel_radps2: 12.0

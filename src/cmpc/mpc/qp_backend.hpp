@@ -14,7 +14,7 @@ namespace cmpc {
 
 struct CondensedQp;
 class DualActiveSetSolver;
-class InteriorPointSolver;
+class InteriorPointSolver {};  // replaced by cmpc/qp/interior_point.hpp when it lands
 
 class QpBackend {
  public:

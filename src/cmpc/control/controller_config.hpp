@@ -1,0 +1,49 @@
+#pragma once
+// Everything the locomotion controller is tuned with, loaded from config/controller.yaml and
+// config/gaits.yaml: ONE set of weights and gains for every gait (the paper's claim).
+#include <map>
+#include <string>
+
+#include "cmpc/gait/gait_schedule.hpp"
+#include "cmpc/mpc/mpc_params.hpp"
+#include "cmpc/plan/footholds.hpp"
+
+namespace cmpc {
+
+struct LegControlParams {
+  double swing_natural_frequency_hz = 8.0;  ///< eq. (3)
+  double swing_damping_ratio = 0.8;
+  double stance_damping_Ns_per_m = 0.0;
+  double default_swing_height_m = 0.10;
+  double late_contact_reach_speed_mps = 0.6;
+};
+
+struct ContactDetectorParams {
+  double observer_gain_per_s = 80.0;
+  double force_threshold_N = 60.0;
+  double min_swing_phase = 0.5;
+};
+
+struct LocomotionParams {
+  double mpc_update_period_s = 0.03;
+  double max_accel_mps2 = 3.0;
+  double max_yaw_accel_radps2 = 12.0;
+};
+
+struct ControllerConfig {
+  MpcParams mpc;  ///< horizon and dt_s are replaced per gait
+  LegControlParams leg;
+  FootholdParams footholds;
+  ContactDetectorParams contact;
+  LocomotionParams locomotion;
+  GaitTable gaits;
+};
+
+/// Loads config_dir/controller.yaml and config_dir/gaits.yaml, then applies `overrides`
+/// (dotted keys such as "mpc.alpha" or "leg_control.swing_height_m" -> YAML scalar or flow
+/// sequence text). Throws std::invalid_argument naming the file and the field on any problem:
+/// unknown key, wrong type, invalid value.
+ControllerConfig load_controller_config(const std::string& config_dir,
+                                        const std::map<std::string, std::string>& overrides = {});
+
+}  // namespace cmpc

@@ -1,0 +1,251 @@
+#include "cmpc/control/locomotion_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "cmpc/control/leg_control.hpp"
+#include "cmpc/control/swing_trajectory.hpp"
+#include "cmpc/math/rotation.hpp"
+#include "cmpc/plan/mpc_problem.hpp"
+
+namespace cmpc {
+
+namespace {
+
+constexpr double kTickS = 0.001;
+constexpr double kMaxLateReachM = 0.15;
+
+double approach(double value, double target, double max_step) {
+  return value + std::clamp(target - value, -max_step, max_step);
+}
+
+Vec3 leg_vec(const Vec12& v, int leg) { return v.segment<3>(3 * leg); }
+
+}  // namespace
+
+LocomotionController::LocomotionController(const RobotModel& robot, const ControllerConfig& config,
+                                           std::unique_ptr<Controller> startup)
+    : robot_(robot), config_(config), startup_(std::move(startup)), scheduler_(config.gaits, GaitId::kStand) {
+  for (int g = 0; g < kNumGaits; ++g) {
+    MpcParams p = config_.mpc;
+    p.horizon = config_.gaits[g].horizon_steps;
+    p.dt_s = config_.gaits[g].mpc_dt_s();
+    mpcs_[g] = std::make_unique<ConvexMpc>(p);
+  }
+  const ContactObserverParams obs{config_.contact.observer_gain_per_s, config_.contact.force_threshold_N};
+  for (LegState& l : legs_) l.observer = ContactObserver(obs);
+  command_.body_height_m = robot_.nominal_body_height_m;
+  command_.swing_height_m = config_.leg.default_swing_height_m;
+  odometry_ = LegOdometry(LegOdometryParams{0.2, robot_.gravity_mps2});
+  if (!startup_) locomotion_ = true;
+}
+
+void LocomotionController::begin_locomotion(const BodyState& state) {
+  locomotion_ = true;
+  scheduler_ = GaitScheduler(config_.gaits, GaitId::kStand);
+  for (LegState& l : legs_) {
+    l.contact = true;
+    l.touchdown_detected = false;
+    l.foothold_world_m = l.p_foot_world_m;
+  }
+  double z = 0.0;
+  for (const LegState& l : legs_) z += l.p_foot_world_m.z();
+  ground_z_m_ = z / kNumLegs - robot_.foot_radius_m;
+  command_.body_height_m = state.p_world_m.z() - ground_z_m_;
+  time_since_mpc_s_ = 1e9;
+  for (auto& m : mpcs_) m->reset_warm_start();
+}
+
+void LocomotionController::filter_command(const OperatorCommand& c, double dt) {
+  // Rate limits keep the MPC's reference reachable; the gait and heights pass through.
+  const double dv = config_.locomotion.max_accel_mps2 * dt;
+  command_.vx_mps = approach(command_.vx_mps, c.vx_mps, dv);
+  command_.vy_mps = approach(command_.vy_mps, c.vy_mps, dv);
+  command_.yaw_rate_radps = approach(command_.yaw_rate_radps, c.yaw_rate_radps, config_.locomotion.max_yaw_accel_radps2 * dt);
+  command_.body_height_m = approach(command_.body_height_m, c.body_height_m, 0.2 * dt);
+  command_.swing_height_m = c.swing_height_m;
+  command_.stance_width_m = c.stance_width_m;
+  command_.gait = c.gait;
+}
+
+void LocomotionController::update_leg_models(const SensorReadings& s, const BodyState& state) {
+  const Vec3 g_body = state.R_body_to_world.transpose() * Vec3(0.0, 0.0, -robot_.gravity_mps2);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    LegState& l = legs_[leg];
+    l.dq_radps = leg_vec(s.dq_radps, leg);
+    compute_leg_dynamics(robot_, leg, leg_vec(s.q_rad, leg), l.dq_radps, g_body, l.dyn);
+    l.p_foot_world_m = state.p_world_m + state.R_body_to_world * l.dyn.p_foot_body_m;
+    l.observer.update(l.dyn, leg_vec(s.dq_radps, leg), l.tau_prev_Nm, state.R_body_to_world, kTickS);
+  }
+}
+
+void LocomotionController::update_contacts(double dt) {
+  const GaitParams& gait = scheduler_.gait();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    LegState& l = legs_[leg];
+    const LegPhase lp = scheduler_.leg(leg);
+    if (!lp.stance) {
+      if (l.contact && (l.touchdown_detected ? lp.phase < config_.contact.min_swing_phase : true)) {
+        // Scheduled lift-off (an early touch-down of this swing keeps the foot down).
+        l.contact = false;
+        l.touchdown_detected = false;
+        l.late_reach_m = 0.0;
+        l.p_liftoff_world_m = l.p_foot_world_m;
+        l.observer.reset(l.dyn, l.dq_radps);
+      } else if (!l.contact && gait.stance_fractions[leg] > 0.0 && lp.phase > config_.contact.min_swing_phase &&
+                 l.observer.in_contact()) {
+        l.contact = true;  // early touch-down: stance at once
+        l.touchdown_detected = true;
+      }
+    } else if (!l.contact) {
+      // Scheduled stance but the foot is not down yet: keep reaching down until it is.
+      l.late_reach_m += config_.leg.late_contact_reach_speed_mps * dt;
+      const bool near_ground = l.p_foot_world_m.z() < ground_z_m_ + robot_.foot_radius_m + 0.03;
+      if (l.observer.in_contact() || l.late_reach_m > kMaxLateReachM || (near_ground && lp.phase > 0.05)) {
+        l.contact = true;
+        l.touchdown_detected = l.observer.in_contact();
+      }
+    }
+  }
+}
+
+void LocomotionController::update_ground_height(double dt) {
+  double z = 0.0;
+  int n = 0;
+  for (const LegState& l : legs_)
+    if (l.contact) {
+      z += l.p_foot_world_m.z() - robot_.foot_radius_m;
+      ++n;
+    }
+  if (n == 0) return;
+  const double alpha = std::min(1.0, dt / 0.1);  // 100 ms low-pass of the feet's ground height
+  ground_z_m_ += alpha * (z / n - ground_z_m_);
+}
+
+BodyMotionCommand LocomotionController::motion_command() const {
+  BodyMotionCommand cmd;
+  cmd.v_heading_mps = Vec3(command_.vx_mps, command_.vy_mps, 0.0);
+  cmd.yaw_rate_radps = command_.yaw_rate_radps;
+  cmd.z_world_m = ground_z_m_ + command_.body_height_m;
+  return cmd;
+}
+
+void LocomotionController::plan_footholds(const BodyState& state) {
+  std::array<Vec3, kNumLegs> nominal = robot_.p_foot_nominal_body_m;
+  if (command_.stance_width_m > 0.0)
+    for (int leg = 0; leg < kNumLegs; ++leg) nominal[leg].y() = leg_side_sign(leg) * 0.5 * command_.stance_width_m;
+  std::array<Vec3, kNumLegs> footholds;
+  cmpc::plan_footholds(scheduler_.gait(), scheduler_.phase(), config_.footholds, nominal, state, motion_command(),
+                       command_.body_height_m, ground_z_m_ + robot_.foot_radius_m, robot_.gravity_mps2, footholds);
+  for (int leg = 0; leg < kNumLegs; ++leg) legs_[leg].foothold_world_m = footholds[leg];
+}
+
+void LocomotionController::run_mpc(const BodyState& state) {
+  const GaitId gid = scheduler_.current();
+  const GaitParams& gait = scheduler_.gait();
+  ConvexMpc& mpc = *mpcs_[static_cast<int>(gid)];
+  const double dt = gait.mpc_dt_s();
+  if (gid != mpc_gait_) mpc.reset_warm_start();
+  PlanState plan;
+  plan.body = state;
+  plan.command = motion_command();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    plan.contact_now[leg] = legs_[leg].contact;
+    plan.p_foot_world_m[leg] = legs_[leg].p_foot_world_m;
+    plan.foothold_world_m[leg] = legs_[leg].foothold_world_m;
+  }
+  build_mpc_input(gait, scheduler_.phase(), gait.horizon_steps, dt, config_.mpc.gravity_mps2, plan, mpc_input_);
+  mpc_input_.warm_start_shift_steps = std::max(0, static_cast<int>(std::lround(time_since_mpc_s_ / dt)));
+  const MpcOutput& out = mpc.update(mpc_input_);
+  mpc_gait_ = gid;
+  mpc_solve_us_ = out.info.total_us;
+  mpc_ran_ = true;
+  if (out.info.status == MpcStatus::kOk || out.info.status == MpcStatus::kNoStanceFeet) {
+    last_mpc_ = &out;
+    f_cmd_world_N_ = out.f_world_N;
+  }
+  // On a failed update the previous forces are kept (the previous plan, held).
+  time_since_mpc_s_ = 0.0;
+}
+
+void LocomotionController::leg_torques(const BodyState& state, JointTorques& torques) {
+  const Mat3& R = state.R_body_to_world;
+  const GaitParams& gait = scheduler_.gait();
+  const SwingGains gains{2.0 * std::numbers::pi * config_.leg.swing_natural_frequency_hz, config_.leg.swing_damping_ratio};
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    LegState& l = legs_[leg];
+    Vec3 tau;
+    if (l.contact) {
+      tau = stance_leg_torque(l.dyn, R, f_cmd_world_N_[leg], config_.leg.stance_damping_Ns_per_m);
+    } else {
+      const LegPhase lp = scheduler_.leg(leg);
+      SwingPoint ref;
+      if (gait.stance_fractions[leg] <= 0.0) {  // a leg held up: hover under the hip
+        ref = swing_reference(l.foothold_world_m, l.foothold_world_m, command_.swing_height_m, 0.5, 1.0);
+      } else if (lp.stance) {  // late: past the touch-down time, reach down
+        ref.p_world_m = l.foothold_world_m - Vec3(0.0, 0.0, l.late_reach_m);
+        ref.v_world_mps = Vec3(0.0, 0.0, -config_.leg.late_contact_reach_speed_mps);
+      } else {
+        ref = swing_reference(l.p_liftoff_world_m, l.foothold_world_m, command_.swing_height_m, lp.phase,
+                              gait.swing_duration_s(leg));
+      }
+      const Vec3 rel = ref.p_world_m - state.p_world_m;
+      const Vec3 p_ref_body = R.transpose() * rel;
+      const Vec3 v_ref_body = R.transpose() * (ref.v_world_mps - state.v_world_mps - state.omega_world_radps.cross(rel));
+      const Vec3 a_ref_body = R.transpose() * ref.a_world_mps2;
+      tau = swing_leg_torque(l.dyn, p_ref_body, v_ref_body, a_ref_body, gains);
+    }
+    const double limit = robot_.joint_torque_limit_Nm;
+    for (int j = 0; j < 3; ++j) tau[j] = std::isfinite(tau[j]) ? std::clamp(tau[j], -limit, limit) : 0.0;
+    torques.tau_Nm.segment<3>(3 * leg) = tau;
+    l.tau_prev_Nm = tau;
+  }
+}
+
+void LocomotionController::fill_telemetry(const BodyState& state, ControllerTelemetry& t) const {
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    t.contact_scheduled[leg] = scheduler_.leg(leg).stance;
+    t.touchdown_detected[leg] = legs_[leg].contact;
+    t.f_world_N[leg] = legs_[leg].contact ? f_cmd_world_N_[leg] : Vec3::Zero();
+    t.foothold_world_m[leg] = legs_[leg].foothold_world_m;
+  }
+  t.estimate = state;
+  t.gait = scheduler_.current();
+  t.mpc_solved_this_tick = mpc_ran_;
+  t.mpc_solve_us = mpc_ran_ ? mpc_solve_us_ : 0.0;
+  t.mpc_status = last_mpc_ ? static_cast<int>(last_mpc_->info.status) : 0;
+  t.standing_up = false;
+  t.safe_mode = false;
+}
+
+void LocomotionController::tick(const SensorReadings& sensors, const BodyState* ground_truth,
+                                const OperatorCommand& command, JointTorques& torques, ControllerTelemetry& telemetry) {
+  // estimate
+  std::array<LegDynamics, kNumLegs> dyn;
+  for (int leg = 0; leg < kNumLegs; ++leg) dyn[leg] = legs_[leg].dyn;
+  std::array<bool, kNumLegs> contact;
+  for (int leg = 0; leg < kNumLegs; ++leg) contact[leg] = legs_[leg].contact;
+  state_ = ground_truth ? *ground_truth : odometry_.update(sensors, dyn, contact, kTickS);
+  update_leg_models(sensors, state_);
+  if (!locomotion_) {
+    startup_->tick(sensors, ground_truth, command, torques, telemetry);
+    for (int leg = 0; leg < kNumLegs; ++leg) legs_[leg].tau_prev_Nm = torques.tau_Nm.segment<3>(3 * leg);
+    telemetry.estimate = state_;
+    if (telemetry.standing_up) return;
+    begin_locomotion(state_);
+  }
+  mpc_ran_ = false;
+  filter_command(command, kTickS);
+  scheduler_.request(command_.gait);
+  scheduler_.advance(kTickS);
+  update_contacts(kTickS);
+  update_ground_height(kTickS);
+  plan_footholds(state_);
+  time_since_mpc_s_ += kTickS;
+  if (time_since_mpc_s_ >= config_.locomotion.mpc_update_period_s - 1e-9) run_mpc(state_);
+  leg_torques(state_, torques);
+  fill_telemetry(state_, telemetry);
+}
+
+}  // namespace cmpc

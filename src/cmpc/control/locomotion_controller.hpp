@@ -1,0 +1,83 @@
+#pragma once
+// The locomotion controller of the paper (Fig. 2): at 1 kHz it schedules the gait, plans
+// footholds and swing trajectories and runs the leg controllers; every mpc_update_period_s it
+// re-plans the ground reaction forces with the convex MPC. A start-up controller (joint space)
+// brings the robot from lying to standing first, then hands over.
+//
+// tick() is a script of the pipeline stages (like mj_forwardSkip):
+//   estimate -> leg models -> command filter -> gait -> contact state -> ground height
+//   -> footholds -> MPC (when due) -> stance torques (eq. 4) / swing torques (eqs. 1-3) -> limits
+// It never allocates, throws or does I/O: everything is sized in the constructor.
+#include <array>
+#include <memory>
+
+#include "cmpc/control/controller_config.hpp"
+#include "cmpc/control/io.hpp"
+#include "cmpc/estimate/contact_detector.hpp"
+#include "cmpc/estimate/leg_odometry.hpp"
+#include "cmpc/mpc/convex_mpc.hpp"
+#include "cmpc/plan/reference.hpp"
+#include "cmpc/robot/leg_model.hpp"
+#include "cmpc/robot/robot_model.hpp"
+
+namespace cmpc {
+
+/// Per-leg state over time.
+struct LegState {
+  bool contact = true;            ///< the controller treats the foot as on the ground
+  bool touchdown_detected = false;///< contact came from detection (early or late touch-down)
+  Vec3 p_liftoff_world_m = Vec3::Zero();
+  Vec3 foothold_world_m = Vec3::Zero();
+  double late_reach_m = 0.0;      ///< how far below the foothold a late foot is reaching
+  Vec3 tau_prev_Nm = Vec3::Zero();
+  Vec3 dq_radps = Vec3::Zero();
+  ContactObserver observer;
+  LegDynamics dyn;
+  Vec3 p_foot_world_m = Vec3::Zero();
+};
+
+class LocomotionController final : public Controller {
+ public:
+  /// `startup` runs first (it reports telemetry.standing_up while rising) and may be null when
+  /// the robot starts standing. Throws std::invalid_argument on invalid configuration.
+  LocomotionController(const RobotModel& robot, const ControllerConfig& config, std::unique_ptr<Controller> startup);
+
+  void tick(const SensorReadings& sensors, const BodyState* ground_truth, const OperatorCommand& command,
+            JointTorques& torques, ControllerTelemetry& telemetry) override;
+
+  const LegState& leg(int i) const { return legs_[i]; }
+  const MpcOutput* last_mpc() const { return last_mpc_; }
+
+ private:
+  void begin_locomotion(const BodyState& state);
+  void filter_command(const OperatorCommand& command, double dt_s);
+  void update_leg_models(const SensorReadings& sensors, const BodyState& state);
+  void update_contacts(double dt_s);
+  void update_ground_height(double dt_s);
+  BodyMotionCommand motion_command() const;
+  void plan_footholds(const BodyState& state);
+  void run_mpc(const BodyState& state);
+  void leg_torques(const BodyState& state, JointTorques& torques);
+  void fill_telemetry(const BodyState& state, ControllerTelemetry& telemetry) const;
+
+  RobotModel robot_;
+  ControllerConfig config_;
+  std::unique_ptr<Controller> startup_;
+  bool locomotion_ = false;
+  GaitScheduler scheduler_;
+  std::array<std::unique_ptr<ConvexMpc>, kNumGaits> mpcs_{};
+  MpcInput mpc_input_;
+  const MpcOutput* last_mpc_ = nullptr;
+  std::array<Vec3, kNumLegs> f_cmd_world_N_{};
+  GaitId mpc_gait_ = GaitId::kStand;
+  LegOdometry odometry_;
+  std::array<LegState, kNumLegs> legs_{};
+  OperatorCommand command_;         ///< rate-limited command
+  double ground_z_m_ = 0.0;
+  double time_since_mpc_s_ = 1e9;
+  double mpc_solve_us_ = 0.0;
+  bool mpc_ran_ = false;
+  BodyState state_;
+};
+
+}  // namespace cmpc

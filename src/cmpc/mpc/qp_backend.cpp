@@ -1,0 +1,39 @@
+#include "cmpc/mpc/qp_backend.hpp"
+
+#include "cmpc/mpc/condense.hpp"
+#include "cmpc/qp/dual_active_set.hpp"
+
+namespace cmpc {
+
+QpBackend::QpBackend(QpSolverKind kind, int max_variables, int max_constraints, int max_iterations)
+    : kind_(kind), lambda_(Eigen::VectorXd::Zero(max_constraints)), ipm_working_set_(max_constraints, kRowInactive) {
+  QpSettings settings;
+  settings.max_iterations = max_iterations;
+  if (kind == QpSolverKind::kDualActiveSet)
+    active_set_ = std::make_unique<DualActiveSetSolver>(max_variables, max_constraints, settings);
+  else
+    active_set_ = std::make_unique<DualActiveSetSolver>(max_variables, max_constraints, settings);
+}
+
+QpBackend::~QpBackend() = default;
+
+QpInfo QpBackend::solve(const CondensedQp& qp, Eigen::Ref<Eigen::VectorXd> U, std::span<const std::int8_t> warm) {
+  const int n = qp.num_variables, m = qp.num_constraints;
+  const auto H = qp.H.topLeftCorner(n, n);
+  const auto C = qp.C.topLeftCorner(m, n);
+  if (active_set_)
+    return active_set_->solve(H, qp.g.head(n), C, qp.lb.head(m), qp.ub.head(m), U, lambda_.head(m), warm);
+  QpInfo info;
+  // The interior point has no working set: rows with a clearly non-zero multiplier are active.
+  const double scale = std::max(1.0, lambda_.head(m).cwiseAbs().maxCoeff());
+  for (int i = 0; i < m; ++i)
+    ipm_working_set_[i] = lambda_[i] > 1e-7 * scale ? kRowAtUpper : lambda_[i] < -1e-7 * scale ? kRowAtLower : kRowInactive;
+  return info;
+}
+
+std::span<const std::int8_t> QpBackend::working_set() const {
+  if (active_set_) return active_set_->working_set();
+  return {ipm_working_set_.data(), ipm_working_set_.size()};
+}
+
+}  // namespace cmpc

@@ -1,0 +1,49 @@
+#include "cmpc/plan/mpc_problem.hpp"
+
+#include "cmpc/math/rotation.hpp"
+
+namespace cmpc {
+
+void plan_footholds(const GaitParams& gait, double phase, const FootholdParams& params,
+                    const std::array<Vec3, kNumLegs>& nominal_feet_body_m, const BodyState& body,
+                    const BodyMotionCommand& command, double body_height_m, double ground_z_m,
+                    double gravity_mps2, std::array<Vec3, kNumLegs>& footholds) {
+  const double yaw = body.rpy_rad.z();
+  const Vec3 v_cmd_world = heading_to_world(command.v_heading_mps, yaw);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const LegPhase lp = leg_phase(gait, leg, phase);
+    const double t_td = lp.stance ? lp.time_left_s + gait.swing_duration_s(leg) : lp.time_left_s;
+    const Vec3 nominal(nominal_feet_body_m[leg].x(), nominal_feet_body_m[leg].y(), 0.0);
+    FootholdInput in;
+    in.p_hip_world_at_touchdown_m =
+        body.p_world_m + v_cmd_world * t_td + rot_z(yaw + command.yaw_rate_radps * t_td) * nominal;
+    in.v_com_world_mps = body.v_world_mps;
+    in.v_cmd_world_mps = v_cmd_world;
+    in.yaw_rate_cmd_radps = command.yaw_rate_radps;
+    in.stance_duration_s = gait.stance_duration_s(leg);
+    in.body_height_m = body_height_m;
+    in.gravity_mps2 = gravity_mps2;
+    in.ground_z_m = ground_z_m;
+    footholds[leg] = foothold(params, in);
+  }
+}
+
+void build_mpc_input(const GaitParams& gait, double phase, int horizon, double dt_s, double gravity_mps2,
+                     const PlanState& plan, MpcInput& in) {
+  const BodyState& s = plan.body;
+  in.x0 = make_srbd_state(s.rpy_rad, s.p_world_m, s.omega_world_radps, s.v_world_mps, gravity_mps2);
+  reference_trajectory(s, plan.command, horizon, dt_s, gravity_mps2, in.x_ref);
+  contact_table(gait, phase, horizon, dt_s, in.contacts);
+  in.contacts[0] = plan.contact_now;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    bool planted = plan.contact_now[leg];
+    for (int n = 0; n < horizon; ++n) {
+      planted = planted && in.contacts[n][leg];
+      const Vec3 p_com = (n == 0) ? s.p_world_m : Vec3(in.x_ref[n - 1].segment<3>(kPos));
+      const Vec3& p_foot = planted ? plan.p_foot_world_m[leg] : plan.foothold_world_m[leg];
+      in.r_world_m[n][leg] = p_foot - p_com;
+    }
+  }
+}
+
+}  // namespace cmpc

@@ -1,0 +1,38 @@
+#pragma once
+// Assembles one MPC update's input from the plan (Sec. IV-B, IV-C, V): reference trajectory,
+// contact table and the foot positions r_i over the horizon. Shared by the controller, the
+// benchmark and `cmpc qp dump`, so that all three pose the very same problem.
+#include <array>
+
+#include "cmpc/gait/gait_schedule.hpp"
+#include "cmpc/mpc/convex_mpc.hpp"
+#include "cmpc/plan/footholds.hpp"
+#include "cmpc/plan/reference.hpp"
+
+namespace cmpc {
+
+/// What the plan knows at one instant.
+struct PlanState {
+  BodyState body;                                   ///< current (estimated) trunk state
+  BodyMotionCommand command;                        ///< filtered operator command
+  std::array<bool, kNumLegs> contact_now{};         ///< feet the controller treats as down
+  std::array<Vec3, kNumLegs> p_foot_world_m{};      ///< current foot positions
+  std::array<Vec3, kNumLegs> foothold_world_m{};    ///< next footholds
+};
+
+/// Footholds of all legs by eq. (33) and the terms of footholds.hpp: for each leg, the hip's
+/// nominal foot point (body frame, `nominal_feet_body_m`, its z ignored) carried along the
+/// reference to the leg's next touch-down.
+void plan_footholds(const GaitParams& gait, double phase, const FootholdParams& params,
+                    const std::array<Vec3, kNumLegs>& nominal_feet_body_m, const BodyState& body,
+                    const BodyMotionCommand& command, double body_height_m, double ground_z_m,
+                    double gravity_mps2, std::array<Vec3, kNumLegs>& footholds_world_m);
+
+/// Fills `in` (x0, x_ref, contacts, r_world_m) for a horizon of `horizon` steps of dt_s. Step 0's
+/// contacts are the feet down now (early and late touch-downs included), later steps follow the
+/// schedule. A foot down now keeps its spot until it next lifts off; later stances use its
+/// foothold.
+void build_mpc_input(const GaitParams& gait, double phase, int horizon, double dt_s, double gravity_mps2,
+                     const PlanState& plan, MpcInput& in);
+
+}  // namespace cmpc
