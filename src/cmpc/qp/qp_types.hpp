@@ -38,7 +38,7 @@ inline constexpr int kDefaultMaxIterations = 1000;
 inline constexpr double kDefaultPrimalTolerance = 1e-9;
 inline constexpr double kDefaultDualTolerance = 1e-9;
 inline constexpr double kDefaultDependenceTolerance = 1e-11;
-inline constexpr double kDefaultIpmTolerance = 1e-11;
+inline constexpr double kDefaultIpmTolerance = 1e-10;
 inline constexpr int kDefaultIpmMaxIterations = 100;
 
 /// Settings shared by both solvers (each reads the fields that concern it).
