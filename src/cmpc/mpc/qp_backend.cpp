@@ -2,17 +2,18 @@
 
 #include "cmpc/mpc/condense.hpp"
 #include "cmpc/qp/dual_active_set.hpp"
+#include "cmpc/qp/interior_point.hpp"
 
 namespace cmpc {
 
 QpBackend::QpBackend(QpSolverKind kind, int max_variables, int max_constraints, int max_iterations)
-    : kind_(kind), lambda_(Eigen::VectorXd::Zero(max_constraints)), ipm_working_set_(max_constraints, kRowInactive) {
+    : kind_(kind), lambda_(Eigen::VectorXd::Zero(max_constraints)) {
   QpSettings settings;
   settings.max_iterations = max_iterations;
   if (kind == QpSolverKind::kDualActiveSet)
     active_set_ = std::make_unique<DualActiveSetSolver>(max_variables, max_constraints, settings);
   else
-    active_set_ = std::make_unique<DualActiveSetSolver>(max_variables, max_constraints, settings);
+    interior_point_ = std::make_unique<InteriorPointSolver>(max_variables, max_constraints, settings);
 }
 
 QpBackend::~QpBackend() = default;
@@ -23,17 +24,12 @@ QpInfo QpBackend::solve(const CondensedQp& qp, Eigen::Ref<Eigen::VectorXd> U, st
   const auto C = qp.C.topLeftCorner(m, n);
   if (active_set_)
     return active_set_->solve(H, qp.g.head(n), C, qp.lb.head(m), qp.ub.head(m), U, lambda_.head(m), warm);
-  QpInfo info;
-  // The interior point has no working set: rows with a clearly non-zero multiplier are active.
-  const double scale = std::max(1.0, lambda_.head(m).cwiseAbs().maxCoeff());
-  for (int i = 0; i < m; ++i)
-    ipm_working_set_[i] = lambda_[i] > 1e-7 * scale ? kRowAtUpper : lambda_[i] < -1e-7 * scale ? kRowAtLower : kRowInactive;
-  return info;
+  return interior_point_->solve(H, qp.g.head(n), C, qp.lb.head(m), qp.ub.head(m), U, lambda_.head(m));
 }
 
 std::span<const std::int8_t> QpBackend::working_set() const {
   if (active_set_) return active_set_->working_set();
-  return {ipm_working_set_.data(), ipm_working_set_.size()};
+  return interior_point_->working_set();
 }
 
 }  // namespace cmpc

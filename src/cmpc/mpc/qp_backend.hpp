@@ -14,7 +14,7 @@ namespace cmpc {
 
 struct CondensedQp;
 class DualActiveSetSolver;
-class InteriorPointSolver {};  // replaced by cmpc/qp/interior_point.hpp when it lands
+class InteriorPointSolver;
 
 class QpBackend {
  public:
@@ -34,7 +34,6 @@ class QpBackend {
   std::unique_ptr<DualActiveSetSolver> active_set_;
   std::unique_ptr<InteriorPointSolver> interior_point_;
   Eigen::VectorXd lambda_;
-  std::vector<std::int8_t> ipm_working_set_;
 };
 
 }  // namespace cmpc
