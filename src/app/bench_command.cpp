@@ -1,0 +1,104 @@
+// `cmpc bench`: MPC update timing (build + solve) on the canonical cases of bench/cases.
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <vector>
+
+#include "app/command_registry.hpp"
+#include "app/mpc_cases.hpp"
+
+namespace cmpc::app {
+
+namespace {
+
+struct Percentiles {
+  double median = 0, p90 = 0, p99 = 0;
+};
+
+Percentiles percentiles(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  auto at = [&](double q) { return v[std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5))]; };
+  return {at(0.5), at(0.9), at(0.99)};
+}
+
+nlohmann::json to_json(const Percentiles& p) { return {{"median", p.median}, {"p90", p.p90}, {"p99", p.p99}}; }
+
+struct BenchOptions {
+  std::string case_name = "all";
+  int horizon = 0;
+  int repeat = 2000;
+  bool cold = false;
+  std::string json_path;
+};
+
+int run_bench(const BenchOptions& opt) {
+  std::vector<std::string> names = opt.case_name == "all" ? mpc_case_names() : std::vector<std::string>{opt.case_name};
+  nlohmann::json report = {{"cases", nlohmann::json::array()}};
+  std::printf("%-8s %3s %5s %5s %6s %5s | %24s | %24s | %24s\n", "case", "k", "vars", "rows", "active", "iter",
+              "build us (med/p90/p99)", "solve us (med/p90/p99)", "total us (med/p90/p99)");
+  for (const std::string& name : names) {
+    MpcCase c;
+    try {
+      c = load_mpc_case(name, opt.horizon);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "cmpc bench: %s\n", e.what());
+      return kExitBadInput;
+    }
+    MpcParams params = c.params;
+    params.warm_start = !opt.cold;
+    ConvexMpc mpc(params);
+    std::vector<double> build, solve, total;
+    MpcSolveInfo info;
+    // Warm start: each update is warm-started from the previous one's working set, as in the
+    // control loop (shift 0: the same instant re-planned). Cold: every update starts empty.
+    for (int i = 0; i < opt.repeat + 50; ++i) {
+      const MpcOutput& out = mpc.update(c.input);
+      info = out.info;
+      if (info.status != MpcStatus::kOk) {
+        std::fprintf(stderr, "cmpc bench: case %s: MPC status %s\n", name.c_str(), mpc_status_name(info.status));
+        return kExitFailed;
+      }
+      if (i < 50) continue;  // warm-up
+      build.push_back(info.build_us);
+      solve.push_back(info.solve_us);
+      total.push_back(info.total_us);
+    }
+    c.input.warm_start_shift_steps = 0;
+    const Percentiles b = percentiles(build), s = percentiles(solve), t = percentiles(total);
+    std::printf("%-8s %3d %5d %5d %6d %5d | %7.1f %7.1f %8.1f | %7.1f %7.1f %8.1f | %7.1f %7.1f %8.1f\n", name.c_str(),
+                params.horizon, info.variables, info.constraints, info.active_constraints, info.iterations, b.median,
+                b.p90, b.p99, s.median, s.p90, s.p99, t.median, t.p90, t.p99);
+    report["cases"].push_back({{"name", name}, {"horizon", params.horizon}, {"variables", info.variables},
+                               {"constraints", info.constraints}, {"active", info.active_constraints},
+                               {"iterations", info.iterations}, {"warm_start", !opt.cold}, {"build_us", to_json(b)},
+                               {"solve_us", to_json(s)}, {"total_us", to_json(t)}});
+  }
+  if (!opt.json_path.empty()) {
+    std::ofstream f(opt.json_path);
+    if (!f) {
+      std::fprintf(stderr, "cmpc bench: cannot write %s\n", opt.json_path.c_str());
+      return kExitBadInput;
+    }
+    f << report.dump(2) << "\n";
+  }
+  return kExitOk;
+}
+
+void add_bench_command(CLI::App& app, int* exit_code) {
+  auto opt = std::make_shared<BenchOptions>();
+  CLI::App* cmd = app.add_subcommand("bench", "Time the MPC update (build + solve) on the canonical cases");
+  cmd->add_option("--case", opt->case_name, "case name in bench/cases, or all")->capture_default_str();
+  cmd->add_option("--horizon", opt->horizon, "override the horizon (steps)")->check(CLI::Range(1, kMaxHorizon));
+  cmd->add_option("--repeat", opt->repeat, "timed updates per case")->capture_default_str()->check(CLI::Range(1, 10000000));
+  cmd->add_flag("--cold", opt->cold, "start every QP cold (no warm start)");
+  cmd->add_option("--json", opt->json_path, "also write the results as JSON");
+  cmd->callback([opt, exit_code] { *exit_code = run_bench(*opt); });
+}
+
+const bool kRegistered = register_command(&add_bench_command);
+
+}  // namespace
+
+}  // namespace cmpc::app
