@@ -15,7 +15,7 @@ mpc:
   # fighting the velocity command.
   weights:
     theta: [1.0, 1.0, 1.0]
-    p: [0.0, 0.0, 50.0]
+    p: [2.0, 2.0, 50.0]
     omega: [0.0, 0.0, 1.0]
     v: [1.0, 1.0, 1.0]
   # The horizon (steps) and step length come from each gait: one gait cycle (config/gaits.yaml).
@@ -46,3 +46,4 @@ locomotion:
   mpc_update_period_s: 0.03         # MPC rate (25-50 Hz); the horizon step comes from the gait
   max_accel_mps2: 3.0               # command rate limit, forward and lateral
   max_yaw_accel_radps2: 12.0
+  max_position_error_m: 0.10        # the x-y reference starts at most this far from the body

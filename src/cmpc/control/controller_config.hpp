@@ -28,6 +28,7 @@ struct LocomotionParams {
   double mpc_update_period_s = 0.03;
   double max_accel_mps2 = 3.0;
   double max_yaw_accel_radps2 = 12.0;
+  double max_position_error_m = 0.1;
 };
 
 struct ControllerConfig {

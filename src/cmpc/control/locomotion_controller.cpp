@@ -54,7 +54,19 @@ void LocomotionController::begin_locomotion(const BodyState& state) {
   ground_z_m_ = z / kNumLegs - robot_.foot_radius_m;
   command_.body_height_m = state.p_world_m.z() - ground_z_m_;
   time_since_mpc_s_ = 1e9;
+  p_target_xy_m_ = state.p_world_m.head<2>();
   for (auto& m : mpcs_) m->reset_warm_start();
+}
+
+void LocomotionController::integrate_position_target(const BodyState& state, double dt) {
+  // The commanded velocity integrated in the world: the MPC's x-y reference starts here rather
+  // than at the measured position, so slow drift (model mismatch) is corrected by the x-y
+  // position weight. The target stays within max_position_error_m of the body.
+  const Vec3 v = heading_to_world(Vec3(command_.vx_mps, command_.vy_mps, 0.0), state.rpy_rad.z());
+  p_target_xy_m_ += v.head<2>() * dt;
+  const Eigen::Vector2d err = p_target_xy_m_ - state.p_world_m.head<2>();
+  const double limit = config_.locomotion.max_position_error_m;
+  if (err.norm() > limit) p_target_xy_m_ = state.p_world_m.head<2>() + err * (limit / err.norm());
 }
 
 void LocomotionController::filter_command(const OperatorCommand& c, double dt) {
@@ -149,6 +161,8 @@ void LocomotionController::run_mpc(const BodyState& state) {
   if (gid != mpc_gait_) mpc.reset_warm_start();
   PlanState plan;
   plan.body = state;
+  plan.body.p_world_m.head<2>() = p_target_xy_m_;  // the reference's start; x0 keeps the measured state
+  plan.measured_p_world_m = state.p_world_m;
   plan.command = motion_command();
   for (int leg = 0; leg < kNumLegs; ++leg) {
     plan.contact_now[leg] = legs_[leg].contact;
@@ -237,6 +251,7 @@ void LocomotionController::tick(const SensorReadings& sensors, const BodyState* 
   }
   mpc_ran_ = false;
   filter_command(command, kTickS);
+  integrate_position_target(state_, kTickS);
   scheduler_.request(command_.gait);
   scheduler_.advance(kTickS);
   update_contacts(kTickS);

@@ -51,6 +51,7 @@ class LocomotionController final : public Controller {
  private:
   void begin_locomotion(const BodyState& state);
   void filter_command(const OperatorCommand& command, double dt_s);
+  void integrate_position_target(const BodyState& state, double dt_s);
   void update_leg_models(const SensorReadings& sensors, const BodyState& state);
   void update_contacts(double dt_s);
   void update_ground_height(double dt_s);
@@ -74,6 +75,7 @@ class LocomotionController final : public Controller {
   std::array<LegState, kNumLegs> legs_{};
   OperatorCommand command_;         ///< rate-limited command
   double ground_z_m_ = 0.0;
+  Eigen::Vector2d p_target_xy_m_ = Eigen::Vector2d::Zero();
   double time_since_mpc_s_ = 1e9;
   double mpc_solve_us_ = 0.0;
   bool mpc_ran_ = false;

@@ -31,15 +31,20 @@ void plan_footholds(const GaitParams& gait, double phase, const FootholdParams& 
 void build_mpc_input(const GaitParams& gait, double phase, int horizon, double dt_s, double gravity_mps2,
                      const PlanState& plan, MpcInput& in) {
   const BodyState& s = plan.body;
-  in.x0 = make_srbd_state(s.rpy_rad, s.p_world_m, s.omega_world_radps, s.v_world_mps, gravity_mps2);
+  const Vec3 p_now = plan.measured_p_world_m.allFinite() ? plan.measured_p_world_m : s.p_world_m;
+  in.x0 = make_srbd_state(s.rpy_rad, p_now, s.omega_world_radps, s.v_world_mps, gravity_mps2);
   reference_trajectory(s, plan.command, horizon, dt_s, gravity_mps2, in.x_ref);
   contact_table(gait, phase, horizon, dt_s, in.contacts);
   in.contacts[0] = plan.contact_now;
+  Vec3 reference_offset = p_now - s.p_world_m;
+  reference_offset.z() = 0.0;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     bool planted = plan.contact_now[leg];
     for (int n = 0; n < horizon; ++n) {
       planted = planted && in.contacts[n][leg];
-      const Vec3 p_com = (n == 0) ? s.p_world_m : Vec3(in.x_ref[n - 1].segment<3>(kPos));
+      // The COM along the reference, shifted to start at the measured position (the reference
+      // may start at an integrated target instead).
+      const Vec3 p_com = (n == 0) ? p_now : Vec3(in.x_ref[n - 1].segment<3>(kPos) + reference_offset);
       const Vec3& p_foot = planted ? plan.p_foot_world_m[leg] : plan.foothold_world_m[leg];
       in.r_world_m[n][leg] = p_foot - p_com;
     }

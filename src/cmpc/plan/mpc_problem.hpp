@@ -3,6 +3,7 @@
 // contact table and the foot positions r_i over the horizon. Shared by the controller, the
 // benchmark and `cmpc qp dump`, so that all three pose the very same problem.
 #include <array>
+#include <limits>
 
 #include "cmpc/gait/gait_schedule.hpp"
 #include "cmpc/mpc/convex_mpc.hpp"
@@ -13,7 +14,8 @@ namespace cmpc {
 
 /// What the plan knows at one instant.
 struct PlanState {
-  BodyState body;                                   ///< current (estimated) trunk state
+  BodyState body;                                   ///< current state; p_world_m starts the reference
+  Vec3 measured_p_world_m = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());  ///< x0's position (NaN: body.p_world_m)
   BodyMotionCommand command;                        ///< filtered operator command
   std::array<bool, kNumLegs> contact_now{};         ///< feet the controller treats as down
   std::array<Vec3, kNumLegs> p_foot_world_m{};      ///< current foot positions
