@@ -16,7 +16,6 @@
 </asset>
 <worldbody>
 <light name="sun" pos="0 0 5" dir="0 0 -1" directional="true"/>
-<geom name="floor" class="terrain" type="plane" size="0 0 1" material="grid"/>
 <body name="trunk" pos="0 0 0.45" quat="1 0 0 0">
 <freejoint name="root"/>
 <inertial pos="0 0 0" mass="26.6" fullinertia="0.234 0.887 0.943 0 0 0"/>
@@ -92,6 +91,7 @@
 </body>
 </body>
 </body>
+<geom name="floor" class="terrain" type="plane" size="0 0 1" material="grid"/>
 </worldbody>
 <actuator>
 <motor name="FR_abad" joint="FR_abad" gear="1" ctrlrange="-250 250"/>

@@ -146,11 +146,13 @@ std::string build_mjcf(const RobotModel& r, const MjcfOptions& o) {
     << "<material name=\"grid\" texture=\"grid\" texrepeat=\"1 1\" texuniform=\"true\"/>\n"
     << o.asset_xml << "</asset>\n"
     << "<worldbody>\n<light name=\"sun\" pos=\"0 0 5\" dir=\"0 0 -1\" directional=\"true\"/>\n";
+  // the robot first, so that its joints take qpos[0..19) and qvel[0..18) whatever the terrain holds
+  s << trunk_xml(r, o, foot_friction);
   if (o.world_xml.empty())
     s << "<geom name=\"floor\" class=\"terrain\" type=\"plane\" size=\"0 0 1\" material=\"grid\"/>\n";
   else
     s << o.world_xml;
-  s << trunk_xml(r, o, foot_friction) << "</worldbody>\n" << actuators_and_sensors(o) << "</mujoco>\n";
+  s << "</worldbody>\n" << actuators_and_sensors(o) << "</mujoco>\n";
   return s.str();
 }
 

@@ -1,0 +1,132 @@
+// `cmpc run SCENARIO.yaml` and `cmpc suite [DIR]` (DESIGN.md "The command line"): headless runs
+// of scenario files through the scenario runner (src/cmpc/scenario/runner.hpp).
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "app/command_registry.hpp"
+#include "cmpc/control/controller_factory.hpp"
+#include "cmpc/robot/yaml_fields.hpp"
+#include "cmpc/scenario/runner.hpp"
+#include "cmpc/scenario/scenario_loader.hpp"
+#include "cmpc/sim/mujoco_model.hpp"
+
+namespace cmpc::app {
+
+namespace {
+
+struct RunArgs {
+  std::string scenario;
+  std::string out_dir;
+  long long seed = -1;
+  std::vector<std::string> sets;
+  double log_hz = 1000.0;
+  bool deterministic = false;
+};
+
+/// Runs one scenario file; returns the exit code (0 passed, 1 failed, 2 bad input).
+int run_one(const RunArgs& a, bool print, scenario::RunResult* result_out = nullptr) {
+  try {
+    const scenario::Scenario sc = scenario::load_scenario(a.scenario, a.sets);
+    scenario::RunOptions opt;
+    opt.out_dir = a.out_dir;
+    if (a.seed >= 0) opt.seed = static_cast<std::uint64_t>(a.seed);
+    opt.log_hz = a.log_hz;
+    opt.deterministic_log = a.deterministic;
+    const scenario::RunResult r = scenario::run_scenario(sc, opt);
+    if (print) std::cout << scenario::format_human_summary(sc, r) << std::flush;
+    if (result_out) *result_out = r;
+    return r.passed ? kExitOk : kExitFailed;
+  } catch (const YamlError& e) {
+    std::cerr << "cmpc: bad input: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const sim::MujocoError& e) {
+    std::cerr << "cmpc: " << a.scenario << ": " << e.what() << "\n";
+    return kExitFailed;
+  } catch (const std::exception& e) {
+    std::cerr << "cmpc: " << a.scenario << ": error: " << e.what() << "\n";
+    return kExitFailed;
+  }
+}
+
+void add_run(CLI::App& app, int* exit_code) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* run = app.add_subcommand("run", "Run one scenario headless; writes DIR/log.csv and DIR/summary.json");
+  run->add_option("scenario", args->scenario, "scenario file (YAML)")->required();
+  run->add_option("--out", args->out_dir, "output folder (default out/<name>)");
+  run->add_option("--seed", args->seed, "override the scenario's seed")->check(CLI::NonNegativeNumber);
+  run->add_option("--set", args->sets, "override a scenario field: KEY=VALUE (e.g. duration_s=3, "
+                                       "commands[1].vx_mps=0.5); repeatable")->allow_extra_args(false);
+  run->add_option("--log-hz", args->log_hz, "log.csv rows per second (default 1000: every tick)")
+      ->check(CLI::Range(0.001, 1000.0));
+  run->add_flag("--deterministic", args->deterministic,
+                "write 0 in the timing column (mpc_solve_us) so log.csv is byte-identical across runs");
+  run->footer("Exit status: 0 every expectation held, 1 an expectation failed, 2 bad input.");
+  run->callback([args, exit_code] { *exit_code = run_one(*args, true); });
+}
+
+std::string pad(const std::string& s, std::size_t n) { return s.size() >= n ? s : s + std::string(n - s.size(), ' '); }
+
+int run_suite(const std::string& dir) {
+  namespace fs = std::filesystem;
+  if (!fs::is_directory(dir)) {
+    std::cerr << "cmpc: bad input: " << dir << ": no such folder\n";
+    return kExitBadInput;
+  }
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) {
+    std::cerr << "cmpc: bad input: " << dir << ": no *.yaml scenario files\n";
+    return kExitBadInput;
+  }
+  std::ostringstream table;
+  table << pad("scenario", 28) << pad("result", 10) << pad("fell", 6) << pad("sim s", 8) << pad("wall s", 8)
+        << pad("RTF", 7) << "failed checks\n";
+  int failures = 0;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const std::string stem = fs::path(files[i]).stem().string();
+    std::cout << "[" << i + 1 << "/" << files.size() << "] " << stem << " ..." << std::flush;
+    RunArgs a;
+    a.scenario = files[i];
+    scenario::RunResult r;
+    const int rc = run_one(a, false, &r);
+    std::string failed;
+    for (const auto& c : r.checks)
+      if (!c.passed) failed += (failed.empty() ? "" : ", ") + c.name;
+    if (rc == kExitBadInput) failed = "bad input (see above)";
+    if (r.diverged) failed = "diverged" + (failed.empty() ? "" : ", " + failed);
+    const char* result = rc == kExitOk ? "passed" : rc == kExitBadInput ? "BAD INPUT" : "FAILED";
+    std::cout << " " << result << "\n";
+    failures += rc != kExitOk;
+    char nums[96];
+    std::snprintf(nums, sizeof nums, "%-8.2f%-8.2f%-7.1f", r.sim_time_s, r.wall_time_s, r.realtime_factor);
+    table << pad(stem, 28) << pad(result, 10) << pad(rc == kExitBadInput ? "-" : (r.fell ? "yes" : "no"), 6) << nums
+          << failed << "\n";
+  }
+  std::cout << "\n" << table.str() << "\n"
+            << files.size() - failures << " of " << files.size() << " scenarios passed\n";
+  return failures == 0 ? kExitOk : kExitFailed;
+}
+
+void add_suite(CLI::App& app, int* exit_code) {
+  auto dir = std::make_shared<std::string>("scenarios");
+  CLI::App* suite = app.add_subcommand("suite", "Run every scenario file of a folder and print a table");
+  suite->add_option("dir", *dir, "folder of scenario files (default scenarios/)");
+  suite->footer("Outputs go to out/<name>/. Exit status: 0 all passed, 1 any failed, 2 no such folder.");
+  suite->callback([dir, exit_code] { *exit_code = run_suite(*dir); });
+}
+
+void add_run_commands(CLI::App& app, int* exit_code) {
+  add_run(app, exit_code);
+  add_suite(app, exit_code);
+}
+
+}  // namespace
+
+static const bool kRegistered = register_command(&add_run_commands);
+
+}  // namespace cmpc::app

@@ -1,0 +1,58 @@
+#include "cmpc/control/controller_factory.hpp"
+
+#include <cmath>
+
+#include "cmpc/control/standup.hpp"
+
+namespace cmpc {
+
+std::optional<EstimatorChoice> parse_estimator(std::string_view name) {
+  if (name == "kalman") return EstimatorChoice::kKalman;
+  if (name == "ground_truth") return EstimatorChoice::kGroundTruth;
+  return std::nullopt;
+}
+
+std::string_view estimator_name(EstimatorChoice e) {
+  return e == EstimatorChoice::kKalman ? "kalman" : "ground_truth";
+}
+
+namespace {
+
+double positive_number(const std::string& key, const std::string& text) {
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(v) || v <= 0.0)
+    throw ControllerConfigError(key, "expected a positive number, got '" + text + "'");
+  return v;
+}
+
+StandupParams standup_params(const std::map<std::string, std::string>& overrides) {
+  StandupParams p;
+  for (const auto& [key, value] : overrides) {
+    if (key == "standup.duration_s") p.duration_s = positive_number(key, value);
+    else if (key == "standup.kp_Nm_per_rad") p.kp_Nm_per_rad = positive_number(key, value);
+    else if (key == "standup.kd_Nms_per_rad") p.kd_Nms_per_rad = positive_number(key, value);
+    else if (key == "standup.weight_feedforward") {
+      if (value != "true" && value != "false") throw ControllerConfigError(key, "expected true or false");
+      p.weight_feedforward = value == "true";
+    } else {
+      throw ControllerConfigError(key, "unknown controller setting; known: standup.duration_s, "
+                                       "standup.kp_Nm_per_rad, standup.kd_Nms_per_rad, standup.weight_feedforward");
+    }
+  }
+  return p;
+}
+
+}  // namespace
+
+std::unique_ptr<Controller> make_controller(const ControllerSetup& setup) {
+  if (setup.robot == nullptr) throw std::invalid_argument("make_controller: no robot model");
+  return std::make_unique<StandupController>(*setup.robot, standup_params(setup.overrides));
+}
+
+}  // namespace cmpc

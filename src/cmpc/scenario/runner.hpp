@@ -1,0 +1,55 @@
+#pragma once
+// Runs one scenario headless: builds the simulated robot and terrain, the controller (through
+// make_controller), steps the 1 kHz loop (sensors -> controller -> motor model -> MuJoCo), detects
+// falls, evaluates `expect` on the true state and writes DIR/log.csv and DIR/summary.json.
+//
+// A fall (DESIGN.md): trunk COM height above the terrain under it below 40% of the nominal height,
+// |roll| or |pitch| over 60 deg, or the trunk touching the terrain. Detection is armed once the
+// start-up controller has finished (telemetry.standing_up false) for `initial: lying`, from the
+// start for `initial: standing`. A run stops 0.5 s after a fall, or at a divergence.
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cmpc/scenario/scenario.hpp"
+
+namespace cmpc::scenario {
+
+struct RunOptions {
+  std::string out_dir;                ///< empty: out/<name>
+  std::optional<std::uint64_t> seed;  ///< overrides the scenario's
+  double log_hz = 1000.0;             ///< log rows per second (<= 1000)
+  bool deterministic_log = false;     ///< timing columns (mpc_solve_us) written as 0
+  bool print_summary = true;          ///< the human summary on stdout
+};
+
+struct CheckResult {
+  std::string name;
+  bool passed = false;
+  nlohmann::json value;     ///< what was measured
+  std::string expected;     ///< e.g. "<= 10", "in [0.9, 1.1]"
+};
+
+struct RunResult {
+  bool completed = false;   ///< reached duration_s (no divergence, no early stop after a fall)
+  bool fell = false;
+  bool diverged = false;
+  double fall_time_s = 0.0;
+  std::string fall_reason;
+  double sim_time_s = 0.0, wall_time_s = 0.0, realtime_factor = 0.0;
+  std::vector<CheckResult> checks;
+  bool passed = false;      ///< completed (or fell and no_fall not required) and every check held
+  nlohmann::ordered_json summary;   ///< what summary.json holds
+  std::string out_dir;
+};
+
+/// Runs the scenario. Throws YamlError / ControllerConfigError for bad input found late (e.g. a
+/// controller override), std::runtime_error for I/O failures.
+RunResult run_scenario(const Scenario& scenario, const RunOptions& options);
+
+/// The human summary printed by `cmpc run`.
+std::string format_human_summary(const Scenario& scenario, const RunResult& result);
+
+}  // namespace cmpc::scenario
