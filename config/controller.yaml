@@ -23,7 +23,7 @@ mpc:
 
 # Swing and stance leg control (Sec. II-D, II-E).
 leg_control:
-  swing_natural_frequency_hz: 8.0   # omega of eq. (3): Kp_ii = omega^2 Lambda_ii
+  swing_natural_frequency_hz: 10.0  # omega of eq. (3): Kp_ii = omega^2 Lambda_ii
   swing_damping_ratio: 0.8          # Kd_ii = 2 zeta omega Lambda_ii (same scaling, for damping)
   stance_damping_Ns_per_m: 0.0      # optional foot-velocity damping in stance (paper: none)
   default_swing_height_m: 0.10
@@ -47,3 +47,4 @@ locomotion:
   max_accel_mps2: 3.0               # command rate limit, forward and lateral
   max_yaw_accel_radps2: 12.0
   max_position_error_m: 0.10        # the x-y reference starts at most this far from the body
+  min_replan_interval_s: 0.005       # re-plan at once on a touch-down or lift-off, at most this often

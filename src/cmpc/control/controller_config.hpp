@@ -29,6 +29,7 @@ struct LocomotionParams {
   double max_accel_mps2 = 3.0;
   double max_yaw_accel_radps2 = 12.0;
   double max_position_error_m = 0.1;
+  double min_replan_interval_s = 0.005;
 };
 
 struct ControllerConfig {

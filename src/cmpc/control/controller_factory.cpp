@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "cmpc/control/controller_config.hpp"
+#include "cmpc/control/locomotion_controller.hpp"
 #include "cmpc/control/standup.hpp"
 
 namespace cmpc {
@@ -34,6 +36,7 @@ double positive_number(const std::string& key, const std::string& text) {
 StandupParams standup_params(const std::map<std::string, std::string>& overrides) {
   StandupParams p;
   for (const auto& [key, value] : overrides) {
+    if (key.rfind("standup.", 0) != 0) continue;  // the locomotion controller's keys
     if (key == "standup.duration_s") p.duration_s = positive_number(key, value);
     else if (key == "standup.kp_Nm_per_rad") p.kp_Nm_per_rad = positive_number(key, value);
     else if (key == "standup.kd_Nms_per_rad") p.kd_Nms_per_rad = positive_number(key, value);
@@ -52,7 +55,19 @@ StandupParams standup_params(const std::map<std::string, std::string>& overrides
 
 std::unique_ptr<Controller> make_controller(const ControllerSetup& setup) {
   if (setup.robot == nullptr) throw std::invalid_argument("make_controller: no robot model");
-  return std::make_unique<StandupController>(*setup.robot, standup_params(setup.overrides));
+  auto standup = std::make_unique<StandupController>(*setup.robot, standup_params(setup.overrides));
+  // Every other key overrides config/controller.yaml (dotted path, e.g. mpc.alpha).
+  std::map<std::string, std::string> locomotion_overrides;
+  for (const auto& [key, value] : setup.overrides)
+    if (key.rfind("standup.", 0) != 0) locomotion_overrides[key] = value;
+  ControllerConfig config;
+  try {
+    config = load_controller_config(setup.config_dir, locomotion_overrides);
+  } catch (const std::invalid_argument& e) {
+    const std::string key = locomotion_overrides.empty() ? std::string("config") : locomotion_overrides.begin()->first;
+    throw ControllerConfigError(key, e.what());
+  }
+  return std::make_unique<LocomotionController>(*setup.robot, config, std::move(standup));
 }
 
 }  // namespace cmpc

@@ -254,11 +254,19 @@ void LocomotionController::tick(const SensorReadings& sensors, const BodyState* 
   integrate_position_target(state_, kTickS);
   scheduler_.request(command_.gait);
   scheduler_.advance(kTickS);
+  std::array<bool, kNumLegs> contact_before;
+  for (int leg = 0; leg < kNumLegs; ++leg) contact_before[leg] = legs_[leg].contact;
   update_contacts(kTickS);
+  bool contact_changed = false;
+  for (int leg = 0; leg < kNumLegs; ++leg) contact_changed |= contact_before[leg] != legs_[leg].contact;
   update_ground_height(kTickS);
   plan_footholds(state_);
   time_since_mpc_s_ += kTickS;
-  if (time_since_mpc_s_ >= config_.locomotion.mpc_update_period_s - 1e-9) run_mpc(state_);
+  // Re-plan on schedule, and at once when a foot touches down or lifts off (early/late contact
+  // changes which feet can push: Sec. II-D "immediately switches to stance").
+  if (time_since_mpc_s_ >= config_.locomotion.mpc_update_period_s - 1e-9 ||
+      (contact_changed && time_since_mpc_s_ >= config_.locomotion.min_replan_interval_s - 1e-9))
+    run_mpc(state_);
   leg_torques(state_, torques);
   fill_telemetry(state_, telemetry);
 }
