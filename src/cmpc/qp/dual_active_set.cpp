@@ -385,7 +385,7 @@ void DualActiveSetSolver::finish(const Eigen::Ref<const Eigen::MatrixXd>& H,
     d_.head(n).noalias() = C.transpose() * lambda;  // C' lambda
   }
   info->objective = 0.5 * x_.head(n).dot(work_n_.head(n)) + g.dot(x_.head(n));
-  kkt_residuals(g, lb, ub, work_n_.head(n), cx_.head(m), d_.head(n), lambda, info);
+  kkt_residuals(C, g, lb, ub, x_.head(n), work_n_.head(n), cx_.head(m), d_.head(n), lambda, info);
   info->active_constraints = q_;
 }
 

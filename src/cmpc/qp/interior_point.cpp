@@ -11,10 +11,11 @@ namespace {
 
 constexpr double kPdTolerance = 1e-14;         // H refused when min L_ii^2 < tol * max H_ii
 constexpr double kStepFraction = 0.99;         // fraction of the step to the boundary taken
-constexpr double kSchurRegularisation = 1e-12;  // delta / max(1, max diag S_E)
+constexpr double kSchurRegularisation = 1e-12;  // shift of S_E(j,j), relative to S_E(j,j)
+constexpr double kSchurFloor = 1e-100;          // shift of S_E(j,j) for zero rows
 constexpr double kNewtonRegularisation = 1e-15;  // shift of K / max(1, max diag H), first attempt
 constexpr int kMaxRegularisationAttempts = 4;
-constexpr double kMuFloor = 0.1;               // centring target >= kMuFloor * tolerance * max(1, |z|)
+constexpr double kMuFloor = 0.1;               // centring target >= kMuFloor * tolerance * objective scale
 constexpr double kFarkasTolerance = 1e-7;      // |A'z - C_E'y| max(1,|U|) <= tol (b'z - b_E'y)
 
 // In-place lower Cholesky of the leading block; false if not positive definite.
@@ -178,8 +179,8 @@ bool InteriorPointSolver::factorize_newton(const Problem& qp) {
   auto S = S_.topLeftCorner(e, e);
   for (int j = 0; j < e; ++j)
     for (int i = j; i < e; ++i) S(i, j) = V.col(i).dot(V.col(j));
-  const double delta = kSchurRegularisation * std::max(1.0, S.diagonal().maxCoeff());
-  S.diagonal().array() += delta;
+  // per-row relative shift: scale invariant, and keeps dependent (duplicate) rows factorable
+  S.diagonal().array() += kSchurRegularisation * S.diagonal().array() + kSchurFloor;
   return cholesky_in_place(S);
 }
 
@@ -246,7 +247,8 @@ void InteriorPointSolver::row_multipliers(Eigen::Ref<Eigen::VectorXd> lambda) co
 double InteriorPointSolver::relative_residual(const Problem& qp, QpInfo* info) {
   // C'lambda = r_d - H x - g (computed in compute_residuals)
   work_n_.head(n_) = rd_.head(n_) - hx_.head(n_) - qp.g;
-  kkt_residuals(qp.g, qp.lb, qp.ub, hx_.head(n_), cx_.head(m_), work_n_.head(n_), lambda_.head(m_), info);
+  kkt_residuals(qp.C, qp.g, qp.lb, qp.ub, x_.head(n_), hx_.head(n_), cx_.head(m_), work_n_.head(n_),
+                lambda_.head(m_), info);
   return std::max({info->stationarity, info->primal_infeasibility, info->dual_infeasibility,
                    info->complementarity});
 }
@@ -282,7 +284,10 @@ void InteriorPointSolver::predictor_corrector(const Problem& qp) {
         (s_.head(p) + alpha_aff * ds_.head(p)).dot(z_.head(p) + alpha_aff * dz_.head(p)) / p;
     // centring target, floored: complementarity far below the tolerance only ruins the
     // conditioning of K (z/s -> inf) and stalls the dual residual
-    const double mu_floor = kMuFloor * settings_.ipm_tolerance * std::max(1.0, z_.head(p).lpNorm<Eigen::Infinity>());
+    // (in the units of the complementarity residual of QpInfo: |lambda| slack / (S max(1, |U|)))
+    const double objective_scale = std::max({1.0, hx_.head(n_).lpNorm<Eigen::Infinity>(), qp.g.lpNorm<Eigen::Infinity>()}) *
+                                   std::max(1.0, x_.head(n_).lpNorm<Eigen::Infinity>());
+    const double mu_floor = kMuFloor * settings_.ipm_tolerance * objective_scale;
     const double target = std::max(std::pow(mu_aff / mu, 3) * mu, mu_floor);
     // corrector: second-order term and centring
     for (int k = 0; k < p; ++k) rc_[k] = -s_[k] * z_[k] - ds_[k] * dz_[k] + target;

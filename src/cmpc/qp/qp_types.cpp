@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace cmpc {
 
@@ -34,18 +35,20 @@ QpStatus validate_qp(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Re
 
 namespace {
 
-// Largest finite magnitude among the bounds of a row and its value c_i U (at least 1).
-double row_scale(double lb, double ub, double cu) {
-  double s = std::max(1.0, std::abs(cu));
+// Scale of row i: |c_i|_inf max(1, |U|_inf) and its finite bounds, so that a row multiplied by
+// any factor has the same relative violation (DESIGN: scale-aware residuals).
+double row_scale(double row_norm, double u_norm, double lb, double ub) {
+  double s = row_norm * std::max(1.0, u_norm);
   if (std::isfinite(lb)) s = std::max(s, std::abs(lb));
   if (std::isfinite(ub)) s = std::max(s, std::abs(ub));
-  return s;
+  return std::max(s, std::numeric_limits<double>::min());
 }
 
 }  // namespace
 
-void kkt_residuals(const Eigen::Ref<const Eigen::VectorXd>& g, const Eigen::Ref<const Eigen::VectorXd>& lb,
-                   const Eigen::Ref<const Eigen::VectorXd>& ub, const Eigen::Ref<const Eigen::VectorXd>& HU,
+void kkt_residuals(const Eigen::Ref<const Eigen::MatrixXd>& C, const Eigen::Ref<const Eigen::VectorXd>& g,
+                   const Eigen::Ref<const Eigen::VectorXd>& lb, const Eigen::Ref<const Eigen::VectorXd>& ub,
+                   const Eigen::Ref<const Eigen::VectorXd>& U, const Eigen::Ref<const Eigen::VectorXd>& HU,
                    const Eigen::Ref<const Eigen::VectorXd>& CU, const Eigen::Ref<const Eigen::VectorXd>& Ctl,
                    const Eigen::Ref<const Eigen::VectorXd>& lambda, QpInfo* info) {
   const Eigen::Index m = CU.size();
@@ -55,9 +58,11 @@ void kkt_residuals(const Eigen::Ref<const Eigen::VectorXd>& g, const Eigen::Ref<
   for (Eigen::Index j = 0; j < HU.size(); ++j) stat = std::max(stat, std::abs(HU[j] + g[j] + Ctl[j]));
   info->stationarity = stat / stat_scale;
   info->primal_infeasibility = info->dual_infeasibility = info->complementarity = 0.0;
-  const double lambda_scale = std::max(1.0, m > 0 ? lambda.lpNorm<Eigen::Infinity>() : 0.0);
+  const double u_norm = U.lpNorm<Eigen::Infinity>();
+  const double objective_scale = stat_scale * std::max(1.0, u_norm);  // units of lambda_i * slack_i
   for (Eigen::Index i = 0; i < m; ++i) {
-    const double scale = row_scale(lb[i], ub[i], CU[i]);
+    const double row_norm = C.row(i).lpNorm<Eigen::Infinity>();
+    const double scale = row_scale(row_norm, u_norm, lb[i], ub[i]);
     const double below = lb[i] - CU[i], above = CU[i] - ub[i];  // > 0: violated
     info->primal_infeasibility = std::max({info->primal_infeasibility, below / scale, above / scale});
     // A multiplier may only push against a finite bound: lambda < 0 needs lb, lambda > 0 needs ub.
@@ -69,8 +74,8 @@ void kkt_residuals(const Eigen::Ref<const Eigen::VectorXd>& g, const Eigen::Ref<
       if (std::isfinite(ub[i])) comp = lambda[i] * std::abs(above);
       else sign_error = lambda[i];
     }
-    info->dual_infeasibility = std::max(info->dual_infeasibility, sign_error / lambda_scale);
-    info->complementarity = std::max(info->complementarity, comp / (lambda_scale * scale));
+    info->dual_infeasibility = std::max(info->dual_infeasibility, sign_error * row_norm / stat_scale);
+    info->complementarity = std::max(info->complementarity, comp / objective_scale);
   }
 }
 
@@ -88,9 +93,9 @@ QpInfo check_kkt(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Ref<co
   if (m > 0) Ctl = C.transpose() * lambda;
   const Eigen::VectorXd CU = C * U;
   info.objective = 0.5 * U.dot(HU) + g.dot(U);
-  kkt_residuals(g, lb, ub, HU, CU, Ctl, lambda, &info);
+  kkt_residuals(C, g, lb, ub, U, HU, CU, Ctl, lambda, &info);
   for (Eigen::Index i = 0; i < m; ++i) {
-    const double scale = row_scale(lb[i], ub[i], CU[i]);
+    const double scale = row_scale(C.row(i).lpNorm<Eigen::Infinity>(), U.lpNorm<Eigen::Infinity>(), lb[i], ub[i]);
     if (std::min(std::abs(lb[i] - CU[i]), std::abs(CU[i] - ub[i])) <= tolerance * scale) ++info.active_constraints;
   }
   const bool ok = info.stationarity <= tolerance && info.primal_infeasibility <= tolerance &&

@@ -52,17 +52,19 @@ struct QpSettings {
   double ipm_tolerance = kDefaultIpmTolerance;            ///< interior point: relative residual and gap to stop at
 };
 
-/// Result of a solve or of check_kkt. Residuals are relative (scale-aware, see check_kkt).
+/// Result of a solve or of check_kkt. Residuals are relative and invariant to scaling a row of
+/// C with its bounds; with S = max(1, |HU|, |g|, |C'lambda|) (inf-norms) and
+/// r_i = max(|c_i|_inf max(1, |U|_inf), |lb_i|, |ub_i|) (finite bounds only):
 struct QpInfo {
   QpStatus status = QpStatus::kInvalidInput;
   int iterations = 0;             ///< active set: adds + drops; interior point: Newton steps
   int active_constraints = 0;     ///< rows in the final working set (check_kkt: rows at a bound)
   double objective = 0.0;         ///< 0.5 U'HU + g'U
-  double stationarity = 0.0;      ///< ||HU + g + C'lambda||_inf / max(1, ||HU||, ||g||, ||C'lambda||)
-  double primal_infeasibility = 0.0;  ///< max_i bound violation of row i / max(1, |bounds_i|, |c_i U|)
-  double dual_infeasibility = 0.0;    ///< max_i sign error of lambda_i / max(1, ||lambda||_inf)
-  double complementarity = 0.0;       ///< max_i |lambda_i| * slack_i / (max(1, ||lambda||) * max(1, |bound|, |c_i U|))
-  double solve_time_us = 0.0;         ///< wall time inside solve() (filled by the caller/CLI if wanted)
+  double stationarity = 0.0;      ///< |HU + g + C'lambda|_inf / S
+  double primal_infeasibility = 0.0;  ///< max_i (bound violation of row i) / r_i
+  double dual_infeasibility = 0.0;    ///< max_i |lambda_i| |c_i|_inf / S over lambda_i pushing on an infinite bound
+  double complementarity = 0.0;       ///< max_i |lambda_i| |distance of c_i U to its bound| / (S max(1, |U|_inf))
+  double solve_time_us = 0.0;         ///< wall time of the solve in microseconds (filled by callers that time it)
 };
 
 /// Independent KKT certificate of (U, lambda) for the problem, computed without any solver
@@ -76,10 +78,11 @@ QpInfo check_kkt(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Ref<co
                  const Eigen::Ref<const Eigen::VectorXd>& lambda, double tolerance = 1e-6);
 
 /// The residual part of check_kkt from precomputed products (HU = H U, CU = C U, Ctl = C'lambda),
-/// allocation free, so solvers fill their QpInfo with the same definitions. Sets objective-free
-/// fields of *info: stationarity, primal/dual infeasibility, complementarity (not the status).
-void kkt_residuals(const Eigen::Ref<const Eigen::VectorXd>& g, const Eigen::Ref<const Eigen::VectorXd>& lb,
-                   const Eigen::Ref<const Eigen::VectorXd>& ub, const Eigen::Ref<const Eigen::VectorXd>& HU,
+/// allocation free, so solvers fill their QpInfo with the same definitions. Sets stationarity,
+/// primal/dual infeasibility and complementarity of *info (not the status or objective).
+void kkt_residuals(const Eigen::Ref<const Eigen::MatrixXd>& C, const Eigen::Ref<const Eigen::VectorXd>& g,
+                   const Eigen::Ref<const Eigen::VectorXd>& lb, const Eigen::Ref<const Eigen::VectorXd>& ub,
+                   const Eigen::Ref<const Eigen::VectorXd>& U, const Eigen::Ref<const Eigen::VectorXd>& HU,
                    const Eigen::Ref<const Eigen::VectorXd>& CU, const Eigen::Ref<const Eigen::VectorXd>& Ctl,
                    const Eigen::Ref<const Eigen::VectorXd>& lambda, QpInfo* info);
 
