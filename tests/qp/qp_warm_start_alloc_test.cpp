@@ -1,0 +1,172 @@
+// Warm starts of the dual active set, factorisation reuse, and the no-allocation guarantee of
+// both solvers (global operator new/delete counted only while a thread_local flag is set, so
+// the override is harmless to every other test of the binary).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <new>
+#include <random>
+#include <vector>
+
+#include "cmpc/qp/dual_active_set.hpp"
+#include "cmpc/qp/interior_point.hpp"
+#include "qp_test_problems.hpp"
+
+namespace {
+thread_local bool g_count_allocations = false;
+thread_local long g_allocations = 0;
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (g_count_allocations) ++g_allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  if (g_count_allocations) ++g_allocations;
+  return std::malloc(size == 0 ? 1 : size);
+}
+void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept { return operator new(size, tag); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace cmpc {
+namespace {
+
+using test::TestQp;
+
+class AllocationCounter {
+ public:
+  AllocationCounter() {
+    g_allocations = 0;
+    g_count_allocations = true;
+  }
+  ~AllocationCounter() { g_count_allocations = false; }
+  long count() const { return g_allocations; }
+};
+
+TEST(QpAllocation, CounterSeesAllocations) {  // the test below can fail
+  long count = 0;
+  {
+    AllocationCounter counter;
+    std::vector<double> v(100);
+    v[3] = 1.0;
+    count = counter.count();
+  }
+  EXPECT_GE(count, 1);
+}
+
+TEST(QpAllocation, SolvesDoNotAllocate) {
+  std::mt19937 rng(4);
+  DualActiveSetSolver as(220, 440);
+  InteriorPointSolver ipm(220, 440);
+  Eigen::VectorXd U(220), lambda(440);
+  std::vector<std::int8_t> warm(440);
+  for (int n : {12, 60, 120, 200, 220}) {
+    const TestQp qp = test::random_feasible_qp(n, 2 * n, rng);
+    auto Ub = U.head(n);
+    auto lb = lambda.head(2 * n);
+    long as_count = 0, warm_count = 0, ipm_count = 0;
+    QpInfo a, w, b;
+    {
+      AllocationCounter counter;
+      a = as.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, Ub, lb);
+      as_count = counter.count();
+    }
+    std::copy(as.working_set().begin(), as.working_set().end(), warm.begin());
+    {
+      AllocationCounter counter;
+      w = as.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, Ub, lb, std::span<const std::int8_t>(warm.data(), 2 * n));
+      warm_count = counter.count();
+    }
+    {
+      AllocationCounter counter;
+      b = ipm.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, Ub, lb);
+      ipm_count = counter.count();
+    }
+    EXPECT_EQ(a.status, QpStatus::kOptimal) << n;
+    EXPECT_EQ(w.status, QpStatus::kOptimal) << n;
+    EXPECT_EQ(b.status, QpStatus::kOptimal) << n;
+    EXPECT_EQ(as_count, 0) << "active set, n " << n;
+    EXPECT_EQ(warm_count, 0) << "warm active set, n " << n;
+    EXPECT_EQ(ipm_count, 0) << "interior point, n " << n;
+  }
+}
+
+struct ColdSolution {
+  Eigen::VectorXd U;
+  std::vector<std::int8_t> working_set;
+  int iterations;
+};
+
+ColdSolution cold(DualActiveSetSolver& solver, const TestQp& qp) {
+  ColdSolution c{Eigen::VectorXd(qp.n()), {}, 0};
+  const QpInfo info = solver.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, c.U);
+  EXPECT_EQ(info.status, QpStatus::kOptimal);
+  c.working_set.assign(solver.working_set().begin(), solver.working_set().end());
+  c.iterations = info.iterations;
+  return c;
+}
+
+TEST(DualActiveSetWarmStart, RightShiftedAndWrongSetsGiveColdSolution) {
+  std::mt19937 rng(31);
+  int right_iterations = 0, cold_iterations = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int n = 20 + 4 * trial, m = 2 * n;
+    const TestQp qp = test::random_feasible_qp(n, m, rng);
+    DualActiveSetSolver solver(n, m);
+    const ColdSolution c = cold(solver, qp);
+    cold_iterations += c.iterations;
+    auto warm_solve = [&](const std::vector<std::int8_t>& ws, const char* what) {
+      Eigen::VectorXd U(n);
+      const QpInfo info = solver.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, U, ws);
+      EXPECT_EQ(info.status, QpStatus::kOptimal) << what << " trial " << trial;
+      EXPECT_LT((U - c.U).lpNorm<Eigen::Infinity>(), 1e-9 * std::max(1.0, c.U.lpNorm<Eigen::Infinity>()))
+          << what << " trial " << trial;
+      return info.iterations;
+    };
+    right_iterations += warm_solve(c.working_set, "right");
+    // shifted by a few rows (an MPC shifted by one stage is partly right)
+    std::vector<std::int8_t> shifted(m, 0);
+    for (int i = 0; i + 3 < m; ++i) shifted[i] = c.working_set[i + 3];
+    warm_solve(shifted, "shifted");
+    // wrong: random sides on random rows, including rows whose side has an infinite bound
+    std::vector<std::int8_t> wrong(m);
+    std::uniform_int_distribution<int> side(-1, 1);
+    for (auto& w : wrong) w = static_cast<std::int8_t>(side(rng));
+    warm_solve(wrong, "wrong");
+    // every row requested
+    warm_solve(std::vector<std::int8_t>(m, kRowAtUpper), "all upper");
+  }
+  EXPECT_LT(right_iterations * 20, cold_iterations) << "right " << right_iterations << " cold " << cold_iterations;
+}
+
+TEST(DualActiveSetWarmStart, WrongSizeIsInvalid) {
+  std::mt19937 rng(2);
+  const TestQp qp = test::random_feasible_qp(10, 20, rng);
+  DualActiveSetSolver solver(10, 20);
+  Eigen::VectorXd U(10);
+  const std::vector<std::int8_t> ws(19, 0);
+  EXPECT_EQ(solver.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, U, ws).status, QpStatus::kInvalidInput);
+}
+
+TEST(DualActiveSet, ReusedFactorisationGivesSameSolution) {
+  std::mt19937 rng(17);
+  TestQp qp = test::random_feasible_qp(50, 100, rng);
+  QpSettings reuse;
+  reuse.reuse_factorization = true;
+  DualActiveSetSolver fresh(50, 100), reusing(50, 100, reuse);
+  Eigen::VectorXd U1(50), U2(50);
+  for (int k = 0; k < 5; ++k) {
+    qp.g += Eigen::VectorXd::Constant(50, 0.3 * k);  // same H, new g
+    ASSERT_EQ(fresh.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, U1).status, QpStatus::kOptimal);
+    ASSERT_EQ(reusing.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, U2).status, QpStatus::kOptimal);
+    EXPECT_LT((U1 - U2).lpNorm<Eigen::Infinity>(), 1e-10);
+  }
+}
+
+}  // namespace
+}  // namespace cmpc
