@@ -2,7 +2,7 @@
 <!-- generated from cheetah3.yaml by cmpc::sim::build_mjcf; do not edit -->
 <compiler autolimits="true" angle="radian"/>
 <option timestep="0.001" gravity="0 0 -9.81" cone="elliptic" solver="Newton" iterations="50" integrator="Euler"/>
-<size nconmax="500" njmax="2000"/>
+<size nconmax="300" njmax="1000"/>
 <visual><global offwidth="1280" offheight="720"/><quality offsamples="0"/></visual>
 <default>
 <geom contype="0" conaffinity="0" condim="3"/>

@@ -76,5 +76,5 @@ simulation:
   cone: elliptic                          # elliptic | pyramidal
   solver: Newton
   iterations: 50
-  nconmax: 500
-  njmax: 2000
+  nconmax: 300
+  njmax: 1000

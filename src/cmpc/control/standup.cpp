@@ -31,12 +31,16 @@ void StandupController::tick(const SensorReadings& sensors, const BodyState* gro
     finished_ = false;
     t_start_s_ = sensors.t_s;
     q_start_ = sensors.q_rad;
+    double distance = 0.0;  // already in the stance (`initial: standing`): nothing to rise
+    for (int leg = 0; leg < kNumLegs; ++leg)
+      distance = std::max(distance, (q_nominal_[leg] - q_start_.segment<3>(3 * leg)).cwiseAbs().maxCoeff());
+    already_standing_ = distance < kAlreadyStanding_rad;
   }
   double s = 0.0, ds = 0.0;
-  smoothstep5((sensors.t_s - t_start_s_) / params_.duration_s, s, ds);
+  smoothstep5(already_standing_ ? 1.0 : (sensors.t_s - t_start_s_) / params_.duration_s, s, ds);
   const double s_dot = ds / params_.duration_s;
   progress_ = s;
-  finished_ = finished_ || sensors.t_s - t_start_s_ >= params_.duration_s;
+  finished_ = finished_ || already_standing_ || sensors.t_s - t_start_s_ >= params_.duration_s;
 
   const Mat3 R = sensors.imu_quat_body_to_world.toRotationMatrix();
   const Vec3 g_body = R.transpose() * Vec3(0.0, 0.0, -robot_.gravity_mps2);

@@ -8,7 +8,8 @@
 // duration_s, by a joint PD with a gravity feed-forward:
 //   tau = Kp (q_des - q) + Kd (dq_des - dq) + G(q) + s J^T (m g_body / 4)
 // (G: the leg's own gravity torques, eq. 2's G_i; the last term carries a quarter of the robot's
-// weight, ramped in with s). No allocation, I/O or exceptions in tick().
+// weight, ramped in with s). Starting within 0.05 rad of the stance (`initial: standing`) it holds
+// at once (s = 1, finished). No allocation, I/O or exceptions in tick().
 #include "cmpc/control/io.hpp"
 #include "cmpc/robot/robot_model.hpp"
 
@@ -49,6 +50,8 @@ class StandupController final : public Controller {
   double progress_ = 0.0;
   bool started_ = false;
   bool finished_ = false;
+  bool already_standing_ = false;  ///< started within kAlreadyStanding_rad of the stance
+  static constexpr double kAlreadyStanding_rad = 0.05;
 };
 
 }  // namespace cmpc

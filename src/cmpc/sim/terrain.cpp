@@ -200,7 +200,10 @@ std::vector<Terrain::Segment> Terrain::band_profile(double half_width_m) const {
   };
   std::vector<Segment> segs;
   for (std::size_t i = 0; i + 1 < xs.size(); ++i) {
-    Segment s{xs[i], xs[i + 1], h(xs[i]), h(xs[i + 1] - 1e-9)};
+    // sample just inside the segment (risers sit exactly on its ends), extrapolate to the ends
+    const double eps = 1e-9, a = xs[i], b = xs[i + 1];
+    const double ha = h(a + eps), hb = h(b - eps), slope = (hb - ha) / (b - a - 2 * eps);
+    Segment s{a, b, ha - slope * eps, hb + slope * eps};
     if (!segs.empty() && std::abs(segs.back().h1 - segs.back().h0) < 1e-12 && std::abs(s.h1 - s.h0) < 1e-12 &&
         std::abs(segs.back().h1 - s.h0) < 1e-12)
       segs.back().x1 = s.x1;  // merge level runs
