@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Every file in tests/data/scenarios/ is bad input: `cmpc run` exits 2 and its message names the
+# file and the field given in the file's "# field:" header (plus the "# message:" text).
+set -u
+cmpc="$1"
+out="$(mktemp -d)"
+trap 'rm -rf "$out"' EXIT
+fail=0
+for f in tests/data/scenarios/*.yaml; do
+  field="$(sed -n 's/^# field: *//p' "$f" | head -1)"
+  message="$(sed -n 's/^# message: *//p' "$f" | head -1)"
+  err="$("$cmpc" run "$f" --out "$out/x" 2>&1 >/dev/null)"
+  rc=$?
+  if [ "$rc" -ne 2 ]; then echo "FAIL $f: exit $rc, expected 2 ($err)"; fail=1; continue; fi
+  case "$err" in *"$f"*) ;; *) echo "FAIL $f: message does not name the file: $err"; fail=1 ;; esac
+  if [ -n "$field" ]; then
+    case "$err" in *"\`$field\`"*) ;; *) echo "FAIL $f: message does not name \`$field\`: $err"; fail=1 ;; esac
+  fi
+  case "$err" in *"$message"*) ;; *) echo "FAIL $f: message lacks '$message': $err"; fail=1 ;; esac
+done
+# bad --set assignments and command-line errors
+check() {  # expected-rc expected-text args...
+  local want="$1" text="$2"; shift 2
+  local err; err="$("$cmpc" "$@" 2>&1 >/dev/null)"; local rc=$?
+  if [ "$rc" -ne "$want" ]; then echo "FAIL cmpc $*: exit $rc, expected $want ($err)"; fail=1; return; fi
+  case "$err" in *"$text"*) ;; *) echo "FAIL cmpc $*: message lacks '$text': $err"; fail=1 ;; esac
+}
+check 2 '`durationz`: unknown key' run scenarios/stand_up.yaml --out "$out/y" --set durationz=3
+check 2 '`commands[4].gait`' run scenarios/stand_up.yaml --out "$out/y" --set 'commands[4].gait=trot'
+check 2 '`duration_s`: expected a number' run scenarios/stand_up.yaml --out "$out/y" --set duration_s=abc
+check 2 'no such file' run no/such/scenario.yaml --out "$out/y"
+check 2 'no such folder' suite no/such/folder
+check 2 '' run
+[ "$fail" -eq 0 ] && echo "all bad-input cases rejected with exit 2"
+exit "$fail"

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# `cmpc suite DIR` runs every scenario of DIR with a progress line each, prints a table, and exits
+# 1 when any fails (0 when all pass).
+set -u
+cmpc="$1"
+dir="$(mktemp -d)"
+trap 'rm -rf "$dir" out/suite_ok out/suite_fail' EXIT
+fail=0
+sed -e 's/^name: stand_up/name: suite_ok/' -e 's/^duration_s: 5/duration_s: 2.2/' -e 's/to_s: 5.0/to_s: 2.2/' \
+  scenarios/stand_up.yaml > "$dir/a_ok.yaml"
+"$cmpc" suite "$dir" > "$dir/one.txt"
+rc=$?
+[ "$rc" -eq 0 ] || { echo "FAIL: passing suite exit $rc"; cat "$dir/one.txt"; fail=1; }
+sed -e 's/^name: suite_ok/name: suite_fail/' -e 's/^  min_z_m: 0.43/  min_z_m: 0.9/' "$dir/a_ok.yaml" > "$dir/b_fail.yaml"
+"$cmpc" suite "$dir" > "$dir/two.txt"
+rc=$?
+[ "$rc" -eq 1 ] || { echo "FAIL: failing suite exit $rc"; fail=1; }
+grep -q '^\[1/2\] a_ok' "$dir/two.txt" || { echo "FAIL: no progress line"; fail=1; }
+grep -Eq '^b_fail +FAILED.*min_z_m' "$dir/two.txt" || { echo "FAIL: table lacks the failed row"; cat "$dir/two.txt"; fail=1; }
+grep -q '1 of 2 scenarios passed' "$dir/two.txt" || { echo "FAIL: no total"; fail=1; }
+[ "$fail" -eq 0 ] && echo "suite table and exit codes right"
+exit "$fail"

@@ -1,0 +1,3 @@
+# field: name
+# message: missing; expected a string
+duration_s: 5

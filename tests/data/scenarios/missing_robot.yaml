@@ -1,0 +1,5 @@
+# field: robot
+# message: no robot file
+name: bad
+robot: cheetah4
+duration_s: 5

@@ -1,0 +1,5 @@
+# field: robot
+# message: no robot file
+name: bad
+robot: ../robots/nowhere.yaml
+duration_s: 5

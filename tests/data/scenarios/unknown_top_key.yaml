@@ -1,0 +1,4 @@
+# field: durations_s
+# message: unknown key
+name: bad
+durations_s: 5

@@ -1,0 +1,4 @@
+# field: duration_s
+# message: expected a number, got 'five'
+name: bad
+duration_s: five

@@ -1,0 +1,154 @@
+// Scenario files: every documented field is read; bad input (tests/data/scenarios/*.yaml, each
+// naming the expected field and message in its header) is rejected with the field named; --set.
+#include "cmpc/scenario/scenario_loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "cmpc/robot/yaml_fields.hpp"
+#include "cmpc/scenario/runner.hpp"
+
+namespace cmpc::scenario {
+namespace {
+
+const std::string kRoot = CMPC_SOURCE_DIR;
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+const char* kFull = R"(
+name: trot-kick
+description: Kicked sideways while trotting
+robot: cheetah3
+duration_s: 8
+seed: 7
+estimator: ground_truth
+robot_overrides: {payload_kg: 5, joint_velocity_limit_rad_s: 30, torque_limit_Nm: 200, sensor_noise_scale: 0}
+controller_overrides: {standup: {duration_s: 1.2}}
+terrain:
+  friction: 0.6
+  features:
+    - {type: slope, angle_deg: 10, start_x_m: 2.0, length_m: 4.0}
+    - {type: stairs, steps: 4, rise_m: 0.17, run_m: 0.30, start_x_m: 1.5, width_m: 1.5, descend: true}
+    - {type: debris, count: 15, size_m: [0.03, 0.10], region_m: [1.5, 4.0, -0.6, 0.6], seed: 3}
+    - {type: rough, amplitude_m: 0.03, region_m: [0, 10, -2, 2], seed: 4}
+initial: standing
+commands:
+  - {t_s: 0.0, gait: stand}
+  - {t_s: 2.0, gait: trot}
+  - {t_s: 3.0, vx_mps: 1.0, ramp_s: 1.0}
+  - {t_s: 6.0, vy_mps: 0.0, yaw_rate_dps: 0, body_height_m: 0.45, swing_height_m: 0.10, stance_width_m: 0.3}
+disturbances:
+  - {t_s: 4.0, type: push, force_N: [0, 900, 0], duration_s: 0.1, point_body_m: [0, 0, 0]}
+expect:
+  no_fall: true
+  max_abs_roll_deg: 10
+  max_abs_pitch_deg: 10
+  windows:
+    - {from_s: 6, to_s: 8, vx_mps: [0.9, 1.1], vy_mps: [-0.1, 0.1], z_m: [0.4, 0.5], yaw_rate_dps: [-5, 5]}
+  min_x_m: 3.0
+  min_z_m: 0.5
+  final_yaw_deg: [-10, 10]
+)";
+
+TEST(ScenarioLoader, ReadsEveryDocumentedField) {
+  const Scenario s = load_scenario(write_temp("cmpc_full.yaml", kFull));
+  EXPECT_EQ(s.name, "trot-kick");
+  EXPECT_EQ(s.robot_path, kRoot + "/robots/cheetah3.yaml");
+  EXPECT_DOUBLE_EQ(s.duration_s, 8.0);
+  EXPECT_EQ(s.seed, 7u);
+  EXPECT_EQ(s.estimator, EstimatorChoice::kGroundTruth);
+  EXPECT_DOUBLE_EQ(s.robot_overrides.payload_kg, 5.0);
+  EXPECT_DOUBLE_EQ(*s.robot_overrides.joint_velocity_limit_radps, 30.0);
+  EXPECT_DOUBLE_EQ(*s.robot_overrides.torque_limit_Nm, 200.0);
+  EXPECT_EQ(s.controller_overrides.at("standup.duration_s"), "1.2");
+  EXPECT_DOUBLE_EQ(s.terrain.friction, 0.6);
+  ASSERT_EQ(s.terrain.features.size(), 4u);
+  EXPECT_EQ(s.terrain.features[1].type, sim::TerrainFeatureType::kStairs);
+  EXPECT_TRUE(s.terrain.features[1].descend);
+  EXPECT_DOUBLE_EQ(s.terrain.features[1].width_m, 1.5);
+  EXPECT_EQ(s.terrain.features[2].count, 15);
+  EXPECT_EQ(s.terrain.features[3].seed, 4u);
+  EXPECT_FALSE(s.initial_lying);
+  ASSERT_EQ(s.commands.size(), 4u);
+  EXPECT_EQ(*s.commands[1].gait, GaitId::kTrot);
+  EXPECT_DOUBLE_EQ(s.commands[2].ramp_s, 1.0);
+  EXPECT_DOUBLE_EQ(*s.commands[3].stance_width_m, 0.3);
+  ASSERT_EQ(s.disturbances.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.disturbances[0].force_N.y(), 900.0);
+  EXPECT_TRUE(*s.expect.no_fall);
+  ASSERT_EQ(s.expect.windows.size(), 1u);
+  EXPECT_DOUBLE_EQ((*s.expect.windows[0].vx_mps)[1], 1.1);
+  EXPECT_DOUBLE_EQ((*s.expect.windows[0].z_m)[0], 0.4);
+  EXPECT_DOUBLE_EQ(*s.expect.min_z_m, 0.5);
+  EXPECT_DOUBLE_EQ((*s.expect.final_yaw_deg)[0], -10.0);
+}
+
+TEST(ScenarioLoader, SetOverridesFields) {
+  const std::string path = write_temp("cmpc_full2.yaml", kFull);
+  const Scenario s = load_scenario(path, {"duration_s=3", "commands[2].vx_mps=0.5", "terrain.friction=0.4",
+                                          "robot_overrides.payload_kg=0", "expect.windows[0].z_m=[0.3, 0.6]",
+                                          "controller_overrides.standup.kp_Nm_per_rad=500"});
+  EXPECT_DOUBLE_EQ(s.duration_s, 3.0);
+  EXPECT_DOUBLE_EQ(*s.commands[2].vx_mps, 0.5);
+  EXPECT_DOUBLE_EQ(s.terrain.friction, 0.4);
+  EXPECT_DOUBLE_EQ(s.robot_overrides.payload_kg, 0.0);
+  EXPECT_DOUBLE_EQ((*s.expect.windows[0].z_m)[1], 0.6);
+  EXPECT_EQ(s.controller_overrides.at("standup.kp_Nm_per_rad"), "500");
+  auto field_of = [&](const std::string& assignment) {
+    try {
+      load_scenario(path, {assignment});
+    } catch (const YamlError& e) {
+      return e.field();
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(field_of("durationz=3"), "durationz");
+  EXPECT_EQ(field_of("commands[9].vx_mps=1"), "commands[9].vx_mps");
+  EXPECT_EQ(field_of("duration_s=abc"), "duration_s");
+  EXPECT_EQ(field_of("terrain.features[0].angle_deg=x"), "terrain.features[0].angle_deg");
+}
+
+/// The `# field:` and `# message:` header lines of a bad-input file.
+std::pair<std::string, std::string> expected_error(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, field, message;
+  while (std::getline(in, line)) {
+    if (line.rfind("# field:", 0) == 0) field = line.size() > 9 ? line.substr(9) : "";
+    if (line.rfind("# message:", 0) == 0) message = line.substr(11);
+  }
+  return {field, message};
+}
+
+TEST(ScenarioLoader, EveryBadInputFileNamesItsField) {
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kRoot + "/tests/data/scenarios")) {
+    const std::string path = entry.path().string();
+    const auto [field, message] = expected_error(path);
+    ASSERT_FALSE(message.empty()) << path << " has no '# message:' header";
+    std::string got_field = "no error", got_message;
+    try {
+      const Scenario s = load_scenario(path);
+      RunOptions o;  // some errors (controller overrides) only show when the run is set up
+      o.out_dir = (std::filesystem::temp_directory_path() / "cmpc_bad_out").string();
+      o.print_summary = false;
+      run_scenario(s, o);
+    } catch (const YamlError& e) {
+      got_field = e.field();
+      got_message = e.what();
+    }
+    EXPECT_EQ(got_field, field) << path << ": " << got_message;
+    EXPECT_NE(got_message.find(message), std::string::npos) << path << ": " << got_message;
+    EXPECT_NE(got_message.find(path), std::string::npos) << path << ": " << got_message;
+    ++files;
+  }
+  EXPECT_GE(files, 20);
+}
+
+}  // namespace
+}  // namespace cmpc::scenario
