@@ -28,6 +28,7 @@ leg_control:
   stance_damping_Ns_per_m: 0.0      # optional foot-velocity damping in stance (paper: none)
   default_swing_height_m: 0.10
   late_contact_reach_speed_mps: 0.6 # a foot not down at its touch-down time keeps reaching down
+  touchdown_depth_m: 0.02           # swing feet aim this far below the believed ground (firm touch-down)
 
 # Footholds (eq. 33 and the documented extra terms in src/cmpc/plan/footholds.hpp).
 footholds:
@@ -43,7 +44,7 @@ contact:
 
 # Locomotion loop.
 locomotion:
-  mpc_update_period_s: 0.03         # MPC rate (25-50 Hz); the horizon step comes from the gait
+  mpc_update_period_s: 0.02         # MPC rate (25-50 Hz); the horizon step comes from the gait
   max_accel_mps2: 3.0               # command rate limit, forward and lateral
   max_yaw_accel_radps2: 12.0
   max_position_error_m: 0.10        # the x-y reference starts at most this far from the body

@@ -82,12 +82,13 @@ ControllerConfig load_controller_config(const std::string& config_dir,
   const std::string leg = path + ": leg_control";
   const YAML::Node l = root["leg_control"];
   only_keys(l, {"swing_natural_frequency_hz", "swing_damping_ratio", "stance_damping_Ns_per_m",
-                "default_swing_height_m", "late_contact_reach_speed_mps"}, leg);
+                "default_swing_height_m", "late_contact_reach_speed_mps", "touchdown_depth_m"}, leg);
   c.leg.swing_natural_frequency_hz = number(l, "swing_natural_frequency_hz", leg, 0.1, 100);
   c.leg.swing_damping_ratio = number(l, "swing_damping_ratio", leg, 0.0, 5);
   c.leg.stance_damping_Ns_per_m = number(l, "stance_damping_Ns_per_m", leg, 0.0, 1e4);
   c.leg.default_swing_height_m = number(l, "default_swing_height_m", leg, 0.0, 0.4);
   c.leg.late_contact_reach_speed_mps = number(l, "late_contact_reach_speed_mps", leg, 0.0, 5);
+  c.leg.touchdown_depth_m = number(l, "touchdown_depth_m", leg, 0.0, 0.1);
 
   const std::string fh = path + ": footholds";
   const YAML::Node f = root["footholds"];

@@ -16,6 +16,7 @@ struct LegControlParams {
   double stance_damping_Ns_per_m = 0.0;
   double default_swing_height_m = 0.10;
   double late_contact_reach_speed_mps = 0.6;
+  double touchdown_depth_m = 0.0;  ///< swing feet aim this far below the believed ground
 };
 
 struct ContactDetectorParams {

@@ -114,7 +114,7 @@ void LocomotionController::update_contacts(double dt) {
       // Scheduled stance but the foot is not down yet: keep reaching down until it is.
       l.late_reach_m += config_.leg.late_contact_reach_speed_mps * dt;
       const bool near_ground = l.p_foot_world_m.z() < ground_z_m_ + robot_.foot_radius_m + 0.03;
-      if (l.observer.in_contact() || l.late_reach_m > kMaxLateReachM || (near_ground && lp.phase > 0.05)) {
+      if (l.observer.in_contact() || l.late_reach_m > kMaxLateReachM || near_ground) {
         l.contact = true;
         l.touchdown_detected = l.observer.in_contact();
       }
@@ -149,7 +149,7 @@ void LocomotionController::plan_footholds(const BodyState& state) {
     for (int leg = 0; leg < kNumLegs; ++leg) nominal[leg].y() = leg_side_sign(leg) * 0.5 * command_.stance_width_m;
   std::array<Vec3, kNumLegs> footholds;
   cmpc::plan_footholds(scheduler_.gait(), scheduler_.phase(), config_.footholds, nominal, state, motion_command(),
-                       command_.body_height_m, ground_z_m_ + robot_.foot_radius_m, robot_.gravity_mps2, footholds);
+                       command_.body_height_m, ground_z_m_ + robot_.foot_radius_m - config_.leg.touchdown_depth_m, robot_.gravity_mps2, footholds);
   for (int leg = 0; leg < kNumLegs; ++leg) legs_[leg].foothold_world_m = footholds[leg];
 }
 

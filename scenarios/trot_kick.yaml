@@ -10,7 +10,7 @@ commands:
   - {t_s: 2.0, gait: trot}
   - {t_s: 2.5, vx_mps: 0.5, ramp_s: 1.0}
 disturbances:
-  - {t_s: 5.0, type: push, force_N: [0, 600, 0], duration_s: 0.1, point_body_m: [0, 0, 0]}
+  - {t_s: 5.0, type: push, force_N: [0, 650, 0], duration_s: 0.1, point_body_m: [0, 0, 0]}
 expect:
   no_fall: true
   max_abs_roll_deg: 10
