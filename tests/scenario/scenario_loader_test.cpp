@@ -136,7 +136,6 @@ TEST(ScenarioLoader, EveryBadInputFileNamesItsField) {
       const Scenario s = load_scenario(path);
       RunOptions o;  // some errors (controller overrides) only show when the run is set up
       o.out_dir = (std::filesystem::temp_directory_path() / "cmpc_bad_out").string();
-      o.print_summary = false;
       run_scenario(s, o);
     } catch (const YamlError& e) {
       got_field = e.field();

@@ -10,19 +10,21 @@ namespace cmpc {
 
 namespace {
 
-/// Kinematic state of the chain at (q, dq, ddq) with a base acceleration, body frame.
-struct ChainKinematics {
+/// Geometry of the chain at q, body frame: computed once per call, shared by every pass.
+struct ChainGeometry {
   std::array<Vec3, 3> axis;     ///< joint axes
   std::array<Vec3, 3> origin;   ///< joint points (link frame origins)
   std::array<Mat3, 3> R;        ///< link frame -> body
-  std::array<Vec3, 3> w, dw;    ///< link angular velocity and acceleration
-  std::array<Vec3, 3> a_origin; ///< acceleration of each link origin
+  std::array<Vec3, 3> r_com;    ///< link COM relative to its origin
+  std::array<Mat3, 3> I_body;   ///< link inertia about its COM, body axes
   Vec3 foot = Vec3::Zero();
 };
 
-Mat3 rotation_about(const Vec3& local_axis, double angle) {
-  return Eigen::AngleAxisd(angle, local_axis).toRotationMatrix();
-}
+/// Velocities and accelerations of the chain for given (dq, ddq) and base acceleration.
+struct ChainMotion {
+  std::array<Vec3, 3> w, dw;    ///< link angular velocity and acceleration
+  std::array<Vec3, 3> a_origin; ///< acceleration of each link origin
+};
 
 /// Joint axis in the parent link frame (which is the body frame at q = 0).
 Vec3 local_axis(int joint) { return joint == kAbad ? Vec3::UnitX() : Vec3(-Vec3::UnitY()); }
@@ -34,64 +36,72 @@ Vec3 joint_offset(const RobotModel& m, int leg, int joint) {
   return Vec3(0.0, 0.0, -m.shank_m);  // foot, from the knee
 }
 
-/// Forward recursion: positions, velocities and accelerations; a_base is the trunk-frame
-/// acceleration imposed on the base (minus gravity for the gravity trick).
-void forward_pass(const RobotModel& m, int leg, const Vec3& q, const Vec3& dq, const Vec3& ddq, const Vec3& a_base,
-                  ChainKinematics& k) {
+void chain_geometry(const RobotModel& m, int leg, const Vec3& q, ChainGeometry& g) {
   Mat3 R_parent = Mat3::Identity();
   Vec3 p_parent = m.p_abad_body_m[leg];
+  for (int j = 0; j < 3; ++j) {
+    g.origin[j] = j == 0 ? p_parent : Vec3(p_parent + R_parent * joint_offset(m, leg, j));
+    g.axis[j] = R_parent * local_axis(j);
+    g.R[j] = R_parent * Eigen::AngleAxisd(q[j], local_axis(j)).toRotationMatrix();
+    const Inertial& in = m.link_inertial[leg][j];
+    g.r_com[j] = g.R[j] * in.com_m;
+    g.I_body[j] = g.R[j] * in.inertia_kgm2 * g.R[j].transpose();
+    R_parent = g.R[j];
+    p_parent = g.origin[j];
+  }
+  g.foot = g.origin[2] + g.R[2] * joint_offset(m, leg, 3);
+}
+
+/// Forward recursion of velocities and accelerations; a_base is the acceleration imposed on the
+/// trunk (minus gravity for the gravity trick).
+void chain_motion(const ChainGeometry& g, const Vec3& dq, const Vec3& ddq, const Vec3& a_base, ChainMotion& k) {
   Vec3 w_parent = Vec3::Zero(), dw_parent = Vec3::Zero(), a_parent = a_base;
   for (int j = 0; j < 3; ++j) {
-    const Vec3 d = j == 0 ? Vec3::Zero() : Vec3(R_parent * joint_offset(m, leg, j));
-    k.origin[j] = p_parent + d;
+    const Vec3 d = j == 0 ? Vec3::Zero() : Vec3(g.origin[j] - g.origin[j - 1]);
     k.a_origin[j] = a_parent + dw_parent.cross(d) + w_parent.cross(w_parent.cross(d));
-    k.axis[j] = R_parent * local_axis(j);
-    k.R[j] = R_parent * rotation_about(local_axis(j), q[j]);
-    k.w[j] = w_parent + k.axis[j] * dq[j];
-    k.dw[j] = dw_parent + k.axis[j] * ddq[j] + w_parent.cross(k.axis[j] * dq[j]);
-    R_parent = k.R[j];
-    p_parent = k.origin[j];
+    k.w[j] = w_parent + g.axis[j] * dq[j];
+    k.dw[j] = dw_parent + g.axis[j] * ddq[j] + w_parent.cross(g.axis[j] * dq[j]);
     w_parent = k.w[j];
     dw_parent = k.dw[j];
     a_parent = k.a_origin[j];
   }
-  k.foot = k.origin[2] + k.R[2] * joint_offset(m, leg, 3);
 }
 
-/// Inverse dynamics tau(q, dq, ddq) with base acceleration a_base (= -gravity for gravity).
-Vec3 rnea(const RobotModel& m, int leg, const Vec3& q, const Vec3& dq, const Vec3& ddq, const Vec3& a_base) {
-  ChainKinematics k;
-  forward_pass(m, leg, q, dq, ddq, a_base, k);
-  Vec3 f_child = Vec3::Zero(), n_child = Vec3::Zero(), child_origin = Vec3::Zero();
+/// Inverse dynamics tau(q, dq, ddq) with base acceleration a_base (= -gravity for gravity),
+/// recursive Newton-Euler with moments about each joint point.
+Vec3 rnea(const RobotModel& m, int leg, const ChainGeometry& g, const Vec3& dq, const Vec3& ddq, const Vec3& a_base) {
+  ChainMotion k;
+  chain_motion(g, dq, ddq, a_base, k);
+  Vec3 f_child = Vec3::Zero(), n_child = Vec3::Zero();
   Vec3 tau;
   for (int j = 2; j >= 0; --j) {
     const Inertial& in = m.link_inertial[leg][j];
-    const Vec3 r_com = k.R[j] * in.com_m;
-    const Vec3 a_com = k.a_origin[j] + k.dw[j].cross(r_com) + k.w[j].cross(k.w[j].cross(r_com));
-    const Mat3 I_body = k.R[j] * in.inertia_kgm2 * k.R[j].transpose();
+    const Vec3& r = g.r_com[j];
+    const Vec3 a_com = k.a_origin[j] + k.dw[j].cross(r) + k.w[j].cross(k.w[j].cross(r));
     const Vec3 F = in.mass_kg * a_com;
-    const Vec3 N = I_body * k.dw[j] + k.w[j].cross(I_body * k.w[j]);
+    const Vec3 N = g.I_body[j] * k.dw[j] + k.w[j].cross(g.I_body[j] * k.w[j]);
     // force and moment (about this joint's point) that the parent exerts on link j
+    const Vec3 lever = j < 2 ? Vec3(g.origin[j + 1] - g.origin[j]) : Vec3::Zero();
     const Vec3 f = F + f_child;
-    const Vec3 n = N + r_com.cross(F) + n_child + (j < 2 ? Vec3((child_origin - k.origin[j]).cross(f_child)) : Vec3::Zero());
-    tau[j] = k.axis[j].dot(n) + m.armature_kgm2[j] * ddq[j];
+    const Vec3 n = N + r.cross(F) + n_child + lever.cross(f_child);
+    tau[j] = g.axis[j].dot(n) + m.armature_kgm2[j] * ddq[j];
     f_child = f;
     n_child = n;
-    child_origin = k.origin[j];
   }
   return tau;
 }
 
-Mat3 jacobian_from(const ChainKinematics& k) {
+Mat3 jacobian_from(const ChainGeometry& g) {
   Mat3 J;
-  for (int j = 0; j < 3; ++j) J.col(j) = k.axis[j].cross(k.foot - k.origin[j]);
+  for (int j = 0; j < 3; ++j) J.col(j) = g.axis[j].cross(g.foot - g.origin[j]);
   return J;
 }
 
 /// (J M^-1 J^T)^-1 with the eigenvalues of J M^-1 J^T floored (see the header).
 Mat3 operational_space_inertia(const Mat3& J, const Mat3& M) {
   const Mat3 A = J * M.ldlt().solve(J.transpose());
-  Eigen::SelfAdjointEigenSolver<Mat3> eig(0.5 * (A + A.transpose()));
+  Eigen::SelfAdjointEigenSolver<Mat3> eig;
+  eig.computeDirect(0.5 * (A + A.transpose()));
   const Vec3 inv = eig.eigenvalues().cwiseMax(1e-3).cwiseInverse();
   return eig.eigenvectors() * inv.asDiagonal() * eig.eigenvectors().transpose();
 }
@@ -99,31 +109,33 @@ Mat3 operational_space_inertia(const Mat3& J, const Mat3& M) {
 }  // namespace
 
 Vec3 foot_position_body(const RobotModel& model, int leg, const Vec3& q_rad) {
-  ChainKinematics k;
-  forward_pass(model, leg, q_rad, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), k);
-  return k.foot;
+  ChainGeometry g;
+  chain_geometry(model, leg, q_rad, g);
+  return g.foot;
 }
 
 Mat3 foot_jacobian_body(const RobotModel& model, int leg, const Vec3& q_rad) {
-  ChainKinematics k;
-  forward_pass(model, leg, q_rad, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), k);
-  return jacobian_from(k);
+  ChainGeometry g;
+  chain_geometry(model, leg, q_rad, g);
+  return jacobian_from(g);
 }
 
 void compute_leg_dynamics(const RobotModel& model, int leg, const Vec3& q, const Vec3& dq,
                           const Vec3& gravity_body_mps2, LegDynamics& out) {
-  ChainKinematics k;
-  forward_pass(model, leg, q, dq, Vec3::Zero(), Vec3::Zero(), k);
-  out.p_foot_body_m = k.foot;
-  out.J = jacobian_from(k);
+  ChainGeometry g;
+  chain_geometry(model, leg, q, g);
+  out.p_foot_body_m = g.foot;
+  out.J = jacobian_from(g);
   out.v_foot_body_mps = out.J * dq;
-  // foot acceleration at ddq = 0: origin acceleration of the shank plus rigid-body terms
-  const Vec3 r = k.foot - k.origin[2];
+  // foot acceleration at ddq = 0: the shank origin's acceleration plus rigid-body terms
+  ChainMotion k;
+  chain_motion(g, dq, Vec3::Zero(), Vec3::Zero(), k);
+  const Vec3 r = g.foot - g.origin[2];
   out.Jdot_qdot = k.a_origin[2] + k.dw[2].cross(r) + k.w[2].cross(k.w[2].cross(r));
-  for (int j = 0; j < 3; ++j) out.M.col(j) = rnea(model, leg, q, Vec3::Zero(), Vec3::Unit(j), Vec3::Zero());
+  for (int j = 0; j < 3; ++j) out.M.col(j) = rnea(model, leg, g, Vec3::Zero(), Vec3::Unit(j), Vec3::Zero());
   out.M = 0.5 * (out.M + out.M.transpose());
-  out.c_Nm = rnea(model, leg, q, dq, Vec3::Zero(), Vec3::Zero());
-  out.g_Nm = rnea(model, leg, q, Vec3::Zero(), Vec3::Zero(), -gravity_body_mps2);
+  out.c_Nm = rnea(model, leg, g, dq, Vec3::Zero(), Vec3::Zero());
+  out.g_Nm = rnea(model, leg, g, Vec3::Zero(), Vec3::Zero(), -gravity_body_mps2);
   out.Lambda = operational_space_inertia(out.J, out.M);
 }
 

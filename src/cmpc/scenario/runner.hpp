@@ -22,7 +22,6 @@ struct RunOptions {
   std::optional<std::uint64_t> seed;  ///< overrides the scenario's
   double log_hz = 1000.0;             ///< log rows per second (<= 1000)
   bool deterministic_log = false;     ///< timing columns (mpc_solve_us) written as 0
-  bool print_summary = true;          ///< the human summary on stdout
 };
 
 struct CheckResult {
