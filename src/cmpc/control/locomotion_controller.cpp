@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "cmpc/control/contact_state.hpp"
 #include "cmpc/control/leg_control.hpp"
 #include "cmpc/control/swing_trajectory.hpp"
 #include "cmpc/math/rotation.hpp"
@@ -15,6 +16,7 @@ namespace {
 
 constexpr double kTickS = 0.001;
 constexpr double kMaxLateReachM = 0.15;
+constexpr double kTouchdownBandM = 0.03;  // a late foot this close to the believed ground is down
 
 double approach(double value, double target, double max_step) {
   return value + std::clamp(target - value, -max_step, max_step);
@@ -94,31 +96,25 @@ void LocomotionController::update_leg_models(const SensorReadings& s, const Body
 
 void LocomotionController::update_contacts(double dt) {
   const GaitParams& gait = scheduler_.gait();
+  const ContactStateParams params{config_.contact.min_swing_phase, config_.leg.late_contact_reach_speed_mps,
+                                  kMaxLateReachM};
   for (int leg = 0; leg < kNumLegs; ++leg) {
     LegState& l = legs_[leg];
     const LegPhase lp = scheduler_.leg(leg);
-    if (!lp.stance) {
-      if (l.contact && (l.touchdown_detected ? lp.phase < config_.contact.min_swing_phase : true)) {
-        // Scheduled lift-off (an early touch-down of this swing keeps the foot down).
-        l.contact = false;
-        l.touchdown_detected = false;
-        l.late_reach_m = 0.0;
-        l.p_liftoff_world_m = l.p_foot_world_m;
-        l.observer.reset(l.dyn, l.dq_radps);
-      } else if (!l.contact && gait.stance_fractions[leg] > 0.0 && lp.phase > config_.contact.min_swing_phase &&
-                 l.observer.in_contact()) {
-        l.contact = true;  // early touch-down: stance at once
-        l.touchdown_detected = true;
-      }
-    } else if (!l.contact) {
-      // Scheduled stance but the foot is not down yet: keep reaching down until it is.
-      l.late_reach_m += config_.leg.late_contact_reach_speed_mps * dt;
-      const bool near_ground = l.p_foot_world_m.z() < ground_z_m_ + robot_.foot_radius_m + 0.03;
-      if (l.observer.in_contact() || l.late_reach_m > kMaxLateReachM || near_ground) {
-        l.contact = true;
-        l.touchdown_detected = l.observer.in_contact();
-      }
+    ContactObservation obs;
+    obs.scheduled_stance = lp.stance;
+    obs.phase = lp.phase;
+    obs.leg_can_land = gait.stance_fractions[leg] > 0.0;
+    obs.force_contact = l.observer.in_contact();
+    obs.near_ground = l.p_foot_world_m.z() < ground_z_m_ + robot_.foot_radius_m + kTouchdownBandM;
+    LegContactState state{l.contact, l.touchdown_detected, l.late_reach_m};
+    if (update_contact_state(params, obs, dt, state) == ContactEvent::kLiftOff) {
+      l.p_liftoff_world_m = l.p_foot_world_m;
+      l.observer.reset(l.dyn, l.dq_radps);
     }
+    l.contact = state.contact;
+    l.touchdown_detected = state.touchdown_detected;
+    l.late_reach_m = state.late_reach_m;
   }
 }
 
