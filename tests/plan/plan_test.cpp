@@ -64,3 +64,42 @@ TEST(Footholds, VelocityErrorAndTurningTerms) {
 
 }  // namespace
 }  // namespace cmpc
+
+#include <yaml-cpp/yaml.h>
+
+#include "cmpc/plan/mpc_problem.hpp"
+
+namespace cmpc {
+namespace {
+
+TEST(FlightReference, PronkFollowsTheSymmetricBallisticArc) {
+  const GaitTable gaits = gait_table_from_yaml(YAML::LoadFile(std::string(CMPC_SOURCE_DIR) + "/config/gaits.yaml"), "gaits");
+  const GaitParams& pronk = gaits[static_cast<int>(GaitId::kPronk)];
+  BodyState now;
+  now.p_world_m = Vec3(0, 0, 0.45);
+  BodyMotionCommand cmd;
+  cmd.z_world_m = 0.45;
+  const int k = pronk.horizon_steps;
+  const double dt = pronk.mpc_dt_s(), g = 9.8;
+  std::array<StateVec, kMaxHorizon> x;
+  reference_trajectory(now, cmd, k, dt, g, x);
+  ballistic_flight_reference(pronk, 0.0, k, dt, g, x);
+  // Stance 150 ms, then 350 ms of flight: the apex g T^2 / 8 = 15 cm above take-off.
+  double z_max = 0;
+  for (int i = 0; i < k; ++i) z_max = std::max(z_max, x[i][kPos + 2]);
+  EXPECT_NEAR(z_max - 0.45, g * 0.35 * 0.35 / 8, 0.005);
+  // Take-off speed g T / 2 at the end of the stance.
+  const int takeoff = static_cast<int>(std::lround(0.15 / dt)) - 1;
+  EXPECT_NEAR(x[takeoff][kVel + 2], g * 0.35 / 2, 0.05);
+  // Gaits without a flight phase are untouched.
+  const GaitParams& trot = gaits[static_cast<int>(GaitId::kTrot)];
+  reference_trajectory(now, cmd, 10, trot.mpc_dt_s(), g, x);
+  ballistic_flight_reference(trot, 0.3, 10, trot.mpc_dt_s(), g, x);
+  for (int i = 0; i < 10; ++i) {
+    EXPECT_DOUBLE_EQ(x[i][kPos + 2], 0.45);
+    EXPECT_DOUBLE_EQ(x[i][kVel + 2], 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace cmpc

@@ -35,6 +35,7 @@ void build_mpc_input(const GaitParams& gait, double phase, int horizon, double d
   in.x0 = make_srbd_state(s.rpy_rad, p_now, s.omega_world_radps, s.v_world_mps, gravity_mps2);
   reference_trajectory(s, plan.command, horizon, dt_s, gravity_mps2, in.x_ref);
   contact_table(gait, phase, horizon, dt_s, in.contacts);
+  ballistic_flight_reference(gait, phase, horizon, dt_s, gravity_mps2, in.x_ref);
   in.contacts[0] = plan.contact_now;
   Vec3 reference_offset = p_now - s.p_world_m;
   reference_offset.z() = 0.0;
@@ -48,6 +49,53 @@ void build_mpc_input(const GaitParams& gait, double phase, int horizon, double d
       const Vec3& p_foot = planted ? plan.p_foot_world_m[leg] : plan.foothold_world_m[leg];
       in.r_world_m[n][leg] = p_foot - p_com;
     }
+  }
+}
+
+}  // namespace cmpc
+
+namespace cmpc {
+
+namespace {
+
+bool all_in_flight(const GaitParams& gait, double phase) {
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    if (leg_in_stance(gait, leg, phase)) return false;
+  return true;
+}
+
+}  // namespace
+
+void ballistic_flight_reference(const GaitParams& gait, double phase, int horizon, double dt_s, double gravity_mps2,
+                                std::array<StateVec, kMaxHorizon>& x_ref) {
+  // Sample the schedule finely (1 ms) from one cycle before now to two after, to find each
+  // flight's take-off and landing times relative to now.
+  const double step_s = 0.001;
+  const double horizon_s = horizon * dt_s;
+  double t = -gait.period_s;
+  auto flying = [&](double time) { return all_in_flight(gait, phase + time / gait.period_s); };
+  bool prev = flying(t);
+  double takeoff_s = prev ? -1e9 : 0.0;
+  for (t += step_s; t <= horizon_s + gait.period_s; t += step_s) {
+    const bool now = flying(t);
+    if (now && !prev) takeoff_s = t;
+    if (!now && prev && takeoff_s > -1e8) {
+      const double landing_s = t, duration = landing_s - takeoff_s;
+      if (takeoff_s > horizon_s) break;
+      for (int i = 0; i < horizon; ++i) {
+        const double ti = (i + 1) * dt_s;
+        StateVec& x = x_ref[i];
+        const double z_nom = x[kPos + 2];
+        if (ti > takeoff_s && ti < landing_s) {
+          const double tau = ti - takeoff_s;
+          x[kPos + 2] = z_nom + 0.5 * gravity_mps2 * tau * (duration - tau);
+          x[kVel + 2] = gravity_mps2 * (0.5 * duration - tau);
+        } else if (ti <= takeoff_s && ti > takeoff_s - dt_s) {
+          x[kVel + 2] = 0.5 * gravity_mps2 * duration;  // the take-off speed
+        }
+      }
+    }
+    prev = now;
   }
 }
 

@@ -38,3 +38,18 @@ void build_mpc_input(const GaitParams& gait, double phase, int horizon, double d
                      const PlanState& plan, MpcInput& in);
 
 }  // namespace cmpc
+
+namespace cmpc {
+
+/// Makes the height reference dynamically feasible where the gait has every foot in the air:
+/// over a flight of duration T (from the gait's schedule, even where it extends past the
+/// horizon or began before now) the reference follows the symmetric ballistic arc
+///   z = z_nom + (g/2) tau (T - tau),   vz = g (T/2 - tau)      (tau: time since take-off),
+/// and the state at take-off asks for the take-off speed g T / 2. The paper keeps z constant;
+/// with a constant z a long flight (the pronk's 350 ms) is unreachable and the optimum is a
+/// short hop that lands too low. With the arc, the MPC plans the jump of about g T^2 / 8
+/// (15 cm for the pronk) that the paper reports. Gaits without flight are untouched.
+void ballistic_flight_reference(const GaitParams& gait, double phase, int horizon, double dt_s, double gravity_mps2,
+                                std::array<StateVec, kMaxHorizon>& x_ref);
+
+}  // namespace cmpc

@@ -1,0 +1,18 @@
+name: gallop
+description: "Galloping, accelerating to 3.0 m/s with the nominal 21 rad/s legs (paper Fig. 10)"
+robot: cheetah3
+duration_s: 12
+seed: 1
+estimator: ground_truth
+initial: lying
+
+commands:
+  - {t_s: 0.0, gait: stand}
+  - {t_s: 2.0, gait: gallop}
+  - {t_s: 2.5, vx_mps: 3.0, ramp_s: 5.0}
+expect:
+  no_fall: true
+  max_abs_roll_deg: 20
+  max_abs_pitch_deg: 20
+  windows:
+    - {from_s: 10.0, to_s: 12.0, vx_mps: [2.7, 3.3]}

@@ -1,0 +1,21 @@
+name: stairs_flying_trot
+description: "Flying trot up 4 full-size steps (0.17 m rise, 0.30 m run) and down again, 15 pieces of debris, blind"
+robot: cheetah3
+duration_s: 16
+seed: 1
+estimator: ground_truth
+initial: lying
+terrain:
+  friction: 0.8
+  features:
+    - {type: stairs, steps: 4, rise_m: 0.17, run_m: 0.30, start_x_m: 1.0, width_m: 1.5, descend: true, landing_m: 1.0}
+    - {type: debris, count: 15, size_m: [0.02, 0.05], region_m: [1.0, 4.4, -0.5, 0.5], seed: 3}
+commands:
+  - {t_s: 0.0, gait: stand}
+  - {t_s: 2.0, gait: flying_trot, swing_height_m: 0.22}
+  - {t_s: 2.5, vx_mps: 0.5, ramp_s: 1.0}
+expect:
+  no_fall: true
+  max_abs_roll_deg: 30
+  max_abs_pitch_deg: 35
+  min_x_m: 5.6
