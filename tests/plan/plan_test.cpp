@@ -89,7 +89,7 @@ TEST(FlightReference, PronkFollowsTheSymmetricBallisticArc) {
   for (int i = 0; i < k; ++i) z_max = std::max(z_max, x[i][kPos + 2]);
   EXPECT_NEAR(z_max - 0.45, g * 0.35 * 0.35 / 8, 0.005);
   // Take-off speed g T / 2 at the end of the stance.
-  const int takeoff = static_cast<int>(std::lround(0.15 / dt)) - 1;
+  const int takeoff = static_cast<int>(std::floor(0.15 / dt)) - 1;  // the last state at or before take-off
   EXPECT_NEAR(x[takeoff][kVel + 2], g * 0.35 / 2, 0.05);
   // Gaits without a flight phase are untouched.
   const GaitParams& trot = gaits[static_cast<int>(GaitId::kTrot)];
