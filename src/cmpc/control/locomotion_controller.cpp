@@ -16,7 +16,8 @@ namespace {
 
 constexpr double kTickS = 0.001;
 constexpr double kMaxLateReachM = 0.15;
-constexpr double kTouchdownBandM = 0.03;  // a late foot this close to the believed ground is down
+constexpr double kTouchdownBandM = 0.03;
+constexpr double kMaxGroundSlope = 0.7;  // |dz/dx| the ground estimate allows (35 deg)  // a late foot this close to the believed ground is down
 
 double approach(double value, double target, double max_step) {
   return value + std::clamp(target - value, -max_step, max_step);
@@ -54,6 +55,7 @@ void LocomotionController::begin_locomotion(const BodyState& state) {
   double z = 0.0;
   for (const LegState& l : legs_) z += l.p_foot_world_m.z();
   ground_z_m_ = z / kNumLegs - robot_.foot_radius_m;
+  ground_slope_ = 0.0;
   command_.body_height_m = state.p_world_m.z() - ground_z_m_;
   time_since_mpc_s_ = 1e9;
   p_target_xy_m_ = state.p_world_m.head<2>();
@@ -119,16 +121,34 @@ void LocomotionController::update_contacts(double dt) {
 }
 
 void LocomotionController::update_ground_height(double dt) {
-  double z = 0.0;
+  // The ground the feet have felt (blind: proprioception only): a line z = a + b dx along the
+  // heading through the stance feet (dx: forward distance from the COM), low-passed over 100 ms.
+  // a is the ground under the COM; b the slope (stairs, ramps). One foot, or feet side by side,
+  // update a with the last slope.
+  const double yaw = state_.rpy_rad.z();
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  double sx = 0, sz = 0, sxx = 0, sxz = 0;
   int n = 0;
-  for (const LegState& l : legs_)
-    if (l.contact) {
-      z += l.p_foot_world_m.z() - robot_.foot_radius_m;
-      ++n;
-    }
+  for (const LegState& l : legs_) {
+    if (!l.contact) continue;
+    const Vec3 rel = l.p_foot_world_m - state_.p_world_m;
+    const double dx = c * rel.x() + s * rel.y();
+    const double z = l.p_foot_world_m.z() - robot_.foot_radius_m;
+    sx += dx;
+    sz += z;
+    sxx += dx * dx;
+    sxz += dx * z;
+    ++n;
+  }
   if (n == 0) return;
-  const double alpha = std::min(1.0, dt / 0.1);  // 100 ms low-pass of the feet's ground height
-  ground_z_m_ += alpha * (z / n - ground_z_m_);
+  const double alpha = std::min(1.0, dt / 0.1);
+  const double var = sxx / n - (sx / n) * (sx / n);
+  if (n >= 2 && var > 0.01) {  // feet at least ~0.2 m apart fore-aft
+    const double slope = std::clamp((sxz / n - (sx / n) * (sz / n)) / var, -kMaxGroundSlope, kMaxGroundSlope);
+    ground_slope_ += alpha * (slope - ground_slope_);
+  }
+  const double a = sz / n - ground_slope_ * sx / n;
+  ground_z_m_ += alpha * (a - ground_z_m_);
 }
 
 BodyMotionCommand LocomotionController::motion_command() const {
@@ -136,6 +156,7 @@ BodyMotionCommand LocomotionController::motion_command() const {
   cmd.v_heading_mps = Vec3(command_.vx_mps, command_.vy_mps, 0.0);
   cmd.yaw_rate_radps = command_.yaw_rate_radps;
   cmd.z_world_m = ground_z_m_ + command_.body_height_m;
+  cmd.pitch_rad = -std::atan(ground_slope_) * config_.locomotion.pitch_follows_slope;  // nose up when climbing
   return cmd;
 }
 
@@ -145,7 +166,8 @@ void LocomotionController::plan_footholds(const BodyState& state) {
     for (int leg = 0; leg < kNumLegs; ++leg) nominal[leg].y() = leg_side_sign(leg) * 0.5 * command_.stance_width_m;
   std::array<Vec3, kNumLegs> footholds;
   cmpc::plan_footholds(scheduler_.gait(), scheduler_.phase(), config_.footholds, nominal, state, motion_command(),
-                       command_.body_height_m, ground_z_m_ + robot_.foot_radius_m - config_.leg.touchdown_depth_m, robot_.gravity_mps2, footholds);
+                       command_.body_height_m, ground_z_m_ + robot_.foot_radius_m - config_.leg.touchdown_depth_m, robot_.gravity_mps2, footholds,
+                       ground_slope_);
   for (int leg = 0; leg < kNumLegs; ++leg) legs_[leg].foothold_world_m = footholds[leg];
 }
 

@@ -75,6 +75,7 @@ class LocomotionController final : public Controller {
   std::array<LegState, kNumLegs> legs_{};
   OperatorCommand command_;         ///< rate-limited command
   double ground_z_m_ = 0.0;
+  double ground_slope_ = 0.0;  ///< dz/dx of the felt ground along the heading
   Eigen::Vector2d p_target_xy_m_ = Eigen::Vector2d::Zero();
   double time_since_mpc_s_ = 1e9;
   double mpc_solve_us_ = 0.0;

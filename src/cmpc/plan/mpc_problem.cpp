@@ -1,5 +1,7 @@
 #include "cmpc/plan/mpc_problem.hpp"
 
+#include <cmath>
+
 #include "cmpc/math/rotation.hpp"
 
 namespace cmpc {
@@ -7,7 +9,7 @@ namespace cmpc {
 void plan_footholds(const GaitParams& gait, double phase, const FootholdParams& params,
                     const std::array<Vec3, kNumLegs>& nominal_feet_body_m, const BodyState& body,
                     const BodyMotionCommand& command, double body_height_m, double ground_z_m,
-                    double gravity_mps2, std::array<Vec3, kNumLegs>& footholds) {
+                    double gravity_mps2, std::array<Vec3, kNumLegs>& footholds, double ground_slope) {
   const double yaw = body.rpy_rad.z();
   const Vec3 v_cmd_world = heading_to_world(command.v_heading_mps, yaw);
   for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -25,6 +27,9 @@ void plan_footholds(const GaitParams& gait, double phase, const FootholdParams& 
     in.gravity_mps2 = gravity_mps2;
     in.ground_z_m = ground_z_m;
     footholds[leg] = foothold(params, in);
+    const Vec3 rel = footholds[leg] - body.p_world_m;
+    const double dx_heading = std::cos(yaw) * rel.x() + std::sin(yaw) * rel.y();
+    footholds[leg].z() = ground_z_m + ground_slope * dx_heading;
   }
 }
 

@@ -24,11 +24,13 @@ struct PlanState {
 
 /// Footholds of all legs by eq. (33) and the terms of footholds.hpp: for each leg, the hip's
 /// nominal foot point (body frame, `nominal_feet_body_m`, its z ignored) carried along the
-/// reference to the leg's next touch-down.
+/// reference to the leg's next touch-down. The footholds' z lies on the ground plane
+/// z = ground_z_m + ground_slope * dx, dx the foothold's forward distance from the COM (heading frame).
 void plan_footholds(const GaitParams& gait, double phase, const FootholdParams& params,
                     const std::array<Vec3, kNumLegs>& nominal_feet_body_m, const BodyState& body,
                     const BodyMotionCommand& command, double body_height_m, double ground_z_m,
-                    double gravity_mps2, std::array<Vec3, kNumLegs>& footholds_world_m);
+                    double gravity_mps2, std::array<Vec3, kNumLegs>& footholds_world_m,
+                    double ground_slope = 0.0);
 
 /// Fills `in` (x0, x_ref, contacts, r_world_m) for a horizon of `horizon` steps of dt_s. Step 0's
 /// contacts are the feet down now (early and late touch-downs included), later steps follow the

@@ -21,6 +21,7 @@ void reference_trajectory(const BodyState& now, const BodyMotionCommand& cmd, in
     yaw += cmd.yaw_rate_radps * dt_s;
     StateVec& x = x_ref[i];
     x.setZero();
+    x[kTheta + 1] = cmd.pitch_rad;
     x[kTheta + 2] = yaw;
     x[kPos + 0] = p.x();
     x[kPos + 1] = p.y();

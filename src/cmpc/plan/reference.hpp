@@ -1,7 +1,8 @@
 #pragma once
 // Reference trajectory over the MPC horizon from the operator's command (Sec. IV-B): x-y
 // velocity (heading frame), yaw rate and body height are commanded; yaw and x-y position are
-// integrated from the current state; roll, pitch, their rates and z velocity are zero.
+// integrated from the current state; roll, the roll and pitch rates and z velocity are zero; pitch is
+// zero on flat ground and follows the slope the feet have felt otherwise (BodyMotionCommand).
 #include <array>
 
 #include "cmpc/control/io.hpp"
@@ -15,6 +16,8 @@ struct BodyMotionCommand {
   Vec3 v_heading_mps = Vec3::Zero();  ///< [vx, vy, 0] in the heading (yaw-only) frame
   double yaw_rate_radps = 0.0;
   double z_world_m = 0.45;            ///< COM height target in world z (ground height + body height)
+  double pitch_rad = 0.0;             ///< pitch reference: 0 on flat ground (the paper), the ground's
+                                      ///< slope when the controller follows the terrain it feels
 };
 
 /// x_ref[i] for i = 0..horizon-1: the state after step i of length dt_s, starting from the
