@@ -48,7 +48,7 @@ INSTANTIATE_TEST_SUITE_P(Qp, BothSolvers, ::testing::Values(Method::kActiveSet, 
                          method_name);
 
 void expect_certified(const TestQp& qp, const Result& r, double tol = 1e-8) {
-  ASSERT_EQ(r.info.status, QpStatus::kOptimal) << qp_status_name(r.info.status);
+  ASSERT_EQ(r.info.status, QpStatus::kOptimal) << qp_status_name(r.info.status) << " stat " << r.info.stationarity << " primal " << r.info.primal_infeasibility << " comp " << r.info.complementarity;
   const QpInfo kkt = check_kkt(qp.H, qp.g, qp.C, qp.lb, qp.ub, r.U, r.lambda, tol);
   EXPECT_EQ(kkt.status, QpStatus::kOptimal) << "stat " << kkt.stationarity << " primal " << kkt.primal_infeasibility
                                             << " dual " << kkt.dual_infeasibility << " comp " << kkt.complementarity;

@@ -3,6 +3,10 @@
 // the override is harmless to every other test of the binary).
 #include <gtest/gtest.h>
 
+// The replacement operator delete frees what the replacement operator new mallocs; GCC 12 does
+// not see through the replacement and warns at inlined call sites of this file.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 #include <cstdlib>
 #include <new>
 #include <random>

@@ -13,9 +13,11 @@ constexpr double kPdTolerance = 1e-14;         // H refused when min L_ii^2 < to
 constexpr double kStepFraction = 0.99;         // fraction of the step to the boundary taken
 constexpr double kSchurRegularisation = 1e-12;  // shift of S_E(j,j), relative to S_E(j,j)
 constexpr double kSchurFloor = 1e-100;          // shift of S_E(j,j) for zero rows
-constexpr double kNewtonRegularisation = 1e-15;  // shift of K / max(1, max diag H), first attempt
-constexpr int kMaxRegularisationAttempts = 4;
-constexpr double kMuFloor = 0.1;               // centring target >= kMuFloor * tolerance * objective scale
+constexpr double kNewtonRegularisation = 1e-15;  // shift of K / max(1, max diag H), grown on failure
+constexpr int kMaxRegularisationAttempts = 5;
+constexpr int kRefinementSweeps = 1;           // iterative refinement sweeps per Newton solve
+constexpr double kMuFloor = 0.1;               // centring floor <= kMuFloor * tolerance * objective scale
+constexpr double kMaxRelativeWeight = 1e12;    // cap on z/s |c_i|^2 / max(1, max diag H) set by the centring floor
 constexpr double kFarkasTolerance = 1e-7;      // |A'z - C_E'y| max(1,|U|) <= tol (b'z - b_E'y)
 
 // In-place lower Cholesky of the leading block; false if not positive definite.
@@ -44,6 +46,9 @@ InteriorPointSolver::InteriorPointSolver(int max_variables, int max_constraints,
       b_(2 * max_m_),
       cx_(max_m_),
       row_work_(max_m_),
+      row_weight_(max_m_),
+      row_norm_sq_(max_m_),
+      rhs_n_(max_n_), corr_n_(max_n_), corr_e_(max_m_),
       hx_(max_n_), work_n_(max_n_),
       lambda_(max_m_) {}
 
@@ -129,6 +134,7 @@ QpInfo InteriorPointSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
 void InteriorPointSolver::setup_rows(const Problem& qp) {
   p_ = e_ = 0;
   for (int i = 0; i < m_; ++i) {
+    row_norm_sq_[i] = qp.C.row(i).squaredNorm();
     if (qp.lb[i] == qp.ub[i]) {
       eq_row_[e_++] = i;
       continue;
@@ -149,9 +155,11 @@ void InteriorPointSolver::setup_rows(const Problem& qp) {
 bool InteriorPointSolver::factorize_newton(const Problem& qp) {
   const int n = n_, m = m_, e = e_;
   // K = H + C' diag(w) C with w_i = sum of z_k / s_k over the inequalities of row i
-  row_work_.head(m).setZero();
-  for (int k = 0; k < p_; ++k) row_work_[ineq_row_[k]] += z_[k] / s_[k];
+  row_weight_.head(m).setZero();
+  for (int k = 0; k < p_; ++k) row_weight_[ineq_row_[k]] += z_[k] / s_[k];
+  row_work_.head(m) = row_weight_.head(m);
   auto K = K_.topLeftCorner(n, n);
+  const double h_scale = std::max(1.0, qp.H.diagonal().maxCoeff());
   if (m > 0) {
     auto Cs = Cs_.topLeftCorner(m, n);
     row_work_.head(m) = row_work_.head(m).cwiseSqrt();
@@ -159,13 +167,14 @@ bool InteriorPointSolver::factorize_newton(const Problem& qp) {
   }
   // near convergence z/s spans many decades; a tiny diagonal shift (grown on failure) keeps
   // the factorisation alive, the outer iteration corrects the inexact Newton step
-  const double h_scale = std::max(1.0, qp.H.diagonal().maxCoeff());
   bool factored = false;
   for (int attempt = 0; attempt < kMaxRegularisationAttempts && !factored; ++attempt) {
     K.triangularView<Eigen::Lower>() = qp.H.triangularView<Eigen::Lower>();
     for (int j = 0; m > 0 && j < n; ++j)
       K.col(j).tail(n - j).noalias() += Cs_.block(0, j, m, n - j).transpose() * Cs_.col(j).head(m);
-    const double shift = kNewtonRegularisation * std::pow(100.0, attempt) * h_scale;
+    // first a shift negligible against H, then ones that grow with the largest weight
+    const double k_scale = attempt == 0 ? h_scale : std::max(h_scale, K.diagonal().maxCoeff());
+    const double shift = kNewtonRegularisation * std::pow(100.0, attempt) * k_scale;
     K.diagonal().array() += shift;
     factored = cholesky_in_place(K);
   }
@@ -184,25 +193,49 @@ bool InteriorPointSolver::factorize_newton(const Problem& qp) {
   return cholesky_in_place(S);
 }
 
-void InteriorPointSolver::solve_newton(const Problem& qp) {
-  // reduced system: K dx + C_E' dy = -r_d + A' S^-1 (r_c - Z r_i),  C_E dx = -r_e
-  const int n = n_, m = m_, e = e_, p = p_;
+void InteriorPointSolver::solve_factored(Eigen::Ref<Eigen::VectorXd> a, Eigen::Ref<Eigen::VectorXd> b) {
+  // K x + C_E' y = a, C_E x = b with the factors: x = L^-T (w - V y), y = S^-1 (V'w - b), w = L^-1 a
+  const int n = n_, e = e_;
   auto K = K_.topLeftCorner(n, n);
-  row_work_.head(m).setZero();
-  for (int k = 0; k < p; ++k) row_work_[ineq_row_[k]] += ineq_sign_[k] * (rc_[k] - z_[k] * ri_[k]) / s_[k];
-  dx_.head(n) = -rd_.head(n);
-  if (m > 0) dx_.head(n).noalias() += qp.C.transpose() * row_work_.head(m);
-  K.triangularView<Eigen::Lower>().solveInPlace(dx_.head(n));  // w = L^-1 rhs
+  K.triangularView<Eigen::Lower>().solveInPlace(a);
   if (e > 0) {
     auto V = V_.topLeftCorner(n, e);
     auto S = S_.topLeftCorner(e, e);
-    dy_.head(e) = re_.head(e);
-    dy_.head(e).noalias() += V.transpose() * dx_.head(n);
-    S.triangularView<Eigen::Lower>().solveInPlace(dy_.head(e));
-    S.triangularView<Eigen::Lower>().transpose().solveInPlace(dy_.head(e));
-    dx_.head(n).noalias() -= V * dy_.head(e);
+    b = -b;
+    b.noalias() += V.transpose() * a;
+    S.triangularView<Eigen::Lower>().solveInPlace(b);
+    S.triangularView<Eigen::Lower>().transpose().solveInPlace(b);
+    a.noalias() -= V * b;
   }
-  K.triangularView<Eigen::Lower>().transpose().solveInPlace(dx_.head(n));
+  K.triangularView<Eigen::Lower>().transpose().solveInPlace(a);
+}
+
+void InteriorPointSolver::solve_newton(const Problem& qp) {
+  // reduced system: K dx + C_E' dy = -r_d + A' S^-1 (r_c - Z r_i),  C_E dx = -r_e
+  const int n = n_, m = m_, e = e_, p = p_;
+  row_work_.head(m).setZero();
+  for (int k = 0; k < p; ++k) row_work_[ineq_row_[k]] += ineq_sign_[k] * (rc_[k] - z_[k] * ri_[k]) / s_[k];
+  rhs_n_.head(n) = -rd_.head(n);
+  if (m > 0) rhs_n_.head(n).noalias() += qp.C.transpose() * row_work_.head(m);
+  dx_.head(n) = rhs_n_.head(n);
+  dy_.head(e) = -re_.head(e);
+  solve_factored(dx_.head(n), dy_.head(e));
+  // iterative refinement against the unshifted K = H + C' diag(w) C: recovers the accuracy the
+  // regularising shift costs near convergence
+  for (int sweep = 0; sweep < kRefinementSweeps && m > 0; ++sweep) {
+    row_work_.head(m).noalias() = qp.C * dx_.head(n);
+    row_work_.head(m).array() *= row_weight_.head(m).array();
+    corr_n_.head(n) = rhs_n_.head(n);
+    corr_n_.head(n).noalias() -= qp.H.selfadjointView<Eigen::Lower>() * dx_.head(n);
+    corr_n_.head(n).noalias() -= qp.C.transpose() * row_work_.head(m);
+    for (int j = 0; j < e; ++j) {
+      corr_n_.head(n) -= dy_[j] * qp.C.row(eq_row_[j]).transpose();
+      corr_e_[j] = -re_[j] - qp.C.row(eq_row_[j]).dot(dx_.head(n));
+    }
+    solve_factored(corr_n_.head(n), corr_e_.head(e));
+    dx_.head(n) += corr_n_.head(n);
+    dy_.head(e) += corr_e_.head(e);
+  }
   if (m == 0) return;
   row_work_.head(m).noalias() = qp.C * dx_.head(n);
   for (int k = 0; k < p; ++k) {
@@ -282,15 +315,21 @@ void InteriorPointSolver::predictor_corrector(const Problem& qp) {
     const double alpha_aff = step_to_boundary();
     const double mu_aff =
         (s_.head(p) + alpha_aff * ds_.head(p)).dot(z_.head(p) + alpha_aff * dz_.head(p)) / p;
-    // centring target, floored: complementarity far below the tolerance only ruins the
-    // conditioning of K (z/s -> inf) and stalls the dual residual
-    // (in the units of the complementarity residual of QpInfo: |lambda| slack / (S max(1, |U|)))
+    const double target = std::pow(mu_aff / mu, 3) * mu;
+    // corrector: second-order term and centring. The target of a pair is floored so that its
+    // weight z/s in K stays <= kMaxRelativeWeight max(1, max diag H) / |c_i|^2: complementarity
+    // far below the tolerance only ruins the conditioning of K and stalls the dual residual,
+    // while pairs with tiny multipliers may still go as far as they need.
+    // The floor is at most kMuFloor * tolerance (objective units), which also stops the dual
+    // iterate drifting along rays of non-unique multipliers (LICQ-failing working sets).
+    const double h_scale = std::max(1.0, qp.H.diagonal().maxCoeff());
     const double objective_scale = std::max({1.0, hx_.head(n_).lpNorm<Eigen::Infinity>(), qp.g.lpNorm<Eigen::Infinity>()}) *
                                    std::max(1.0, x_.head(n_).lpNorm<Eigen::Infinity>());
-    const double mu_floor = kMuFloor * settings_.ipm_tolerance * objective_scale;
-    const double target = std::max(std::pow(mu_aff / mu, 3) * mu, mu_floor);
-    // corrector: second-order term and centring
-    for (int k = 0; k < p; ++k) rc_[k] = -s_[k] * z_[k] - ds_[k] * dz_[k] + target;
+    const double global_floor = kMuFloor * settings_.ipm_tolerance * objective_scale;
+    for (int k = 0; k < p; ++k) {
+      const double pair_floor = z_[k] * z_[k] * row_norm_sq_[ineq_row_[k]] / (kMaxRelativeWeight * h_scale);
+      rc_[k] = -s_[k] * z_[k] - ds_[k] * dz_[k] + std::max(target, std::min(pair_floor, global_floor));
+    }
     solve_newton(qp);
   }
   const double alpha = p == 0 ? 1.0 : std::min(1.0, kStepFraction * step_to_boundary());

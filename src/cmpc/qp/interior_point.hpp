@@ -60,6 +60,7 @@ class InteriorPointSolver {
   void setup_rows(const Problem& qp);
   bool factorize_newton(const Problem& qp);
   void solve_newton(const Problem& qp);
+  void solve_factored(Eigen::Ref<Eigen::VectorXd> a, Eigen::Ref<Eigen::VectorXd> b);
   void initialize(const Problem& qp);
   void compute_residuals(const Problem& qp);
   double relative_residual(const Problem& qp, QpInfo* info);
@@ -88,6 +89,9 @@ class InteriorPointSolver {
   Eigen::VectorXd b_;                      // inequality right-hand sides (p)
   Eigen::VectorXd cx_;                     // C x (m)
   Eigen::VectorXd row_work_;               // per-row scratch (m)
+  Eigen::VectorXd row_weight_;             // sum of z/s over the inequalities of each row (m)
+  Eigen::VectorXd row_norm_sq_;            // |c_i|^2 (m)
+  Eigen::VectorXd rhs_n_, corr_n_, corr_e_;  // Newton right-hand side, refinement corrections (n, n, e)
   Eigen::VectorXd hx_, work_n_;            // H x, scratch (n)
   Eigen::VectorXd lambda_;                 // multipliers when the caller does not want them (m)
 };

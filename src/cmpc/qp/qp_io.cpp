@@ -117,7 +117,7 @@ void check_symmetric(const LineReader& reader, const Eigen::MatrixXd& H) {
   for (Eigen::Index i = 0; i < H.rows(); ++i)
     for (Eigen::Index j = i + 1; j < H.cols(); ++j)
       if (std::abs(H(i, j) - H(j, i)) > tol) {
-        char buf[160];
+        char buf[256];
         std::snprintf(buf, sizeof buf, "H is not symmetric: H(%ld,%ld) = %.17g but H(%ld,%ld) = %.17g",
                       static_cast<long>(i + 1), static_cast<long>(j + 1), H(i, j), static_cast<long>(j + 1),
                       static_cast<long>(i + 1), H(j, i));

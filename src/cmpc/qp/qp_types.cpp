@@ -59,7 +59,6 @@ void kkt_residuals(const Eigen::Ref<const Eigen::MatrixXd>& C, const Eigen::Ref<
   info->stationarity = stat / stat_scale;
   info->primal_infeasibility = info->dual_infeasibility = info->complementarity = 0.0;
   const double u_norm = U.lpNorm<Eigen::Infinity>();
-  const double objective_scale = stat_scale * std::max(1.0, u_norm);  // units of lambda_i * slack_i
   for (Eigen::Index i = 0; i < m; ++i) {
     const double row_norm = C.row(i).lpNorm<Eigen::Infinity>();
     const double scale = row_scale(row_norm, u_norm, lb[i], ub[i]);
@@ -75,7 +74,10 @@ void kkt_residuals(const Eigen::Ref<const Eigen::MatrixXd>& C, const Eigen::Ref<
       else sign_error = lambda[i];
     }
     info->dual_infeasibility = std::max(info->dual_infeasibility, sign_error * row_norm / stat_scale);
-    info->complementarity = std::max(info->complementarity, comp / objective_scale);
+    // a pair is complementary when its slack or its multiplier is negligible on its own scale
+    const double distance = lambda[i] < 0.0 ? std::abs(below) : std::abs(above);
+    const double pair = std::min(distance / scale, std::abs(lambda[i]) * row_norm / stat_scale);
+    info->complementarity = std::max(info->complementarity, comp > 0.0 ? pair : 0.0);
   }
 }
 

@@ -38,7 +38,7 @@ inline constexpr int kDefaultMaxIterations = 1000;
 inline constexpr double kDefaultPrimalTolerance = 1e-9;
 inline constexpr double kDefaultDualTolerance = 1e-9;
 inline constexpr double kDefaultDependenceTolerance = 1e-11;
-inline constexpr double kDefaultIpmTolerance = 1e-10;
+inline constexpr double kDefaultIpmTolerance = 1e-9;
 inline constexpr int kDefaultIpmMaxIterations = 100;
 
 /// Settings shared by both solvers (each reads the fields that concern it).
@@ -63,7 +63,7 @@ struct QpInfo {
   double stationarity = 0.0;      ///< |HU + g + C'lambda|_inf / S
   double primal_infeasibility = 0.0;  ///< max_i (bound violation of row i) / r_i
   double dual_infeasibility = 0.0;    ///< max_i |lambda_i| |c_i|_inf / S over lambda_i pushing on an infinite bound
-  double complementarity = 0.0;       ///< max_i |lambda_i| |distance of c_i U to its bound| / (S max(1, |U|_inf))
+  double complementarity = 0.0;       ///< max_i min(d_i / r_i, |lambda_i| |c_i|_inf / S), d_i: distance of c_i U to the bound lambda_i pushes on
   double solve_time_us = 0.0;         ///< wall time of the solve in microseconds (filled by callers that time it)
 };
 
