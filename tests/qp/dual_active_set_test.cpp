@@ -41,3 +41,52 @@ TEST(DualActiveSet, RandomProblemsPassKktCertificate) {
 
 }  // namespace
 }  // namespace cmpc
+
+namespace cmpc {
+namespace {
+
+TEST(DualActiveSet, SparseRowsMatchDensePath) {
+  // rows with 2-3 nonzeros take the row-compressed path; the same rows plus one tiny dense
+  // row (forcing the dense path) must give the same solution
+  std::mt19937 rng(41);
+  std::uniform_int_distribution<int> column(0, 59);
+  for (int trial = 0; trial < 30; ++trial) {
+    test::TestQp qp = test::random_feasible_qp(60, 120, rng);
+    Eigen::MatrixXd sparse = Eigen::MatrixXd::Zero(120, 60);
+    for (int i = 0; i < 120; ++i)
+      for (int k = 0; k < 3; ++k) sparse(i, column(rng)) = qp.C(i, k);
+    // re-centre the bounds on a feasible point of the sparse rows
+    const Eigen::VectorXd U_f = Eigen::VectorXd::Random(60);
+    const Eigen::VectorXd shift = sparse * U_f;
+    for (int i = 0; i < 120; ++i) {
+      const bool equality = qp.lb[i] == qp.ub[i];
+      qp.lb[i] = equality ? shift[i] : (std::isfinite(qp.lb[i]) ? shift[i] - 0.5 : -test::kInfBound);
+      qp.ub[i] = equality ? shift[i] : (std::isfinite(qp.ub[i]) ? shift[i] + 0.5 : test::kInfBound);
+    }
+    qp.C = sparse;
+    Eigen::VectorXd U_sparse, lambda;
+    const QpInfo info = solve_as(qp, &U_sparse, &lambda);
+    ASSERT_EQ(info.status, QpStatus::kOptimal) << trial;
+    EXPECT_EQ(check_kkt(qp.H, qp.g, qp.C, qp.lb, qp.ub, U_sparse, lambda, 1e-8).status, QpStatus::kOptimal) << trial;
+    test::TestQp dense = qp;
+    dense.C.conservativeResize(121, 60);
+    dense.C.row(120).setConstant(1e-3);
+    dense.lb.conservativeResize(121);
+    dense.ub.conservativeResize(121);
+    dense.lb[120] = -test::kInfBound;
+    dense.ub[120] = test::kInfBound;
+    // 25% threshold: pad to make the matrix dense enough
+    dense.C.conservativeResize(121 + 40, 60);
+    dense.C.bottomRows(40).setConstant(1e-3);
+    dense.lb.conservativeResize(161);
+    dense.ub.conservativeResize(161);
+    dense.lb.tail(40).setConstant(-test::kInfBound);
+    dense.ub.tail(40).setConstant(test::kInfBound);
+    Eigen::VectorXd U_dense, lambda_dense;
+    ASSERT_EQ(solve_as(dense, &U_dense, &lambda_dense).status, QpStatus::kOptimal) << trial;
+    EXPECT_LT((U_sparse - U_dense).lpNorm<Eigen::Infinity>(), 1e-9) << trial;
+  }
+}
+
+}  // namespace
+}  // namespace cmpc

@@ -14,6 +14,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPdTolerance = 1e-14;
 // Dual-direction entries below this (relative to max |r|) count as zero in the ratio test.
 constexpr double kRatioTolerance = 1e-14;
+// C is handled row-compressed when at most this fraction of its entries is nonzero.
+constexpr double kSparseFraction = 0.25;
 
 }  // namespace
 
@@ -40,7 +42,11 @@ DualActiveSetSolver::DualActiveSetSolver(int max_variables, int max_constraints,
       active_side_(max_n_),
       working_set_(max_m_),
       ignored_row_(max_m_),
-      equality_row_(max_m_) {}
+      equality_row_(max_m_),
+      row_start_(max_m_ + 1),
+      row_fill_(max_m_),
+      col_index_(static_cast<std::size_t>(max_m_) * max_n_),
+      row_value_(static_cast<std::size_t>(max_m_) * max_n_) {}
 
 QpInfo DualActiveSetSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
                                   const Eigen::Ref<const Eigen::VectorXd>& g,
@@ -101,7 +107,8 @@ QpStatus DualActiveSetSolver::prepare(const Eigen::Ref<const Eigen::MatrixXd>& H
   x_.head(n).noalias() = J.triangularView<Eigen::Upper>() * work_n_.head(n);
   x_.head(n) *= -1.0;
   if (m == 0) return QpStatus::kOptimal;
-  cx_.head(m).noalias() = C * x_.head(n);
+  build_sparse_rows(C);
+  multiply_C(C);
   QpStatus status = QpStatus::kOptimal;
   for (int i = 0; i < m; ++i) {
     row_norm_[i] = C.row(i).norm();
@@ -140,12 +147,51 @@ void DualActiveSetSolver::load_normal(const Eigen::Ref<const Eigen::MatrixXd>& C
   // side -1 (lower): c_i U >= lb_i, normal +c_i; side +1 (upper): -c_i U >= -ub_i, normal -c_i
   normal_.head(n_) = C.row(row).transpose();
   if (side > 0) normal_.head(n_) *= -1.0;
+  candidate_row_ = row;
+  candidate_side_ = side;
+}
+
+void DualActiveSetSolver::build_sparse_rows(const Eigen::Ref<const Eigen::MatrixXd>& C) {
+  // compressed rows when C is sparse (friction rows of a condensed MPC touch 2-3 forces)
+  const int n = n_, m = m_;
+  std::fill_n(row_start_.begin(), m + 1, 0);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < m; ++i) row_start_[i + 1] += C(i, j) != 0.0;
+  for (int i = 0; i < m; ++i) row_start_[i + 1] += row_start_[i];
+  sparse_rows_ = row_start_[m] <= kSparseFraction * static_cast<double>(m) * n;
+  if (!sparse_rows_) return;
+  for (int i = 0; i < m; ++i) row_fill_[i] = row_start_[i];
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < m; ++i)
+      if (C(i, j) != 0.0) {
+        col_index_[row_fill_[i]] = j;
+        row_value_[row_fill_[i]++] = C(i, j);
+      }
+}
+
+void DualActiveSetSolver::multiply_C(const Eigen::Ref<const Eigen::MatrixXd>& C) {
+  if (!sparse_rows_) {
+    cx_.head(m_).noalias() = C * x_.head(n_);
+    return;
+  }
+  for (int i = 0; i < m_; ++i) {
+    double sum = 0.0;
+    for (int t = row_start_[i]; t < row_start_[i + 1]; ++t) sum += row_value_[t] * x_[col_index_[t]];
+    cx_[i] = sum;
+  }
 }
 
 void DualActiveSetSolver::compute_directions() {
   const int n = n_, q = q_, nq = n - q;
   auto J = J_.topLeftCorner(n, n);
-  d_.head(n).noalias() = J.transpose() * normal_.head(n);
+  if (sparse_rows_) {  // J' n as a combination of the few rows of J the normal touches
+    d_.head(n).setZero();
+    const double sign = candidate_side_ > 0 ? -1.0 : 1.0;
+    for (int t = row_start_[candidate_row_]; t < row_start_[candidate_row_ + 1]; ++t)
+      d_.head(n) += (sign * row_value_[t]) * J.row(col_index_[t]).transpose();
+  } else {
+    d_.head(n).noalias() = J.transpose() * normal_.head(n);
+  }
   if (nq > 0) z_.head(n).noalias() = J.rightCols(nq) * d_.segment(q, nq);
   else z_.head(n).setZero();
   r_.head(q) = d_.head(q);
@@ -275,7 +321,7 @@ void DualActiveSetSolver::apply_warm_start(const Eigen::Ref<const Eigen::MatrixX
     solve_equality_subproblem(lb, ub, g);
     ++*iterations;
   }
-  cx_.head(m_).noalias() = C * x_.head(n_);
+  multiply_C(C);
 }
 
 int DualActiveSetSolver::most_violated_row(const Eigen::Ref<const Eigen::VectorXd>& lb,
@@ -359,7 +405,7 @@ QpStatus DualActiveSetSolver::iterate(const Eigen::Ref<const Eigen::MatrixXd>& C
     const StepKind step = add_row(p, side, bound, &not_added, iterations);
     if (step == StepKind::kInfeasible) return QpStatus::kInfeasible;
     if (!x_.head(n_).allFinite()) return QpStatus::kNumericalFailure;
-    cx_.head(m_).noalias() = C * x_.head(n_);
+    multiply_C(C);
     if (not_added != 0.0) return QpStatus::kIterationLimit;
   }
 }

@@ -9,7 +9,9 @@
 //
 // Factorisation: H = L L' (Cholesky), J = L^-T Q with J'N_W = [R; 0], R upper triangular
 // (|W| x |W|). Adding a row applies one Householder reflection to the trailing columns of J;
-// dropping one restores R with Givens rotations. Per iteration O(n^2 + m n) flops.
+// dropping one restores R with Givens rotations. Per iteration O(n^2 + m n) flops; when C is
+// sparse (<= 25% nonzeros, e.g. friction rows) it is held row-compressed, so C U and J'c_i cost
+// O(nnz) and O(nnz_i n).
 // Degeneracy: a row whose direction is numerically dependent on the working set
 // (|J2'n| <= dependence_tolerance |J'n|) triggers a pure dual step that drops a blocking row;
 // without a blocking row the problem is infeasible. Every full step strictly increases the dual
@@ -75,6 +77,8 @@ class DualActiveSetSolver {
   int most_violated_row(const Eigen::Ref<const Eigen::VectorXd>& lb, const Eigen::Ref<const Eigen::VectorXd>& ub,
                         std::int8_t* side) const;
   void load_normal(const Eigen::Ref<const Eigen::MatrixXd>& C, int row, std::int8_t side);
+  void build_sparse_rows(const Eigen::Ref<const Eigen::MatrixXd>& C);
+  void multiply_C(const Eigen::Ref<const Eigen::MatrixXd>& C);  // cx_ = C x_
   void compute_directions();
   bool normal_is_dependent() const;
   void append_to_working_set(int row, std::int8_t side, double multiplier);
@@ -113,6 +117,13 @@ class DualActiveSetSolver {
   std::vector<std::int8_t> working_set_;   // per row: side if in the working set, else 0
   std::vector<std::int8_t> ignored_row_;   // per row: 1 for numerically zero rows (feasible)
   std::vector<std::int8_t> equality_row_;  // per row: 1 when lb == ub
+  int candidate_row_ = 0;                  // row of normal_
+  std::int8_t candidate_side_ = 0;         // side of normal_
+  bool sparse_rows_ = false;               // C held row-compressed below (few nonzeros)
+  std::vector<int> row_start_;             // (m + 1) offsets into col_index_/row_value_
+  std::vector<int> row_fill_;              // (m) scratch for filling
+  std::vector<int> col_index_;             // column of each nonzero (capacity m n)
+  std::vector<double> row_value_;          // value of each nonzero (capacity m n)
 };
 
 }  // namespace cmpc
