@@ -91,6 +91,13 @@ void BM_ActiveSetForce120x200Warm(benchmark::State& s) { run<cmpc::DualActiveSet
 void BM_InteriorPointDense60x120(benchmark::State& s) { run<cmpc::InteriorPointSolver>(s, dense_qp(60, 120, 1.6, 1), false); }
 void BM_InteriorPointDense120x240(benchmark::State& s) { run<cmpc::InteriorPointSolver>(s, dense_qp(120, 240, 2.4, 2), false); }
 
+// the brief's targets: 60 x 120 with ~10 active rows, 120 x 240 with ~40; pull 0 = setup only
+void BM_ActiveSetDenseSized(benchmark::State& s) {
+  run<cmpc::DualActiveSetSolver>(s, dense_qp(static_cast<int>(s.range(0)), 2 * static_cast<int>(s.range(0)),
+                                             s.range(1) / 100.0, 5), false);
+}
+BENCHMARK(BM_ActiveSetDenseSized)->Args({60, 0})->Args({60, 110})->Args({120, 0})->Args({120, 155})
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActiveSetDense60x120)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActiveSetDense120x240)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActiveSetDense120x240Warm)->Unit(benchmark::kMicrosecond);

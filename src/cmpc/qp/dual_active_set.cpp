@@ -110,8 +110,8 @@ QpStatus DualActiveSetSolver::prepare(const Eigen::Ref<const Eigen::MatrixXd>& H
   build_sparse_rows(C);
   multiply_C(C);
   QpStatus status = QpStatus::kOptimal;
+  row_norm_.head(m) = C.rowwise().norm();
   for (int i = 0; i < m; ++i) {
-    row_norm_[i] = C.row(i).norm();
     equality_row_[i] = lb[i] == ub[i];
     ignored_row_[i] = row_norm_[i] <= std::numeric_limits<double>::min();
     if (lb[i] > ub[i]) status = QpStatus::kInfeasible;
@@ -132,12 +132,16 @@ bool DualActiveSetSolver::factorize(const Eigen::Ref<const Eigen::MatrixXd>& H) 
   const double max_h = H.diagonal().maxCoeff();
   const double min_pivot = L.diagonal().minCoeff();
   if (!(max_h > 0.0) || !(min_pivot * min_pivot >= kPdTolerance * max_h)) return false;
-  // J0 = L^-T: column k solves L(0:k,0:k)' j = e_k (upper triangular result)
+  // J0 = L^-T = U^-1 with U = L' upper: column j is X(0:j-1, j) = -X(0:j-1, 0:j-1) U(0:j-1, j) / U(j, j),
+  // one triangular matrix-vector product per column (faster than n triangular solves)
   auto J0 = J0_.topLeftCorner(n, n);
-  J0.setZero();
-  for (int k = 0; k < n; ++k) {
-    J0(k, k) = 1.0;
-    L.topLeftCorner(k + 1, k + 1).transpose().triangularView<Eigen::Upper>().solveInPlace(J0.col(k).head(k + 1));
+  for (int j = 0; j < n; ++j) {
+    const double inv_diag = 1.0 / L(j, j);
+    work_n_.head(j) = L.row(j).head(j).transpose();
+    J0.col(j).head(j).noalias() = J0.topLeftCorner(j, j).triangularView<Eigen::Upper>() * work_n_.head(j);
+    J0.col(j).head(j) *= -inv_diag;
+    J0(j, j) = inv_diag;
+    J0.col(j).tail(n - j - 1).setZero();
   }
   factored_n_ = n;
   return true;
