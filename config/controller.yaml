@@ -28,6 +28,7 @@ leg_control:
   stance_damping_Ns_per_m: 0.0      # optional foot-velocity damping in stance (paper: none)
   default_swing_height_m: 0.10
   late_contact_reach_speed_mps: 0.6 # a foot not down at its touch-down time keeps reaching down
+  max_late_reach_m: 0.15            # a late foot is declared down after reaching this far
   touchdown_depth_m: 0.02           # swing feet aim this far below the believed ground (firm touch-down)
 
 # Footholds (eq. 33 and the documented extra terms in src/cmpc/plan/footholds.hpp).

@@ -15,7 +15,6 @@ namespace cmpc {
 namespace {
 
 constexpr double kTickS = 0.001;
-constexpr double kMaxLateReachM = 0.15;
 constexpr double kTouchdownBandM = 0.03;
 constexpr double kMaxGroundSlope = 0.7;  // |dz/dx| the ground estimate allows (35 deg)  // a late foot this close to the believed ground is down
 
@@ -99,7 +98,7 @@ void LocomotionController::update_leg_models(const SensorReadings& s, const Body
 void LocomotionController::update_contacts(double dt) {
   const GaitParams& gait = scheduler_.gait();
   const ContactStateParams params{config_.contact.min_swing_phase, config_.leg.late_contact_reach_speed_mps,
-                                  kMaxLateReachM};
+                                  config_.leg.max_late_reach_m};
   for (int leg = 0; leg < kNumLegs; ++leg) {
     LegState& l = legs_[leg];
     const LegPhase lp = scheduler_.leg(leg);
