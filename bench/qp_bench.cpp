@@ -10,6 +10,7 @@
 
 #include "cmpc/qp/dual_active_set.hpp"
 #include "cmpc/qp/interior_point.hpp"
+#include "cmpc/qp/least_distance.hpp"
 
 namespace {
 
@@ -70,7 +71,7 @@ void run(benchmark::State& state, const BenchQp& qp, bool warm) {
   cmpc::QpInfo info = solver.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, U);
   std::vector<std::int8_t> ws(solver.working_set().begin(), solver.working_set().end());
   for (auto _ : state) {
-    if constexpr (std::is_same_v<Solver, cmpc::DualActiveSetSolver>) {
+    if constexpr (!std::is_same_v<Solver, cmpc::InteriorPointSolver>) {
       info = warm ? solver.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, U, ws) : solver.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, U);
     } else {
       info = solver.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, U);
@@ -88,6 +89,11 @@ void BM_ActiveSetDense120x240Warm(benchmark::State& s) { run<cmpc::DualActiveSet
 void BM_ActiveSetDense200x400(benchmark::State& s) { run<cmpc::DualActiveSetSolver>(s, dense_qp(200, 400, 2.4, 3), false); }
 void BM_ActiveSetForce120x200(benchmark::State& s) { run<cmpc::DualActiveSetSolver>(s, force_qp(40, 4), false); }
 void BM_ActiveSetForce120x200Warm(benchmark::State& s) { run<cmpc::DualActiveSetSolver>(s, force_qp(40, 4), true); }
+void BM_LeastDistanceDense60x120(benchmark::State& s) { run<cmpc::LeastDistanceSolver>(s, dense_qp(60, 120, 1.6, 1), false); }
+void BM_LeastDistanceDense120x240(benchmark::State& s) { run<cmpc::LeastDistanceSolver>(s, dense_qp(120, 240, 2.4, 2), false); }
+void BM_LeastDistanceDense120x240Warm(benchmark::State& s) { run<cmpc::LeastDistanceSolver>(s, dense_qp(120, 240, 2.4, 2), true); }
+void BM_LeastDistanceForce120x200(benchmark::State& s) { run<cmpc::LeastDistanceSolver>(s, force_qp(40, 4), false); }
+void BM_LeastDistanceForce120x200Warm(benchmark::State& s) { run<cmpc::LeastDistanceSolver>(s, force_qp(40, 4), true); }
 void BM_InteriorPointDense60x120(benchmark::State& s) { run<cmpc::InteriorPointSolver>(s, dense_qp(60, 120, 1.6, 1), false); }
 void BM_InteriorPointDense120x240(benchmark::State& s) { run<cmpc::InteriorPointSolver>(s, dense_qp(120, 240, 2.4, 2), false); }
 
@@ -98,12 +104,23 @@ void BM_ActiveSetDenseSized(benchmark::State& s) {
 }
 BENCHMARK(BM_ActiveSetDenseSized)->Args({60, 0})->Args({60, 110})->Args({120, 0})->Args({120, 155})
     ->Unit(benchmark::kMicrosecond);
+void BM_LeastDistanceDenseSized(benchmark::State& s) {
+  run<cmpc::LeastDistanceSolver>(s, dense_qp(static_cast<int>(s.range(0)), 2 * static_cast<int>(s.range(0)),
+                                             s.range(1) / 100.0, 5), false);
+}
+BENCHMARK(BM_LeastDistanceDenseSized)->Args({60, 0})->Args({60, 110})->Args({120, 0})->Args({120, 155})
+    ->Args({192, 0})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActiveSetDense60x120)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActiveSetDense120x240)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActiveSetDense120x240Warm)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActiveSetDense200x400)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActiveSetForce120x200)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActiveSetForce120x200Warm)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LeastDistanceDense60x120)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LeastDistanceDense120x240)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LeastDistanceDense120x240Warm)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LeastDistanceForce120x200)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LeastDistanceForce120x200Warm)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_InteriorPointDense60x120)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_InteriorPointDense120x240)->Unit(benchmark::kMicrosecond);
 

@@ -30,6 +30,7 @@ struct BenchOptions {
   int horizon = 0;
   int repeat = 2000;
   bool cold = false;
+  std::string solver;  // empty: the configured one (mpc.solver)
   std::string json_path;
 };
 
@@ -48,11 +49,15 @@ int run_bench(const BenchOptions& opt) {
     }
     MpcParams params = c.params;
     params.warm_start = !opt.cold;
+    if (opt.solver == "least_distance") params.solver = QpSolverKind::kLeastDistance;
+    else if (opt.solver == "active_set") params.solver = QpSolverKind::kDualActiveSet;
+    else if (opt.solver == "ipm") params.solver = QpSolverKind::kInteriorPoint;
     ConvexMpc mpc(params);
     std::vector<double> build, solve, total;
     MpcSolveInfo info;
-    // Warm start: each update is warm-started from the previous one's working set, as in the
-    // control loop (shift 0: the same instant re-planned). Cold: every update starts empty.
+    // Warm start: each update is warm-started from the previous one's working set shifted by one
+    // step, as in the control loop (the case does not move, so the shifted set is a prediction,
+    // not the answer). Cold: every update starts empty.
     for (int i = 0; i < opt.repeat + 50; ++i) {
       const MpcOutput& out = mpc.update(c.input);
       info = out.info;
@@ -65,14 +70,16 @@ int run_bench(const BenchOptions& opt) {
       solve.push_back(info.solve_us);
       total.push_back(info.total_us);
     }
-    c.input.warm_start_shift_steps = 0;
     const Percentiles b = percentiles(build), s = percentiles(solve), t = percentiles(total);
     std::printf("%-8s %3d %5d %5d %6d %5d | %7.1f %7.1f %8.1f | %7.1f %7.1f %8.1f | %7.1f %7.1f %8.1f\n", name.c_str(),
                 params.horizon, info.variables, info.constraints, info.active_constraints, info.iterations, b.median,
                 b.p90, b.p99, s.median, s.p90, s.p99, t.median, t.p90, t.p99);
     report["cases"].push_back({{"name", name}, {"horizon", params.horizon}, {"variables", info.variables},
                                {"constraints", info.constraints}, {"active", info.active_constraints},
-                               {"iterations", info.iterations}, {"warm_start", !opt.cold}, {"build_us", to_json(b)},
+                               {"iterations", info.iterations}, {"warm_start", !opt.cold},
+                               {"solver", params.solver == QpSolverKind::kLeastDistance ? "least_distance"
+                                          : params.solver == QpSolverKind::kDualActiveSet ? "active_set" : "ipm"},
+                               {"build_us", to_json(b)},
                                {"solve_us", to_json(s)}, {"total_us", to_json(t)}});
   }
   if (!opt.json_path.empty()) {
@@ -93,6 +100,8 @@ void add_bench_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--horizon", opt->horizon, "override the horizon (steps)")->check(CLI::Range(1, kMaxHorizon));
   cmd->add_option("--repeat", opt->repeat, "timed updates per case")->capture_default_str()->check(CLI::Range(1, 10000000));
   cmd->add_flag("--cold", opt->cold, "start every QP cold (no warm start)");
+  cmd->add_option("--solver", opt->solver, "QP solver (default: config mpc.solver)")
+      ->check(CLI::IsMember({"least_distance", "active_set", "ipm"}));
   cmd->add_option("--json", opt->json_path, "also write the results as JSON");
   cmd->callback([opt, exit_code] { *exit_code = run_bench(*opt); });
 }

@@ -1,5 +1,6 @@
-// Behaviour shared by both QP solvers: known solutions, degeneracy, infeasibility, limits,
-// invalid input. Each test runs the dual active set and the interior point.
+// Behaviour shared by the QP solvers: known solutions, degeneracy, infeasibility, limits,
+// invalid input. Each test runs the dual active set (Goldfarb-Idnani), the least-distance dual
+// active set (dense C and row-compressed C) and the interior point.
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
@@ -9,6 +10,7 @@
 
 #include "cmpc/qp/dual_active_set.hpp"
 #include "cmpc/qp/interior_point.hpp"
+#include "cmpc/qp/least_distance.hpp"
 #include "qp_test_problems.hpp"
 
 namespace cmpc {
@@ -17,7 +19,7 @@ namespace {
 using test::kInfBound;
 using test::TestQp;
 
-enum class Method { kActiveSet, kInteriorPoint };
+enum class Method { kActiveSet, kLeastDistance, kLeastDistanceCompressed, kInteriorPoint };
 
 struct Result {
   QpInfo info;
@@ -31,6 +33,16 @@ Result run(Method method, const TestQp& qp, const QpSettings& settings = {}) {
   if (method == Method::kActiveSet) {
     DualActiveSetSolver solver(qp.n(), qp.m(), settings);
     r.info = solver.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, r.U, r.lambda);
+  } else if (method == Method::kLeastDistance) {
+    LeastDistanceSolver solver(qp.n(), qp.m(), settings);
+    r.info = solver.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, r.U, r.lambda);
+  } else if (method == Method::kLeastDistanceCompressed) {
+    LeastDistanceSolver solver(qp.n(), qp.m(), settings);
+    CompressedRows rows(qp.m(), qp.m() * qp.n());
+    EXPECT_TRUE(rows.assign(qp.C));
+    CompressedRowsView view = rows.view();
+    view.cols = qp.n();
+    r.info = solver.solve(qp.H, qp.g, view, qp.lb, qp.ub, r.U, r.lambda);
   } else {
     InteriorPointSolver solver(qp.n(), qp.m(), settings);
     r.info = solver.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, r.U, r.lambda);
@@ -41,10 +53,20 @@ Result run(Method method, const TestQp& qp, const QpSettings& settings = {}) {
 class BothSolvers : public ::testing::TestWithParam<Method> {};
 
 std::string method_name(const ::testing::TestParamInfo<Method>& info) {
-  return info.param == Method::kActiveSet ? "ActiveSet" : "InteriorPoint";
+  switch (info.param) {
+    case Method::kActiveSet: return "ActiveSet";
+    case Method::kLeastDistance: return "LeastDistance";
+    case Method::kLeastDistanceCompressed: return "LeastDistanceCompressed";
+    case Method::kInteriorPoint: return "InteriorPoint";
+  }
+  return "unknown";
 }
 
-INSTANTIATE_TEST_SUITE_P(Qp, BothSolvers, ::testing::Values(Method::kActiveSet, Method::kInteriorPoint),
+bool is_active_set(Method method) { return method != Method::kInteriorPoint; }
+
+INSTANTIATE_TEST_SUITE_P(Qp, BothSolvers,
+                         ::testing::Values(Method::kActiveSet, Method::kLeastDistance,
+                                           Method::kLeastDistanceCompressed, Method::kInteriorPoint),
                          method_name);
 
 void expect_certified(const TestQp& qp, const Result& r, double tol = 1e-8) {
@@ -82,7 +104,7 @@ TEST_P(BothSolvers, BoxConstrainedSeparableIsClamped) {
   const TestQp qp = small_qp(h.asDiagonal(), g, Eigen::MatrixXd::Identity(n, n), lb, ub);
   const Result r = run(GetParam(), qp);
   expect_certified(qp, r);
-  const double tol = GetParam() == Method::kActiveSet ? 1e-12 : 1e-8;  // an IPM stays slightly interior
+  const double tol = is_active_set(GetParam()) ? 1e-12 : 1e-8;  // an IPM stays slightly interior
   for (int i = 0; i < n; ++i) EXPECT_NEAR(r.U[i], std::clamp(-g[i] / h[i], lb[i], ub[i]), tol) << i;
 }
 
@@ -238,6 +260,10 @@ TEST_P(BothSolvers, InvalidInputRejectedWithoutCrash) {
     Eigen::VectorXd U = Eigen::VectorXd::Zero(U_size), lambda = Eigen::VectorXd::Zero(lambda_size);
     if (method == Method::kActiveSet) {
       DualActiveSetSolver s(max_n, max_m);
+      return s.solve(p.H, p.g, p.C, p.lb, p.ub, U, lambda).status;
+    }
+    if (method == Method::kLeastDistance || method == Method::kLeastDistanceCompressed) {
+      LeastDistanceSolver s(max_n, max_m);
       return s.solve(p.H, p.g, p.C, p.lb, p.ub, U, lambda).status;
     }
     InteriorPointSolver s(max_n, max_m);

@@ -14,12 +14,26 @@
 
 #include "cmpc/qp/dual_active_set.hpp"
 #include "cmpc/qp/interior_point.hpp"
+#include "cmpc/qp/least_distance.hpp"
+#include "allocation_counter.hpp"
 #include "qp_test_problems.hpp"
 
 namespace {
 thread_local bool g_count_allocations = false;
 thread_local long g_allocations = 0;
 }  // namespace
+
+namespace cmpc::test {
+void begin_counting_allocations() {
+  g_allocations = 0;
+  g_count_allocations = true;
+}
+long end_counting_allocations() {
+  g_count_allocations = false;
+  return g_allocations;
+}
+long AllocationCounter::count() const { return g_allocations; }
+}  // namespace cmpc::test
 
 void* operator new(std::size_t size) {
   if (g_count_allocations) ++g_allocations;
@@ -40,17 +54,8 @@ void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 namespace cmpc {
 namespace {
 
+using test::AllocationCounter;
 using test::TestQp;
-
-class AllocationCounter {
- public:
-  AllocationCounter() {
-    g_allocations = 0;
-    g_count_allocations = true;
-  }
-  ~AllocationCounter() { g_count_allocations = false; }
-  long count() const { return g_allocations; }
-};
 
 TEST(QpAllocation, CounterSeesAllocations) {  // the test below can fail
   long count = 0;
@@ -66,6 +71,8 @@ TEST(QpAllocation, CounterSeesAllocations) {  // the test below can fail
 TEST(QpAllocation, SolvesDoNotAllocate) {
   std::mt19937 rng(4);
   DualActiveSetSolver as(220, 440);
+  LeastDistanceSolver ldp(220, 440);
+  CompressedRows rows(440, 440 * 220);
   InteriorPointSolver ipm(220, 440);
   Eigen::VectorXd U(220), lambda(440);
   std::vector<std::int8_t> warm(440);
@@ -91,6 +98,21 @@ TEST(QpAllocation, SolvesDoNotAllocate) {
       b = ipm.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, Ub, lb);
       ipm_count = counter.count();
     }
+    ASSERT_TRUE(rows.assign(qp.C));
+    long ldp_count = 0;
+    QpInfo l1, l2, l3;
+    {
+      AllocationCounter counter;
+      l1 = ldp.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, Ub, lb);
+      std::copy(ldp.working_set().begin(), ldp.working_set().end(), warm.begin());
+      l2 = ldp.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, Ub, lb, std::span<const std::int8_t>(warm.data(), 2 * n));
+      l3 = ldp.solve(qp.H, qp.g, rows.view(), qp.lb, qp.ub, Ub, lb, std::span<const std::int8_t>(warm.data(), 2 * n));
+      ldp_count = counter.count();
+    }
+    EXPECT_EQ(l1.status, QpStatus::kOptimal) << n;
+    EXPECT_EQ(l2.status, QpStatus::kOptimal) << n;
+    EXPECT_EQ(l3.status, QpStatus::kOptimal) << n;
+    EXPECT_EQ(ldp_count, 0) << "least distance (cold, warm, compressed), n " << n;
     EXPECT_EQ(a.status, QpStatus::kOptimal) << n;
     EXPECT_EQ(w.status, QpStatus::kOptimal) << n;
     EXPECT_EQ(b.status, QpStatus::kOptimal) << n;

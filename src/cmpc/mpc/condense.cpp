@@ -4,11 +4,9 @@
 
 namespace cmpc {
 
-namespace {
-using Block12 = Eigen::Matrix<double, 3 * kNumLegs, 3 * kNumLegs>;
-}
 
-CondensedQp::CondensedQp(int max_horizon) {
+CondensedQp::CondensedQp(int max_horizon)
+    : C_rows(kRowsPerFoot * kNumLegs * max_horizon, 2 * kRowsPerFoot * kNumLegs * max_horizon) {
   const int n_max = 3 * kNumLegs * max_horizon;
   const int m_max = kRowsPerFoot * kNumLegs * max_horizon;
   H.setZero(n_max, n_max);
@@ -33,13 +31,74 @@ void condense_layout(const ContactTable& contacts, int horizon, VariableLayout& 
 
 namespace {
 
-// Copies the stance columns of B_d[n] to the left of ws.B_compact[n], zeros the rest.
+// Copies the stance columns of B_d[n] to the left of ws.B_compact[n] (zeros the rest) and their
+// transpose to ws.B_compact_t[n].
 void compact_inputs(const HorizonModel& model, const VariableLayout& layout, CondenseWorkspace& ws) {
   for (int n = 0; n < model.horizon; ++n) {
     InputMat& bc = ws.B_compact[n];
     bc.setZero();
     for (int s = 0; s < layout.num_feet[n]; ++s)
       bc.middleCols<3>(3 * s) = model.B_d[n].middleCols<3>(3 * layout.leg[n][s]);
+    ws.B_compact_t[n] = bc.transpose();
+  }
+}
+
+// The nonzeros of A_d - I (for the SRBD model: the yaw rotation block, dt on p <- v, the gravity
+// entries; about 10 of 169), so that A G = G + (A - I) G costs O(nonzeros) per column.
+void transition_nonzeros(const StateMat& A_d, CondenseWorkspace& ws) {
+  ws.transition_nonzeros = 0;
+  for (int c = 0; c < kStateDim; ++c)
+    for (int r = 0; r < kStateDim; ++r) {
+      const double v = A_d(r, c) - (r == c ? 1.0 : 0.0);
+      if (v == 0.0) continue;
+      const int t = ws.transition_nonzeros++;
+      ws.transition_row[t] = r;
+      ws.transition_col[t] = c;
+      ws.transition_value[t] = v;
+    }
+}
+
+// H(i, j) for one column block j with FJ stance feet (3 FJ columns), every i >= j:
+//   G_i = A^(i-j) B_j (forward), W_i = 2 L G_i + A' W_{i+1} (backward), H(i, j) = B_i' W_i,
+// each on 13 x 3FJ blocks with the sparse A - I. Writes the block and its transpose.
+template <int FJ>
+void hessian_column(const MpcParams& params, const HorizonModel& model, int j, CondenseWorkspace& ws,
+                    CondensedQp& qp) {
+  using Block = Eigen::Matrix<double, kStateDim, 3 * FJ>;
+  const VariableLayout& layout = qp.layout;
+  const int k = model.horizon, nz = ws.transition_nonzeros;
+  const int* tr = ws.transition_row.data();
+  const int* tc = ws.transition_col.data();
+  const double* tv = ws.transition_value.data();
+  const StateVec two_l = 2.0 * params.weights;
+  auto G = [&](int i) { return ws.G[i].leftCols<3 * FJ>(); };
+  G(j) = ws.B_compact[j].leftCols<3 * FJ>();
+  for (int i = j + 1; i < k; ++i) {
+    G(i) = G(i - 1);
+    for (int t = 0; t < nz; ++t) G(i).row(tr[t]) += tv[t] * G(i - 1).row(tc[t]);
+  }
+  Block W = two_l.asDiagonal() * G(k - 1);
+  Block T;
+  for (int i = k - 1; i >= j; --i) {
+    if (i < k - 1) {
+      T = W;  // W = 2 L G_i + W + (A - I)' W
+      W.noalias() += two_l.asDiagonal() * G(i);
+      for (int t = 0; t < nz; ++t) W.row(tc[t]) += tv[t] * T.row(tr[t]);
+    }
+    const int fi = layout.num_feet[i];
+    if (fi == 0) continue;
+    const int ri = layout.offset[i], cj = layout.offset[j];
+    auto write = [&](auto h) {
+      constexpr int kRowsI = decltype(h)::RowsAtCompileTime;
+      qp.H.block<kRowsI, 3 * FJ>(ri, cj) = h;
+      if (i != j) qp.H.block<3 * FJ, kRowsI>(cj, ri) = h.transpose();
+    };
+    switch (fi) {
+      case 1: write(Eigen::Matrix<double, 3, 3 * FJ>(ws.B_compact_t[i].topRows<3>() * W)); break;
+      case 2: write(Eigen::Matrix<double, 6, 3 * FJ>(ws.B_compact_t[i].topRows<6>() * W)); break;
+      case 3: write(Eigen::Matrix<double, 9, 3 * FJ>(ws.B_compact_t[i].topRows<9>() * W)); break;
+      default: write(Eigen::Matrix<double, 12, 3 * FJ>(ws.B_compact_t[i].topRows<12>() * W)); break;
+    }
   }
 }
 
@@ -51,31 +110,14 @@ void condense_hessian(const MpcParams& params, const HorizonModel& model, Conden
   const int k = model.horizon;
   const int n = layout.num_variables;
   compact_inputs(model, layout, ws);
-  const auto L = params.weights.asDiagonal();
-  const StateMat At = model.A_d.transpose();
-  InputMat S;
+  transition_nonzeros(model.A_d, ws);
   for (int j = 0; j < k; ++j) {  // column block j of H: forces of step j
-    const int cols = 3 * layout.num_feet[j];
-    if (cols == 0) continue;
-    // Forward: G_i = A^(i-j) B_j for i = j..k-1.
-    ws.G[j] = ws.B_compact[j];
-    for (int i = j + 1; i < k; ++i) ws.G[i].noalias() = model.A_d * ws.G[i - 1];
-    // Backward: S_i = L G_i + A' S_{i+1}; H(i, j) = 2 B_i' S_i for i >= j.
-    S.noalias() = L * ws.G[k - 1];
-    for (int i = k - 1; i >= j; --i) {
-      if (i < k - 1) {
-        InputMat next;
-        next.noalias() = At * S;
-        S.noalias() = L * ws.G[i];
-        S += next;
-      }
-      const int rows = 3 * layout.num_feet[i];
-      if (rows == 0) continue;
-      Block12 h;
-      h.noalias() = 2.0 * ws.B_compact[i].transpose() * S;
-      qp.H.block(layout.offset[i], layout.offset[j], rows, cols) = h.topLeftCorner(rows, cols);
-      if (i != j)
-        qp.H.block(layout.offset[j], layout.offset[i], cols, rows) = h.topLeftCorner(rows, cols).transpose();
+    switch (layout.num_feet[j]) {
+      case 0: break;
+      case 1: hessian_column<1>(params, model, j, ws, qp); break;
+      case 2: hessian_column<2>(params, model, j, ws, qp); break;
+      case 3: hessian_column<3>(params, model, j, ws, qp); break;
+      default: hessian_column<4>(params, model, j, ws, qp); break;
     }
   }
   qp.H.topLeftCorner(n, n).diagonal().array() += 2.0 * params.alpha;
@@ -105,25 +147,37 @@ void condense_gradient(const MpcParams& params, const HorizonModel& model, const
 }
 
 void force_constraints(const MpcParams& params, CondensedQp& qp) {
+  // C is block diagonal, one 5 x 3 block per stance foot: only the blocks are written, the
+  // rest of C stays zero from construction.
   const int n = qp.layout.num_variables;
   const int m = kRowsPerFoot * n / 3;
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  qp.C.topLeftCorner(m, n).setZero();
+  qp.C_rows.clear(n);
   for (int foot = 0; foot < n / 3; ++foot) {
     const int r = kRowsPerFoot * foot, c = 3 * foot;
-    qp.C(r, c + 2) = 1.0;  // f_min <= fz <= f_max            (22)
+    auto block = qp.C.block<kRowsPerFoot, 3>(r, c);
+    block.setZero();
+    block(0, 2) = 1.0;  // f_min <= fz <= f_max            (22)
     qp.lb[r] = params.f_min_N;
     qp.ub[r] = params.f_max_N;
+    qp.C_rows.begin_row();
+    qp.C_rows.add(c + 2, 1.0);
     for (int axis = 0; axis < 2; ++axis) {  // -mu fz <= f_x,y <= mu fz   (23)-(24)
-      const int ra = r + 1 + 2 * axis;
-      qp.C(ra, c + axis) = 1.0;
-      qp.C(ra, c + 2) = -params.mu;
-      qp.lb[ra] = -kInf;
-      qp.ub[ra] = 0.0;
-      qp.C(ra + 1, c + axis) = 1.0;
-      qp.C(ra + 1, c + 2) = params.mu;
-      qp.lb[ra + 1] = 0.0;
-      qp.ub[ra + 1] = kInf;
+      const int ra = 1 + 2 * axis;
+      block(ra, axis) = 1.0;
+      block(ra, 2) = -params.mu;
+      qp.lb[r + ra] = -kInf;
+      qp.ub[r + ra] = 0.0;
+      block(ra + 1, axis) = 1.0;
+      block(ra + 1, 2) = params.mu;
+      qp.lb[r + ra + 1] = 0.0;
+      qp.ub[r + ra + 1] = kInf;
+      qp.C_rows.begin_row();
+      qp.C_rows.add(c + axis, 1.0);
+      qp.C_rows.add(c + 2, -params.mu);
+      qp.C_rows.begin_row();
+      qp.C_rows.add(c + axis, 1.0);
+      qp.C_rows.add(c + 2, params.mu);
     }
   }
   qp.num_constraints = m;

@@ -9,11 +9,14 @@
 //   g = 2 B_qp' L (A_qp x0 - X_ref)                        (32)
 //
 // B_qp is never formed. Its block (i, j) is A^(i-j) B[j]; H and g are built by the backward
-// block recursion S_j = L G_j + A' S_{j+1} in O(k^2) 13x12 blocks (fixed-size, no heap).
+// block recursion S_j = L G_j + A' S_{j+1} in O(k^2) fixed-size blocks of 13 x 3 per stance foot
+// (no heap), with A applied through its ~10 nonzeros off the identity. H's lower block and its
+// transpose are written together.
 #include <Eigen/Core>
 #include <array>
 
 #include "cmpc/mpc/mpc_params.hpp"
+#include "cmpc/qp/least_distance.hpp"
 
 namespace cmpc {
 
@@ -42,7 +45,8 @@ struct CondensedQp {
   int num_constraints = 0;
   Eigen::MatrixXd H;   ///< (n x n) used part, symmetric positive definite
   Eigen::VectorXd g;   ///< (n)
-  Eigen::MatrixXd C;   ///< (m x n) used part
+  Eigen::MatrixXd C;   ///< (m x n) used part; zero outside the feet's 5 x 3 diagonal blocks
+  CompressedRows C_rows;  ///< the same rows compressed (m rows, 1-2 nonzeros each)
   Eigen::VectorXd lb;  ///< (m)
   Eigen::VectorXd ub;  ///< (m)
   VariableLayout layout;
@@ -54,8 +58,13 @@ inline constexpr int kRowsPerFoot = 5;
 /// Scratch blocks of the condensing recursion.
 struct CondenseWorkspace {
   std::array<InputMat, kMaxHorizon> B_compact{};  ///< stance columns of B_d[n], left-aligned
+  std::array<Eigen::Matrix<double, 3 * kNumLegs, kStateDim>, kMaxHorizon> B_compact_t{};  ///< transposes
   std::array<InputMat, kMaxHorizon> G{};          ///< A^(i-j) B_compact[j] for the current j
   std::array<StateVec, kMaxHorizon> x_free{};     ///< A^(i+1) x0
+  int transition_nonzeros = 0;                    ///< nonzeros of A_d - I, listed below
+  std::array<int, kStateDim * kStateDim> transition_row{};
+  std::array<int, kStateDim * kStateDim> transition_col{};
+  std::array<double, kStateDim * kStateDim> transition_value{};
 };
 
 /// Variable layout of U from the contact table (eq. 21 by elimination).

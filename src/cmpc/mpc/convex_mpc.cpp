@@ -68,7 +68,9 @@ void ConvexMpc::build_horizon_model(const MpcInput& in) {
   const StateMat integrator = input_integrator(a_c, params_.dt_s);
   for (int n = 0; n < k; ++n) {
     const double yaw = (n == 0) ? in.x0[kTheta + 2] : in.x_ref[n - 1][kTheta + 2];
-    model_.B_d[n].noalias() = integrator * srbd_B_continuous(params_.body, yaw, in.r_world_m[n]);
+    const InputMat b_c = srbd_B_continuous(params_.body, yaw, in.r_world_m[n]);
+    // B_c's nonzero rows are omega_dot and pddot (eq. 16): 13 x 6 times 6 x 12
+    model_.B_d[n].noalias() = integrator.middleCols<6>(kOmega) * b_c.middleRows<6>(kOmega);
   }
 }
 

@@ -97,9 +97,10 @@ MpcParams mpc_params_from_yaml(const YAML::Node& node, const std::string& source
   }
   if (node["solver"]) {
     const std::string s = node["solver"].as<std::string>();
-    if (s == "active_set") p.solver = QpSolverKind::kDualActiveSet;
+    if (s == "least_distance") p.solver = QpSolverKind::kLeastDistance;
+    else if (s == "active_set") p.solver = QpSolverKind::kDualActiveSet;
     else if (s == "ipm") p.solver = QpSolverKind::kInteriorPoint;
-    else throw std::invalid_argument(at + "solver: expected active_set or ipm, got '" + s + "'");
+    else throw std::invalid_argument(at + "solver: expected least_distance, active_set or ipm, got '" + s + "'");
   }
   if (node["warm_start"]) {
     try {

@@ -10,8 +10,13 @@ class Node;
 
 namespace cmpc {
 
-/// Which of our QP solvers the MPC uses (both solve the same condensed QP).
-enum class QpSolverKind { kDualActiveSet, kInteriorPoint };
+/// Which of our QP solvers the MPC uses (all solve the same condensed QP; config key mpc.solver:
+/// least_distance, active_set or ipm).
+enum class QpSolverKind {
+  kLeastDistance,  ///< LeastDistanceSolver: dual active set in least-distance form (default, fastest)
+  kDualActiveSet,  ///< DualActiveSetSolver: Goldfarb-Idnani with an explicit L^-T (the previous default)
+  kInteriorPoint,  ///< InteriorPointSolver: Mehrotra primal-dual
+};
 
 inline constexpr int kMaxHorizon = 32;  ///< capacity of every per-step array
 
@@ -25,7 +30,7 @@ struct MpcParams {
   StateVec weights = StateVec::Zero();  ///< diagonal of L per step (eq. 28); [12] must be 0
   int horizon = 10;                ///< k, steps
   double dt_s = 0.03;              ///< step length
-  QpSolverKind solver = QpSolverKind::kDualActiveSet;
+  QpSolverKind solver = QpSolverKind::kLeastDistance;
   int qp_max_iterations = 500;
   bool warm_start = true;          ///< seed the QP with the previous active set, shifted
 };

@@ -3,6 +3,7 @@
 #include "cmpc/mpc/condense.hpp"
 #include "cmpc/qp/dual_active_set.hpp"
 #include "cmpc/qp/interior_point.hpp"
+#include "cmpc/qp/least_distance.hpp"
 
 namespace cmpc {
 
@@ -10,7 +11,9 @@ QpBackend::QpBackend(QpSolverKind kind, int max_variables, int max_constraints, 
     : kind_(kind), lambda_(Eigen::VectorXd::Zero(max_constraints)) {
   QpSettings settings;
   settings.max_iterations = max_iterations;
-  if (kind == QpSolverKind::kDualActiveSet)
+  if (kind == QpSolverKind::kLeastDistance)
+    least_distance_ = std::make_unique<LeastDistanceSolver>(max_variables, max_constraints, settings);
+  else if (kind == QpSolverKind::kDualActiveSet)
     active_set_ = std::make_unique<DualActiveSetSolver>(max_variables, max_constraints, settings);
   else
     interior_point_ = std::make_unique<InteriorPointSolver>(max_variables, max_constraints, settings);
@@ -21,6 +24,9 @@ QpBackend::~QpBackend() = default;
 QpInfo QpBackend::solve(const CondensedQp& qp, Eigen::Ref<Eigen::VectorXd> U, std::span<const std::int8_t> warm) {
   const int n = qp.num_variables, m = qp.num_constraints;
   const auto H = qp.H.topLeftCorner(n, n);
+  if (least_distance_)
+    return least_distance_->solve(H, qp.g.head(n), qp.C_rows.head(m, n), qp.lb.head(m), qp.ub.head(m), U,
+                                  lambda_.head(m), warm);
   const auto C = qp.C.topLeftCorner(m, n);
   if (active_set_)
     return active_set_->solve(H, qp.g.head(n), C, qp.lb.head(m), qp.ub.head(m), U, lambda_.head(m), warm);
@@ -28,6 +34,7 @@ QpInfo QpBackend::solve(const CondensedQp& qp, Eigen::Ref<Eigen::VectorXd> U, st
 }
 
 std::span<const std::int8_t> QpBackend::working_set() const {
+  if (least_distance_) return least_distance_->working_set();
   if (active_set_) return active_set_->working_set();
   return interior_point_->working_set();
 }

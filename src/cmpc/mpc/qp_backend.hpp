@@ -1,7 +1,8 @@
 #pragma once
 // The MPC's narrow view of a QP solver (STYLE.md "a narrow QpBackend interface"): one object
 // sized at construction, solve() on a CondensedQp, the final working set for the next warm start.
-// The solver is chosen by MpcParams::solver; both are ours (src/cmpc/qp).
+// The solver is chosen by MpcParams::solver; all are ours (src/cmpc/qp). The least-distance
+// solver gets C row-compressed (CondensedQp::C_rows), the others the dense C.
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -15,6 +16,7 @@ namespace cmpc {
 struct CondensedQp;
 class DualActiveSetSolver;
 class InteriorPointSolver;
+class LeastDistanceSolver;
 
 class QpBackend {
  public:
@@ -31,6 +33,7 @@ class QpBackend {
 
  private:
   QpSolverKind kind_;
+  std::unique_ptr<LeastDistanceSolver> least_distance_;
   std::unique_ptr<DualActiveSetSolver> active_set_;
   std::unique_ptr<InteriorPointSolver> interior_point_;
   Eigen::VectorXd lambda_;

@@ -46,11 +46,15 @@ double row_scale(double row_norm, double u_norm, double lb, double ub) {
 
 }  // namespace
 
-void kkt_residuals(const Eigen::Ref<const Eigen::MatrixXd>& C, const Eigen::Ref<const Eigen::VectorXd>& g,
-                   const Eigen::Ref<const Eigen::VectorXd>& lb, const Eigen::Ref<const Eigen::VectorXd>& ub,
-                   const Eigen::Ref<const Eigen::VectorXd>& U, const Eigen::Ref<const Eigen::VectorXd>& HU,
-                   const Eigen::Ref<const Eigen::VectorXd>& CU, const Eigen::Ref<const Eigen::VectorXd>& Ctl,
-                   const Eigen::Ref<const Eigen::VectorXd>& lambda, QpInfo* info) {
+namespace {
+
+// The residuals of kkt_residuals with |c_i|_inf given by row_norm(i).
+template <class RowNorm>
+void residuals(RowNorm row_norm_of, const Eigen::Ref<const Eigen::VectorXd>& g,
+               const Eigen::Ref<const Eigen::VectorXd>& lb, const Eigen::Ref<const Eigen::VectorXd>& ub,
+               const Eigen::Ref<const Eigen::VectorXd>& U, const Eigen::Ref<const Eigen::VectorXd>& HU,
+               const Eigen::Ref<const Eigen::VectorXd>& CU, const Eigen::Ref<const Eigen::VectorXd>& Ctl,
+               const Eigen::Ref<const Eigen::VectorXd>& lambda, QpInfo* info) {
   const Eigen::Index m = CU.size();
   const double stat_scale =
       std::max({1.0, HU.lpNorm<Eigen::Infinity>(), g.lpNorm<Eigen::Infinity>(), Ctl.lpNorm<Eigen::Infinity>()});
@@ -60,7 +64,7 @@ void kkt_residuals(const Eigen::Ref<const Eigen::MatrixXd>& C, const Eigen::Ref<
   info->primal_infeasibility = info->dual_infeasibility = info->complementarity = 0.0;
   const double u_norm = U.lpNorm<Eigen::Infinity>();
   for (Eigen::Index i = 0; i < m; ++i) {
-    const double row_norm = C.row(i).lpNorm<Eigen::Infinity>();
+    const double row_norm = row_norm_of(i);
     const double scale = row_scale(row_norm, u_norm, lb[i], ub[i]);
     const double below = lb[i] - CU[i], above = CU[i] - ub[i];  // > 0: violated
     info->primal_infeasibility = std::max({info->primal_infeasibility, below / scale, above / scale});
@@ -79,6 +83,29 @@ void kkt_residuals(const Eigen::Ref<const Eigen::MatrixXd>& C, const Eigen::Ref<
     const double pair = std::min(distance / scale, std::abs(lambda[i]) * row_norm / stat_scale);
     info->complementarity = std::max(info->complementarity, comp > 0.0 ? pair : 0.0);
   }
+}
+
+}  // namespace
+
+void kkt_residuals(const Eigen::Ref<const Eigen::MatrixXd>& C, const Eigen::Ref<const Eigen::VectorXd>& g,
+                   const Eigen::Ref<const Eigen::VectorXd>& lb, const Eigen::Ref<const Eigen::VectorXd>& ub,
+                   const Eigen::Ref<const Eigen::VectorXd>& U, const Eigen::Ref<const Eigen::VectorXd>& HU,
+                   const Eigen::Ref<const Eigen::VectorXd>& CU, const Eigen::Ref<const Eigen::VectorXd>& Ctl,
+                   const Eigen::Ref<const Eigen::VectorXd>& lambda, QpInfo* info) {
+  residuals([&](Eigen::Index i) { return C.row(i).lpNorm<Eigen::Infinity>(); }, g, lb, ub, U, HU, CU, Ctl, lambda,
+            info);
+}
+
+void kkt_residuals_from_row_norms(const Eigen::Ref<const Eigen::VectorXd>& row_inf_norm,
+                                  const Eigen::Ref<const Eigen::VectorXd>& g,
+                                  const Eigen::Ref<const Eigen::VectorXd>& lb,
+                                  const Eigen::Ref<const Eigen::VectorXd>& ub,
+                                  const Eigen::Ref<const Eigen::VectorXd>& U,
+                                  const Eigen::Ref<const Eigen::VectorXd>& HU,
+                                  const Eigen::Ref<const Eigen::VectorXd>& CU,
+                                  const Eigen::Ref<const Eigen::VectorXd>& Ctl,
+                                  const Eigen::Ref<const Eigen::VectorXd>& lambda, QpInfo* info) {
+  residuals([&](Eigen::Index i) { return row_inf_norm[i]; }, g, lb, ub, U, HU, CU, Ctl, lambda, info);
 }
 
 QpInfo check_kkt(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Ref<const Eigen::VectorXd>& g,

@@ -86,6 +86,17 @@ void kkt_residuals(const Eigen::Ref<const Eigen::MatrixXd>& C, const Eigen::Ref<
                    const Eigen::Ref<const Eigen::VectorXd>& CU, const Eigen::Ref<const Eigen::VectorXd>& Ctl,
                    const Eigen::Ref<const Eigen::VectorXd>& lambda, QpInfo* info);
 
+/// kkt_residuals with the rows' inf-norms |c_i|_inf given instead of C (for row-compressed C).
+void kkt_residuals_from_row_norms(const Eigen::Ref<const Eigen::VectorXd>& row_inf_norm,
+                                  const Eigen::Ref<const Eigen::VectorXd>& g,
+                                  const Eigen::Ref<const Eigen::VectorXd>& lb,
+                                  const Eigen::Ref<const Eigen::VectorXd>& ub,
+                                  const Eigen::Ref<const Eigen::VectorXd>& U,
+                                  const Eigen::Ref<const Eigen::VectorXd>& HU,
+                                  const Eigen::Ref<const Eigen::VectorXd>& CU,
+                                  const Eigen::Ref<const Eigen::VectorXd>& Ctl,
+                                  const Eigen::Ref<const Eigen::VectorXd>& lambda, QpInfo* info);
+
 /// Checks sizes against each other and against capacity, and that the data are finite (lb may
 /// be -inf, ub +inf). Returns kOptimal when the problem is well-formed, else kInvalidInput.
 /// Shared by the solvers; allocation free.

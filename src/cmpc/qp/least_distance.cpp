@@ -1,0 +1,476 @@
+#include "cmpc/qp/least_distance.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace cmpc {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// H is refused when min_i L_ii^2 < kPdTolerance * max_i H_ii (as DualActiveSetSolver).
+constexpr double kPdTolerance = 1e-14;
+// Dual-direction entries below this (relative to max |r|) count as zero in the ratio test.
+constexpr double kRatioTolerance = 1e-14;
+
+}  // namespace
+
+// --- CompressedRows ------------------------------------------------------------------------------
+
+CompressedRows::CompressedRows(int max_rows, int max_nonzeros)
+    : row_start_(static_cast<std::size_t>(std::max(0, max_rows)) + 1, 0),
+      col_(static_cast<std::size_t>(std::max(0, max_nonzeros))),
+      value_(static_cast<std::size_t>(std::max(0, max_nonzeros))) {}
+
+bool CompressedRows::assign(const Eigen::Ref<const Eigen::MatrixXd>& C) {
+  const int m = static_cast<int>(C.rows()), n = static_cast<int>(C.cols());
+  rows_ = cols_ = 0;
+  row_start_[0] = 0;
+  if (m + 1 > static_cast<int>(row_start_.size())) return false;
+  // count per row (column-major pass), then fill column by column: columns ascend within a row
+  std::fill_n(row_start_.begin(), m + 1, 0);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < m; ++i) row_start_[i + 1] += C(i, j) != 0.0;
+  for (int i = 0; i < m; ++i) row_start_[i + 1] += row_start_[i];
+  if (row_start_[m] > static_cast<int>(col_.size())) {
+    row_start_[m] = 0;
+    return false;
+  }
+  // fill column by column with row_start_[i] as row i's cursor, then shift the offsets back
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < m; ++i)
+      if (C(i, j) != 0.0) {
+        const int at = row_start_[i]++;
+        col_[at] = j;
+        value_[at] = C(i, j);
+      }
+  for (int i = m; i > 0; --i) row_start_[i] = row_start_[i - 1];
+  row_start_[0] = 0;
+  rows_ = m;
+  cols_ = n;
+  return true;
+}
+
+void CompressedRows::clear(int cols) {
+  rows_ = 0;
+  cols_ = cols;
+  row_start_[0] = 0;
+}
+
+void CompressedRows::begin_row() {
+  row_start_[rows_ + 1] = row_start_[rows_];
+  ++rows_;
+}
+
+void CompressedRows::add(int col, double value) {
+  const int at = row_start_[rows_]++;
+  col_[at] = col;
+  value_[at] = value;
+}
+
+// --- LeastDistanceSolver -------------------------------------------------------------------------
+
+LeastDistanceSolver::LeastDistanceSolver(int max_variables, int max_constraints, const QpSettings& settings)
+    : settings_(settings),
+      max_n_(std::max(1, max_variables)),
+      max_m_(std::max(0, max_constraints)),
+      dense_rows_(max_m_, max_m_ * max_n_),
+      L_(max_n_, max_n_),
+      M_(max_n_, max_n_),
+      R_(max_n_, max_n_),
+      x0_(max_n_),
+      u_(max_n_),
+      x_(max_n_),
+      cx_(max_m_),
+      cx0_(max_m_),
+      row_norm_(max_m_),
+      lam_(max_n_),
+      rhs_(max_n_),
+      mp_(max_n_),
+      w_(max_n_),
+      r_(max_n_),
+      z_(max_n_),
+      work_(std::max(max_n_, max_m_)),
+      work2_(max_n_),
+      lambda_(max_m_),
+      active_row_(max_n_),
+      active_side_(max_n_),
+      active_start_(max_n_),
+      working_set_(max_m_),
+      ignored_row_(max_m_),
+      equality_row_(max_m_) {}
+
+QpInfo LeastDistanceSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
+                                  const Eigen::Ref<const Eigen::VectorXd>& g,
+                                  const Eigen::Ref<const Eigen::MatrixXd>& C,
+                                  const Eigen::Ref<const Eigen::VectorXd>& lb,
+                                  const Eigen::Ref<const Eigen::VectorXd>& ub, Eigen::Ref<Eigen::VectorXd> U,
+                                  WorkingSetView warm_start) {
+  if (C.rows() > max_m_) {
+    m_ = 0;
+    return QpInfo{};  // kInvalidInput
+  }
+  return solve(H, g, C, lb, ub, U, lambda_.head(C.rows()), warm_start);
+}
+
+QpInfo LeastDistanceSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
+                                  const Eigen::Ref<const Eigen::VectorXd>& g,
+                                  const Eigen::Ref<const Eigen::MatrixXd>& C,
+                                  const Eigen::Ref<const Eigen::VectorXd>& lb,
+                                  const Eigen::Ref<const Eigen::VectorXd>& ub, Eigen::Ref<Eigen::VectorXd> U,
+                                  Eigen::Ref<Eigen::VectorXd> lambda, WorkingSetView warm_start) {
+  n_ = m_ = q_ = 0;
+  if (validate_qp(H, g, C, lb, ub, U.size(), max_n_, max_m_) != QpStatus::kOptimal) return QpInfo{};
+  if (!dense_rows_.assign(C)) return QpInfo{};
+  CompressedRowsView view = dense_rows_.view();
+  view.cols = static_cast<int>(H.rows());  // C may be 0 x anything when m = 0
+  return solve(H, g, view, lb, ub, U, lambda, warm_start);
+}
+
+QpInfo LeastDistanceSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
+                                  const Eigen::Ref<const Eigen::VectorXd>& g, const CompressedRowsView& C,
+                                  const Eigen::Ref<const Eigen::VectorXd>& lb,
+                                  const Eigen::Ref<const Eigen::VectorXd>& ub, Eigen::Ref<Eigen::VectorXd> U,
+                                  Eigen::Ref<Eigen::VectorXd> lambda, WorkingSetView warm_start) {
+  QpInfo info;
+  n_ = m_ = q_ = 0;
+  // sizes, capacity and finiteness (the lower triangle of H, g, the nonzeros of C, the bounds)
+  const Eigen::Index n = H.rows(), m = C.rows;
+  if (n < 1 || H.cols() != n || g.size() != n || U.size() != n || n > max_n_ || m > max_m_ || m < 0) return info;
+  if ((m > 0 && C.cols != n) || lb.size() != m || ub.size() != m || lambda.size() != m) return info;
+  if (!warm_start.empty() && static_cast<Eigen::Index>(warm_start.size()) != m) return info;
+  for (Eigen::Index j = 0; j < n; ++j)
+    if (!H.col(j).tail(n - j).allFinite()) return info;
+  if (!g.allFinite()) return info;
+  for (Eigen::Index i = 0; i < m; ++i) {
+    if (!(lb[i] < HUGE_VAL) || !(ub[i] > -HUGE_VAL)) return info;
+    for (int t = C.row_start[i]; t < C.row_start[i + 1]; ++t)
+      if (!std::isfinite(C.value[t]) || C.col[t] < 0 || C.col[t] >= n) return info;
+  }
+  n_ = static_cast<int>(n);
+  m_ = static_cast<int>(m);
+  C_ = C;
+  std::fill_n(working_set_.begin(), m_, kRowInactive);
+  info.status = prepare(H, g, lb, ub);
+  if (info.status == QpStatus::kNumericalFailure) {
+    U.setZero();
+    lambda.setZero();
+    return info;
+  }
+  int iterations = 0;
+  if (info.status == QpStatus::kOptimal) {
+    if (!warm_start.empty()) apply_warm_start(lb, ub, warm_start, &iterations);
+    info.status = iterate(lb, ub, &iterations);
+  }
+  info.iterations = iterations;
+  finish(H, g, lb, ub, U, lambda, &info);
+  return info;
+}
+
+QpStatus LeastDistanceSolver::prepare(const Eigen::Ref<const Eigen::MatrixXd>& H,
+                                      const Eigen::Ref<const Eigen::VectorXd>& g,
+                                      const Eigen::Ref<const Eigen::VectorXd>& lb,
+                                      const Eigen::Ref<const Eigen::VectorXd>& ub) {
+  const int n = n_, m = m_;
+  if (!factorize(H)) return QpStatus::kNumericalFailure;
+  // unconstrained minimiser x0 = -L^-T L^-1 g; the iterate starts there (u = 0)
+  const auto L = L_.topLeftCorner(n, n);
+  x0_.head(n) = -g;
+  L.triangularView<Eigen::Lower>().solveInPlace(x0_.head(n));
+  L.triangularView<Eigen::Lower>().transpose().solveInPlace(x0_.head(n));
+  x_.head(n) = x0_.head(n);
+  u_.head(n).setZero();
+  QpStatus status = QpStatus::kOptimal;
+  for (int i = 0; i < m; ++i) {
+    double cx = 0.0, norm2 = 0.0;
+    for (int t = C_.row_start[i]; t < C_.row_start[i + 1]; ++t) {
+      cx += C_.value[t] * x0_[C_.col[t]];
+      norm2 += C_.value[t] * C_.value[t];
+    }
+    cx0_[i] = cx_[i] = cx;
+    row_norm_[i] = std::sqrt(norm2);
+    equality_row_[i] = lb[i] == ub[i];
+    ignored_row_[i] = row_norm_[i] <= std::numeric_limits<double>::min();
+    if (lb[i] > ub[i]) status = QpStatus::kInfeasible;
+    // a zero row constrains nothing but must admit 0 between its bounds
+    if (ignored_row_[i] && (lb[i] > settings_.primal_tolerance || ub[i] < -settings_.primal_tolerance))
+      status = QpStatus::kInfeasible;
+  }
+  return status;
+}
+
+bool LeastDistanceSolver::factorize(const Eigen::Ref<const Eigen::MatrixXd>& H) {
+  const int n = n_;
+  Eigen::Ref<Eigen::MatrixXd> L(L_.topLeftCorner(n, n));
+  L.triangularView<Eigen::Lower>() = H.triangularView<Eigen::Lower>();
+  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(L);  // in place, no allocation
+  if (llt.info() != Eigen::Success) return false;
+  const double max_h = H.diagonal().maxCoeff();
+  const double min_pivot = L.diagonal().minCoeff();
+  return max_h > 0.0 && min_pivot * min_pivot >= kPdTolerance * max_h;
+}
+
+void LeastDistanceSolver::load_row(int row, std::int8_t side, const Eigen::Ref<const Eigen::VectorXd>& lb,
+                                   const Eigen::Ref<const Eigen::VectorXd>& ub) {
+  // side -1 (lower): a = +c_i, b = lb_i; side +1 (upper): a = -c_i, b = -ub_i; a U >= b
+  const int n = n_;
+  const double sign = side < 0 ? 1.0 : -1.0;
+  const int begin = C_.row_start[row], end = C_.row_start[row + 1];
+  const int start = C_.col[begin];
+  mp_.head(n).setZero();
+  for (int t = begin; t < end; ++t) mp_[C_.col[t]] = sign * C_.value[t];
+  // m_p = L^-1 a: a forward solve that starts at the row's first nonzero column
+  L_.block(start, start, n - start, n - start).triangularView<Eigen::Lower>().solveInPlace(mp_.segment(start, n - start));
+  cand_row_ = row;
+  cand_side_ = side;
+  cand_start_ = start;
+  cand_rhs_ = (side < 0 ? lb[row] : -ub[row]) - sign * cx0_[row];
+  cand_norm_ = mp_.head(n).norm();
+}
+
+void LeastDistanceSolver::compute_directions() {
+  // w = R^-1 M_W' m_p, r = R^-T w (= (M_W'M_W)^-1 M_W' m_p), z = m_p - M_W r
+  const int n = n_, q = q_;
+  const auto M = M_.topLeftCorner(n, q);
+  z_.head(n) = mp_.head(n);
+  if (q > 0) {
+    const int s = cand_start_;
+    w_.head(q).noalias() = M.bottomRows(n - s).transpose() * mp_.segment(s, n - s);
+    const auto R = R_.topLeftCorner(q, q);
+    R.triangularView<Eigen::Lower>().solveInPlace(w_.head(q));
+    r_.head(q) = w_.head(q);
+    R.triangularView<Eigen::Lower>().transpose().solveInPlace(r_.head(q));
+    z_.head(n).noalias() -= M * r_.head(q);
+  }
+  z_norm2_ = z_.head(n).squaredNorm();
+}
+
+bool LeastDistanceSolver::candidate_is_dependent() const {
+  return std::sqrt(z_norm2_) <= settings_.dependence_tolerance * cand_norm_;
+}
+
+void LeastDistanceSolver::append_candidate(double multiplier) {
+  const int n = n_, q = q_;
+  M_.col(q).head(n) = mp_.head(n);
+  R_.row(q).head(q) = w_.head(q).transpose();
+  R_(q, q) = std::sqrt(z_norm2_);
+  active_row_[q] = cand_row_;
+  active_side_[q] = cand_side_;
+  active_start_[q] = cand_start_;
+  lam_[q] = multiplier;
+  rhs_[q] = cand_rhs_;
+  working_set_[cand_row_] = cand_side_;
+  ++q_;
+}
+
+void LeastDistanceSolver::drop(int position) {
+  const int n = n_, q = q_, j = position;
+  working_set_[active_row_[j]] = kRowInactive;
+  // the column of R below the diagonal that leaves with row j: R(i, j), i > j
+  const int s = q - 1 - j;
+  for (int i = 0; i < s; ++i) work2_[i] = R_(j + 1 + i, j);
+  for (int i = j + 1; i < q; ++i) {
+    M_.col(i - 1).head(n) = M_.col(i).head(n);
+    R_.row(i - 1).head(j) = R_.row(i).head(j);
+    for (int c = j + 1; c <= i; ++c) R_(i - 1, c - 1) = R_(i, c);
+    active_row_[i - 1] = active_row_[i];
+    active_side_[i - 1] = active_side_[i];
+    active_start_[i - 1] = active_start_[i];
+    lam_[i - 1] = lam_[i];
+    rhs_[i - 1] = rhs_[i];
+  }
+  --q_;
+  // trailing block T (s x s, from (j, j)): T T' + l l' by Givens rotations of [T l]'s columns
+  for (int k = 0; k < s; ++k) {
+    const double a = R_(j + k, j + k), b = work2_[k];
+    if (b == 0.0) continue;
+    const double rho = std::hypot(a, b);
+    const double c = a / rho, sn = b / rho;
+    R_(j + k, j + k) = rho;
+    for (int i = k + 1; i < s; ++i) {
+      const double t = R_(j + i, j + k);
+      R_(j + i, j + k) = c * t + sn * work2_[i];
+      work2_[i] = -sn * t + c * work2_[i];
+    }
+  }
+}
+
+void LeastDistanceSolver::update_primal() {
+  const int n = n_;
+  work_.head(n) = u_.head(n);
+  L_.topLeftCorner(n, n).triangularView<Eigen::Lower>().transpose().solveInPlace(work_.head(n));
+  x_.head(n) = x0_.head(n) + work_.head(n);
+  for (int i = 0; i < m_; ++i) {
+    double sum = 0.0;
+    for (int t = C_.row_start[i]; t < C_.row_start[i + 1]; ++t) sum += C_.value[t] * x_[C_.col[t]];
+    cx_[i] = sum;
+  }
+}
+
+void LeastDistanceSolver::solve_equality_subproblem() {
+  // the working rows at equality: M_W'u = rhs with u = M_W lam, so (R R') lam = rhs
+  const int n = n_, q = q_;
+  const auto R = R_.topLeftCorner(q, q);
+  lam_.head(q) = rhs_.head(q);
+  R.triangularView<Eigen::Lower>().solveInPlace(lam_.head(q));
+  R.triangularView<Eigen::Lower>().transpose().solveInPlace(lam_.head(q));
+  u_.head(n).noalias() = M_.topLeftCorner(n, q) * lam_.head(q);
+}
+
+int LeastDistanceSolver::most_negative_multiplier() const {
+  const double threshold = -settings_.dual_tolerance * std::max(1.0, lam_.head(q_).lpNorm<Eigen::Infinity>());
+  int worst = -1;
+  double worst_value = threshold;
+  for (int j = 0; j < q_; ++j) {
+    if (equality_row_[active_row_[j]]) continue;
+    if (lam_[j] < worst_value) {
+      worst_value = lam_[j];
+      worst = j;
+    }
+  }
+  return worst;
+}
+
+void LeastDistanceSolver::apply_warm_start(const Eigen::Ref<const Eigen::VectorXd>& lb,
+                                           const Eigen::Ref<const Eigen::VectorXd>& ub, WorkingSetView warm_start,
+                                           int* iterations) {
+  for (int pass = 0; pass < 2; ++pass) {  // equality rows first
+    for (int i = 0; i < m_ && q_ < n_; ++i) {
+      const std::int8_t side = warm_start[i];
+      if (side == kRowInactive || ignored_row_[i] || (pass == 0) != (equality_row_[i] != 0)) continue;
+      if ((side < 0 && !std::isfinite(lb[i])) || (side > 0 && !std::isfinite(ub[i]))) continue;
+      if (side != kRowAtLower && side != kRowAtUpper) continue;
+      load_row(i, side, lb, ub);
+      compute_directions();
+      if (candidate_is_dependent()) continue;
+      append_candidate(0.0);
+    }
+  }
+  if (q_ == 0) return;
+  solve_equality_subproblem();
+  for (int k = most_negative_multiplier(); k >= 0; k = most_negative_multiplier()) {
+    drop(k);
+    solve_equality_subproblem();
+    ++*iterations;
+  }
+  update_primal();
+}
+
+int LeastDistanceSolver::most_violated_row(const Eigen::Ref<const Eigen::VectorXd>& lb,
+                                           const Eigen::Ref<const Eigen::VectorXd>& ub, std::int8_t* side) const {
+  int best = -1;
+  double best_violation = 0.0;
+  const double tol = settings_.primal_tolerance;
+  for (int i = 0; i < m_; ++i) {
+    if (working_set_[i] != kRowInactive || ignored_row_[i]) continue;
+    const double cx = cx_[i];
+    const double below = lb[i] - cx, above = cx - ub[i];
+    if (!(below > 0.0 || above > 0.0)) continue;
+    const double inv_norm = 1.0 / row_norm_[i];
+    const double v = std::max(below, above) * inv_norm;
+    if (!(v > best_violation)) continue;
+    // relative test in the row-normalised metric
+    double scale = std::max(1.0, std::abs(cx) * inv_norm);
+    scale = std::max(scale, std::abs(below > above ? lb[i] : ub[i]) * inv_norm);
+    if (v <= tol * scale) continue;
+    best_violation = v;
+    best = i;
+    *side = below > above ? kRowAtLower : kRowAtUpper;
+  }
+  return best;
+}
+
+LeastDistanceSolver::StepKind LeastDistanceSolver::add_candidate(int* iterations) {
+  // Goldfarb-Idnani step 2 in least-distance coordinates: partial steps drop blocking rows
+  // until the full step adds the candidate.
+  const int n = n_;
+  double lam_plus = 0.0;
+  while (*iterations < settings_.max_iterations) {
+    compute_directions();
+    const int q = q_;
+    const double r_scale = kRatioTolerance * std::max(1.0, r_.head(q).lpNorm<Eigen::Infinity>());
+    double t1 = kInf;
+    int block = -1;
+    for (int j = 0; j < q; ++j) {
+      if (equality_row_[active_row_[j]] || !(r_[j] > r_scale)) continue;
+      const double t = lam_[j] / r_[j];
+      if (t < t1) {
+        t1 = t;
+        block = j;
+      }
+    }
+    ++*iterations;
+    if (candidate_is_dependent()) {
+      if (block < 0) return StepKind::kInfeasible;
+      lam_.head(q) -= t1 * r_.head(q);  // pure dual step
+      lam_plus += t1;
+      drop(block);
+      continue;
+    }
+    const double slack = std::max(0.0, cand_rhs_ - mp_.head(n).dot(u_.head(n)));
+    const double t2 = slack / z_norm2_;
+    const double t = std::min(t1, t2);
+    u_.head(n) += t * z_.head(n);
+    lam_.head(q) -= t * r_.head(q);
+    lam_plus += t;
+    if (t2 <= t1) {
+      append_candidate(lam_plus);
+      return StepKind::kFull;
+    }
+    drop(block);
+  }
+  return StepKind::kBudget;
+}
+
+QpStatus LeastDistanceSolver::iterate(const Eigen::Ref<const Eigen::VectorXd>& lb,
+                                      const Eigen::Ref<const Eigen::VectorXd>& ub, int* iterations) {
+  if (m_ == 0) return QpStatus::kOptimal;
+  for (;;) {
+    std::int8_t side = kRowInactive;
+    const int p = most_violated_row(lb, ub, &side);
+    if (p < 0) return QpStatus::kOptimal;
+    if (*iterations >= settings_.max_iterations) return QpStatus::kIterationLimit;
+    load_row(p, side, lb, ub);
+    const StepKind step = add_candidate(iterations);
+    if (step == StepKind::kInfeasible) return QpStatus::kInfeasible;
+    update_primal();
+    if (!x_.head(n_).allFinite()) return QpStatus::kNumericalFailure;
+    if (step == StepKind::kBudget) return QpStatus::kIterationLimit;
+  }
+}
+
+void LeastDistanceSolver::finish(const Eigen::Ref<const Eigen::MatrixXd>& H,
+                                 const Eigen::Ref<const Eigen::VectorXd>& g,
+                                 const Eigen::Ref<const Eigen::VectorXd>& lb,
+                                 const Eigen::Ref<const Eigen::VectorXd>& ub, Eigen::Ref<Eigen::VectorXd> U,
+                                 Eigen::Ref<Eigen::VectorXd> lambda, QpInfo* info) {
+  const int n = n_, m = m_;
+  if (!x_.head(n).allFinite()) {
+    x_.head(n).setZero();
+    info->status = QpStatus::kNumericalFailure;
+  }
+  U = x_.head(n);
+  lambda.setZero();
+  for (int j = 0; j < q_; ++j) lambda[active_row_[j]] = active_side_[j] * lam_[j];
+  // residuals from the data (H, C), not from the factorisation
+  work_.head(n).noalias() = H.selfadjointView<Eigen::Lower>() * x_.head(n);  // H U
+  work2_.head(n).setZero();                                                  // C' lambda
+  for (int i = 0; i < m; ++i) {
+    double sum = 0.0, inf_norm = 0.0;
+    for (int t = C_.row_start[i]; t < C_.row_start[i + 1]; ++t) {
+      sum += C_.value[t] * x_[C_.col[t]];
+      inf_norm = std::max(inf_norm, std::abs(C_.value[t]));
+      if (lambda[i] != 0.0) work2_[C_.col[t]] += C_.value[t] * lambda[i];
+    }
+    cx_[i] = sum;
+    row_norm_[i] = inf_norm;  // now the inf-norm, as kkt_residuals wants
+  }
+  info->objective = 0.5 * x_.head(n).dot(work_.head(n)) + g.dot(x_.head(n));
+  kkt_residuals_from_row_norms(row_norm_.head(m), g, lb, ub, x_.head(n), work_.head(n), cx_.head(m), work2_.head(n),
+                               lambda, info);
+  info->active_constraints = q_;
+}
+
+}  // namespace cmpc

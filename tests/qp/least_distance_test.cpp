@@ -1,0 +1,159 @@
+// The least-distance dual active set against the previous solver (Goldfarb-Idnani with an explicit
+// L^-T): the same solutions to 1e-6 on random problems, on friction-pyramid problems and on the
+// MPC's own QPs (the bench cases, dumped by `cmpc qp dump`); KKT certificates; warm starts.
+#include "cmpc/qp/least_distance.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <random>
+#include <string>
+
+#include "cmpc/qp/dual_active_set.hpp"
+#include "cmpc/qp/qp_io.hpp"
+#include "qp_test_problems.hpp"
+
+namespace cmpc {
+namespace {
+
+using test::TestQp;
+
+double relative_difference(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return (a - b).lpNorm<Eigen::Infinity>() / std::max(1.0, b.lpNorm<Eigen::Infinity>());
+}
+
+struct Pair {
+  QpInfo previous, ldp;
+  Eigen::VectorXd U_previous, U_ldp, lambda_ldp;
+};
+
+Pair solve_both(const TestQp& qp) {
+  Pair p;
+  p.U_previous.resize(qp.n());
+  p.U_ldp.resize(qp.n());
+  p.lambda_ldp.resize(qp.m());
+  DualActiveSetSolver previous(qp.n(), qp.m());
+  LeastDistanceSolver ldp(qp.n(), qp.m());
+  p.previous = previous.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, p.U_previous);
+  p.ldp = ldp.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, p.U_ldp, p.lambda_ldp);
+  return p;
+}
+
+TEST(LeastDistance, RandomProblemsMatchThePreviousSolver) {
+  std::mt19937 rng(77);
+  std::uniform_int_distribution<int> size(12, 200);
+  int total_active = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = trial < 150 ? size(rng) % 80 + 12 : size(rng);
+    const TestQp qp = test::random_feasible_qp(n, 2 * n, rng);
+    const Pair p = solve_both(qp);
+    ASSERT_EQ(p.previous.status, QpStatus::kOptimal) << trial;
+    ASSERT_EQ(p.ldp.status, QpStatus::kOptimal) << "trial " << trial << " n " << n << " it " << p.ldp.iterations;
+    EXPECT_LT(relative_difference(p.U_ldp, p.U_previous), 1e-6) << trial;
+    const QpInfo kkt = check_kkt(qp.H, qp.g, qp.C, qp.lb, qp.ub, p.U_ldp, p.lambda_ldp, 1e-8);
+    EXPECT_EQ(kkt.status, QpStatus::kOptimal) << "trial " << trial << " stat " << kkt.stationarity << " primal "
+                                              << kkt.primal_infeasibility << " comp " << kkt.complementarity;
+    EXPECT_NEAR(kkt.objective, p.ldp.objective, 1e-8 * std::max(1.0, std::abs(p.ldp.objective)));
+    EXPECT_EQ(p.ldp.active_constraints, p.previous.active_constraints) << trial;
+    total_active += p.ldp.active_constraints;
+  }
+  EXPECT_GT(total_active, 200 * 5);
+}
+
+// Condensed-MPC-like: H = B'B + alpha I (B lower triangular, small alpha: badly conditioned, as
+// the MPC's), friction pyramids with fz bounds on every foot.
+TestQp mpc_like_qp(int feet, double alpha, std::mt19937& rng) {
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const int n = 3 * feet;
+  TestQp qp = test::friction_qp(feet, 0.6, 10.0, 666.0, 0);
+  Eigen::MatrixXd B = Eigen::MatrixXd::NullaryExpr(n + 13, n, [&] { return 0.05 * normal(rng); });
+  qp.H = B.transpose() * B + alpha * Eigen::MatrixXd::Identity(n, n);
+  qp.g = Eigen::VectorXd::NullaryExpr(n, [&] { return 20.0 * normal(rng); });
+  return qp;
+}
+
+TEST(LeastDistance, ForceProblemsMatchThePreviousSolver) {
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 60; ++trial) {
+    const int feet = 4 + trial % 40;
+    const TestQp qp = mpc_like_qp(feet, trial % 2 ? 1e-2 : 1e-4, rng);
+    const Pair p = solve_both(qp);
+    ASSERT_EQ(p.previous.status, QpStatus::kOptimal) << trial;
+    ASSERT_EQ(p.ldp.status, QpStatus::kOptimal) << trial;
+    EXPECT_LT(relative_difference(p.U_ldp, p.U_previous), 1e-6) << trial;
+  }
+}
+
+TEST(LeastDistance, CompressedRowsGiveTheDenseResult) {
+  std::mt19937 rng(12);
+  const TestQp qp = mpc_like_qp(20, 1e-3, rng);
+  LeastDistanceSolver solver(qp.n(), qp.m());
+  CompressedRows rows(qp.m(), 2 * qp.m());
+  ASSERT_TRUE(rows.assign(qp.C));
+  Eigen::VectorXd U1(qp.n()), U2(qp.n()), l1(qp.m()), l2(qp.m());
+  ASSERT_EQ(solver.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, U1, l1).status, QpStatus::kOptimal);
+  ASSERT_EQ(solver.solve(qp.H, qp.g, rows.view(), qp.lb, qp.ub, U2, l2).status, QpStatus::kOptimal);
+  EXPECT_EQ((U1 - U2).lpNorm<Eigen::Infinity>(), 0.0);
+  EXPECT_EQ((l1 - l2).lpNorm<Eigen::Infinity>(), 0.0);
+  CompressedRows small(qp.m(), qp.m());  // capacity below the nonzeros
+  EXPECT_FALSE(small.assign(qp.C));
+}
+
+TEST(LeastDistance, WarmStartsGiveTheColdSolution) {
+  std::mt19937 rng(31);
+  int right_iterations = 0, cold_iterations = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int n = 20 + 4 * trial, m = 2 * n;
+    const TestQp qp = test::random_feasible_qp(n, m, rng);
+    LeastDistanceSolver solver(n, m);
+    Eigen::VectorXd U_cold(n);
+    const QpInfo c = solver.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, U_cold);
+    ASSERT_EQ(c.status, QpStatus::kOptimal);
+    cold_iterations += c.iterations;
+    const std::vector<std::int8_t> ws(solver.working_set().begin(), solver.working_set().end());
+    auto warm_solve = [&](const std::vector<std::int8_t>& warm, const char* what) {
+      Eigen::VectorXd U(n);
+      const QpInfo info = solver.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, U, warm);
+      EXPECT_EQ(info.status, QpStatus::kOptimal) << what << " trial " << trial;
+      EXPECT_LT(relative_difference(U, U_cold), 1e-9) << what << " trial " << trial;
+      return info.iterations;
+    };
+    right_iterations += warm_solve(ws, "right");
+    std::vector<std::int8_t> shifted(m, 0);
+    for (int i = 0; i + 3 < m; ++i) shifted[i] = ws[i + 3];
+    warm_solve(shifted, "shifted");
+    std::vector<std::int8_t> wrong(m);
+    std::uniform_int_distribution<int> side(-1, 1);
+    for (auto& w : wrong) w = static_cast<std::int8_t>(side(rng));
+    warm_solve(wrong, "wrong");
+    warm_solve(std::vector<std::int8_t>(m, kRowAtUpper), "all upper");
+  }
+  EXPECT_LT(right_iterations * 20, cold_iterations) << "right " << right_iterations << " cold " << cold_iterations;
+}
+
+// The MPC's own QPs: `cmpc qp dump` writes each bench case's condensed QP with the MPC's solution
+// (now from the least-distance solver); the previous solver must find the same U.
+TEST(LeastDistance, BenchCaseQpsMatchThePreviousSolver) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "cmpc_ldp_bench_cases";
+  std::filesystem::create_directories(dir);
+  for (const char* name : {"stand", "trot", "bound", "gallop", "stand16"}) {
+    const std::string file = (dir / (std::string(name) + ".qp")).string();
+    const std::string command = std::string(CMPC_BINARY) + " qp dump --case " + name + " --out " + file + " > /dev/null";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    const QpProblem dump = read_qp(file);
+    ASSERT_TRUE(dump.U.has_value()) << name;
+    const TestQp qp{dump.H, dump.C, dump.g, dump.lb, dump.ub};
+    const Pair p = solve_both(qp);
+    ASSERT_EQ(p.previous.status, QpStatus::kOptimal) << name;
+    ASSERT_EQ(p.ldp.status, QpStatus::kOptimal) << name;
+    EXPECT_LT(relative_difference(p.U_ldp, p.U_previous), 1e-6) << name;
+    EXPECT_LT(relative_difference(*dump.U, p.U_previous), 1e-6) << name;
+    const QpInfo kkt = check_kkt(qp.H, qp.g, qp.C, qp.lb, qp.ub, p.U_ldp, p.lambda_ldp, 1e-7);
+    EXPECT_EQ(kkt.status, QpStatus::kOptimal) << name << " stat " << kkt.stationarity << " primal "
+                                              << kkt.primal_infeasibility << " comp " << kkt.complementarity;
+  }
+}
+
+}  // namespace
+}  // namespace cmpc
