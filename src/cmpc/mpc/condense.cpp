@@ -1,6 +1,7 @@
 #include "cmpc/mpc/condense.hpp"
 
 #include <limits>
+#include <type_traits>
 
 namespace cmpc {
 
@@ -60,44 +61,47 @@ void transition_nonzeros(const StateMat& A_d, CondenseWorkspace& ws) {
 
 // H(i, j) for one column block j with FJ stance feet (3 FJ columns), every i >= j:
 //   G_i = A^(i-j) B_j (forward), W_i = 2 L G_i + A' W_{i+1} (backward), H(i, j) = B_i' W_i,
-// each on 13 x 3FJ blocks with the sparse A - I. Writes the block and its transpose.
+// with the sparse A - I. G and W are held transposed (3FJ x 13): a state row is then a
+// contiguous column, so the sparse updates are short vector operations. Writes the block and
+// its transpose.
 template <int FJ>
 void hessian_column(const MpcParams& params, const HorizonModel& model, int j, CondenseWorkspace& ws,
                     CondensedQp& qp) {
-  using Block = Eigen::Matrix<double, kStateDim, 3 * FJ>;
+  using BlockT = Eigen::Matrix<double, 3 * FJ, kStateDim>;
   const VariableLayout& layout = qp.layout;
   const int k = model.horizon, nz = ws.transition_nonzeros;
   const int* tr = ws.transition_row.data();
   const int* tc = ws.transition_col.data();
   const double* tv = ws.transition_value.data();
-  const StateVec two_l = 2.0 * params.weights;
-  auto G = [&](int i) { return ws.G[i].leftCols<3 * FJ>(); };
-  G(j) = ws.B_compact[j].leftCols<3 * FJ>();
-  for (int i = j + 1; i < k; ++i) {
-    G(i) = G(i - 1);
-    for (int t = 0; t < nz; ++t) G(i).row(tr[t]) += tv[t] * G(i - 1).row(tc[t]);
+  const Eigen::Matrix<double, 1, kStateDim> two_l = 2.0 * params.weights.transpose();
+  auto Gt = [&](int i) { return ws.G_t[i].topRows<3 * FJ>(); };
+  Gt(j) = ws.B_compact_t[j].topRows<3 * FJ>();
+  for (int i = j + 1; i < k; ++i) {  // G_i = G_{i-1} + (A - I) G_{i-1}
+    Gt(i) = Gt(i - 1);
+    for (int t = 0; t < nz; ++t) Gt(i).col(tr[t]) += tv[t] * Gt(i - 1).col(tc[t]);
   }
-  Block W = two_l.asDiagonal() * G(k - 1);
-  Block T;
+  BlockT Wt = Gt(k - 1) * two_l.asDiagonal();
+  BlockT T;
   for (int i = k - 1; i >= j; --i) {
-    if (i < k - 1) {
-      T = W;  // W = 2 L G_i + W + (A - I)' W
-      W.noalias() += two_l.asDiagonal() * G(i);
-      for (int t = 0; t < nz; ++t) W.row(tc[t]) += tv[t] * T.row(tr[t]);
+    if (i < k - 1) {  // W = 2 L G_i + W + (A - I)' W
+      T = Wt;
+      Wt.noalias() += Gt(i) * two_l.asDiagonal();
+      for (int t = 0; t < nz; ++t) Wt.col(tc[t]) += tv[t] * T.col(tr[t]);
     }
     const int fi = layout.num_feet[i];
     if (fi == 0) continue;
     const int ri = layout.offset[i], cj = layout.offset[j];
-    auto write = [&](auto h) {
-      constexpr int kRowsI = decltype(h)::RowsAtCompileTime;
+    auto write = [&](const auto& h) {
+      constexpr int kRowsI = std::decay_t<decltype(h)>::RowsAtCompileTime;
       qp.H.block<kRowsI, 3 * FJ>(ri, cj) = h;
       if (i != j) qp.H.block<3 * FJ, kRowsI>(cj, ri) = h.transpose();
     };
+    const auto W = Wt.transpose();
     switch (fi) {
-      case 1: write(Eigen::Matrix<double, 3, 3 * FJ>(ws.B_compact_t[i].topRows<3>() * W)); break;
-      case 2: write(Eigen::Matrix<double, 6, 3 * FJ>(ws.B_compact_t[i].topRows<6>() * W)); break;
-      case 3: write(Eigen::Matrix<double, 9, 3 * FJ>(ws.B_compact_t[i].topRows<9>() * W)); break;
-      default: write(Eigen::Matrix<double, 12, 3 * FJ>(ws.B_compact_t[i].topRows<12>() * W)); break;
+      case 1: write(Eigen::Matrix<double, 3, 3 * FJ>(ws.B_compact_t[i].topRows<3>().lazyProduct(W))); break;
+      case 2: write(Eigen::Matrix<double, 6, 3 * FJ>(ws.B_compact_t[i].topRows<6>().lazyProduct(W))); break;
+      case 3: write(Eigen::Matrix<double, 9, 3 * FJ>(ws.B_compact_t[i].topRows<9>().lazyProduct(W))); break;
+      default: write(Eigen::Matrix<double, 12, 3 * FJ>(ws.B_compact_t[i].topRows<12>().lazyProduct(W))); break;
     }
   }
 }
@@ -131,17 +135,17 @@ void condense_gradient(const MpcParams& params, const HorizonModel& model, const
   // Free response A^(i+1) x0, and s_i = L e_i + A' s_{i+1} with e_i = x_free_i - x_ref_i.
   StateVec x = x0;
   for (int i = 0; i < k; ++i) {
-    x = model.A_d * x;
+    x = model.A_d.lazyProduct(x).eval();
     ws.x_free[i] = x;
   }
   StateVec s = StateVec::Zero();
   for (int i = k - 1; i >= 0; --i) {
     const StateVec e = ws.x_free[i] - x_ref[i];
-    const StateVec s_next = model.A_d.transpose() * s;
+    const StateVec s_next = model.A_d.transpose().lazyProduct(s);
     s = params.weights.cwiseProduct(e) + s_next;
     const int rows = 3 * layout.num_feet[i];
     if (rows == 0) continue;
-    const Eigen::Matrix<double, 3 * kNumLegs, 1> gi = 2.0 * ws.B_compact[i].transpose() * s;
+    const Eigen::Matrix<double, 3 * kNumLegs, 1> gi = 2.0 * ws.B_compact_t[i].lazyProduct(s);
     qp.g.segment(layout.offset[i], rows) = gi.head(rows);
   }
 }

@@ -59,7 +59,7 @@ inline constexpr int kRowsPerFoot = 5;
 struct CondenseWorkspace {
   std::array<InputMat, kMaxHorizon> B_compact{};  ///< stance columns of B_d[n], left-aligned
   std::array<Eigen::Matrix<double, 3 * kNumLegs, kStateDim>, kMaxHorizon> B_compact_t{};  ///< transposes
-  std::array<InputMat, kMaxHorizon> G{};          ///< A^(i-j) B_compact[j] for the current j
+  std::array<Eigen::Matrix<double, 3 * kNumLegs, kStateDim>, kMaxHorizon> G_t{};  ///< (A^(i-j) B_compact[j])' for the current j
   std::array<StateVec, kMaxHorizon> x_free{};     ///< A^(i+1) x0
   int transition_nonzeros = 0;                    ///< nonzeros of A_d - I, listed below
   std::array<int, kStateDim * kStateDim> transition_row{};

@@ -70,7 +70,7 @@ void ConvexMpc::build_horizon_model(const MpcInput& in) {
     const double yaw = (n == 0) ? in.x0[kTheta + 2] : in.x_ref[n - 1][kTheta + 2];
     const InputMat b_c = srbd_B_continuous(params_.body, yaw, in.r_world_m[n]);
     // B_c's nonzero rows are omega_dot and pddot (eq. 16): 13 x 6 times 6 x 12
-    model_.B_d[n].noalias() = integrator.middleCols<6>(kOmega) * b_c.middleRows<6>(kOmega);
+    model_.B_d[n].noalias() = integrator.middleCols<6>(kOmega).lazyProduct(b_c.middleRows<6>(kOmega));
   }
 }
 
