@@ -14,9 +14,11 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPdTolerance = 1e-14;
 // Dual-direction entries below this (relative to max |r|) count as zero in the ratio test.
 constexpr double kRatioTolerance = 1e-14;
-// Panel width of the blocked Cholesky: measured fastest for n = 60..192 on the target machine
-// (Eigen's LLT picks n/8 rounded to 16, i.e. 8 here, and was 1.3-1.5x slower).
+// Panel width of the blocked Cholesky, measured on the target machine: 24 fastest for n = 120..192,
+// 32 for n <= 64 (Eigen's LLT picks n/8 rounded to 16, i.e. 8 here, and was 1.3-1.5x slower).
 constexpr int kCholeskyBlock = 24;
+constexpr int kCholeskyBlockSmall = 32;
+constexpr int kSmallCholesky = 64;
 
 // Unblocked left-looking Cholesky of a small diagonal block in place (lower). False when a
 // pivot is not positive (or not a number).
@@ -40,8 +42,9 @@ bool cholesky_unblocked(Eigen::Ref<Eigen::MatrixXd> A) {
 // lower triangle with one symmetric rank-b product.
 bool cholesky_blocked(Eigen::Ref<Eigen::MatrixXd> A) {
   const int n = static_cast<int>(A.rows());
-  for (int k = 0; k < n; k += kCholeskyBlock) {
-    const int b = std::min(kCholeskyBlock, n - k), rest = n - k - b;
+  const int block = n <= kSmallCholesky ? kCholeskyBlockSmall : kCholeskyBlock;
+  for (int k = 0; k < n; k += block) {
+    const int b = std::min(block, n - k), rest = n - k - b;
     if (!cholesky_unblocked(A.block(k, k, b, b))) return false;
     if (rest == 0) break;
     const auto A11 = A.block(k, k, b, b);
