@@ -51,3 +51,4 @@ locomotion:
   max_position_error_m: 0.10        # the x-y reference starts at most this far from the body
   min_replan_interval_s: 0.005       # re-plan at once on a touch-down or lift-off, at most this often
   pitch_follows_slope: 1.0          # 0: level body (paper); 1: pitch with the ground the feet feel
+  footholds_follow_slope: 1.0       # 0: footholds at the ground height under the COM; 1: on the felt plane

@@ -166,7 +166,7 @@ void LocomotionController::plan_footholds(const BodyState& state) {
   std::array<Vec3, kNumLegs> footholds;
   cmpc::plan_footholds(scheduler_.gait(), scheduler_.phase(), config_.footholds, nominal, state, motion_command(),
                        command_.body_height_m, ground_z_m_ + robot_.foot_radius_m - config_.leg.touchdown_depth_m, robot_.gravity_mps2, footholds,
-                       ground_slope_);
+                       ground_slope_ * config_.locomotion.footholds_follow_slope);
   for (int leg = 0; leg < kNumLegs; ++leg) legs_[leg].foothold_world_m = footholds[leg];
 }
 
