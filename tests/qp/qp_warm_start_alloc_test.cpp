@@ -3,10 +3,6 @@
 // the override is harmless to every other test of the binary).
 #include <gtest/gtest.h>
 
-// The replacement operator delete frees what the replacement operator new mallocs; GCC 12 does
-// not see through the replacement and warns at inlined call sites of this file.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
 #include <cstdlib>
 #include <new>
 #include <random>
@@ -15,42 +11,14 @@
 #include "cmpc/qp/dual_active_set.hpp"
 #include "cmpc/qp/interior_point.hpp"
 #include "qp_test_problems.hpp"
-
-namespace {
-thread_local bool g_count_allocations = false;
-thread_local long g_allocations = 0;
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (g_count_allocations) ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  if (g_count_allocations) ++g_allocations;
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept { return operator new(size, tag); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "support/allocation_counter.hpp"
 
 namespace cmpc {
 namespace {
 
 using test::TestQp;
 
-class AllocationCounter {
- public:
-  AllocationCounter() {
-    g_allocations = 0;
-    g_count_allocations = true;
-  }
-  ~AllocationCounter() { g_count_allocations = false; }
-  long count() const { return g_allocations; }
-};
+using test::AllocationCounter;
 
 TEST(QpAllocation, CounterSeesAllocations) {  // the test below can fail
   long count = 0;
