@@ -152,7 +152,12 @@ void Simulation::set_push(const Vec3& force_world_N, const Vec3& point_body_m) {
 
 TickStatus Simulation::tick() {
   for (int k = 0; k < substeps_; ++k) {
-    mj_step(model_.get(), data_.get());
+    try {
+      mj_step(model_.get(), data_.get());
+    } catch (const MujocoError& e) {  // an error inside the step: the state is not to be trusted
+      if (warnings_.size() < 20) warnings_.push_back(e.what());
+      return TickStatus::kDiverged;
+    }
     const bool bad = data_->warning[mjWARN_BADQACC].number > 0 || data_->warning[mjWARN_BADQVEL].number > 0 ||
                      data_->warning[mjWARN_BADQPOS].number > 0;
     for (const std::string& w : take_mujoco_warnings())

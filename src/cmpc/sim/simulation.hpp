@@ -68,8 +68,9 @@ class Simulation {
   /// to release. Held until changed.
   void set_push(const Vec3& force_world_N, const Vec3& point_body_m);
 
-  /// Advances one controller period. kDiverged when MuJoCo reports bad accelerations or the
-  /// state is not finite (MuJoCo would silently reset itself).
+  /// Advances one controller period. kDiverged when MuJoCo reports bad accelerations, the state
+  /// is not finite (MuJoCo would silently reset itself) or MuJoCo raised an error (recorded in
+  /// warnings()).
   TickStatus tick();
 
   /// True when the trunk box touches anything (terrain or debris).

@@ -99,4 +99,8 @@ class Terrain {
   double floor_z_m_ = 0.0;
 };
 
+/// The terrain height under (x, y), world frame (Terrain::height): what fall detection and the
+/// tests use.
+inline double terrain_height(const Terrain& terrain, double x, double y) { return terrain.height(x, y); }
+
 }  // namespace cmpc::sim
