@@ -1,5 +1,6 @@
 #include "cmpc/robot/yaml_fields.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -87,8 +88,12 @@ void YamlMap::check_keys(std::initializer_list<const char*> allowed) const {
 }
 
 void YamlMap::check_keys(const std::vector<std::string>& allowed) const {
+  std::vector<std::string> seen;
   for (const auto& kv : node_) {
     const std::string key = kv.first.as<std::string>();
+    if (std::find(seen.begin(), seen.end(), key) != seen.end())
+      throw YamlError(file_, field(key), "duplicate key (only one value is allowed)", yaml_line(kv.first));
+    seen.push_back(key);
     bool ok = false;
     for (const auto& a : allowed) ok = ok || (a == key);
     if (ok) continue;

@@ -221,9 +221,11 @@ void flatten(const YAML::Node& n, const std::string& prefix, const std::string& 
       if (!n[i].IsScalar()) throw YamlError(file, prefix, "expected a list of scalars", yaml_line(n));
       s += (i ? ", " : "") + n[i].Scalar();
     }
-    out[prefix.substr(1)] = s + "]";
+    if (!out.emplace(prefix.substr(1), s + "]").second)
+      throw YamlError(file, "controller_overrides" + prefix, "duplicate key", yaml_line(n));
   } else if (n.IsScalar()) {
-    out[prefix.substr(1)] = n.Scalar();
+    if (!out.emplace(prefix.substr(1), n.Scalar()).second)
+      throw YamlError(file, "controller_overrides" + prefix, "duplicate key", yaml_line(n));
   } else {
     throw YamlError(file, "controller_overrides" + prefix, "expected a value", yaml_line(n));
   }
