@@ -34,7 +34,7 @@
 <body name="FR_shank" pos="0 0 -0.342">
 <joint name="FR_knee" type="hinge" axis="0 -1 0" range="0 2.95" armature="0.068" damping="0.1" frictionloss="1"/><inertial pos="0.025 -0.004 -0.049" mass="0.902" fullinertia="0.0205 0.0244 0.005 0 0 0"/>
 <geom class="visual" type="capsule" size="0.018" fromto="0 0 0 0 0 -0.345"/>
-<geom name="FR_foot" class="robot_collision" type="sphere" size="0.02" pos="0 0 -0.345" friction="0.8 0.005 0.0001"/>
+<geom name="FR_foot" class="robot_collision" contype="3" type="sphere" size="0.02" pos="0 0 -0.345" friction="0.8 0.005 0.0001"/>
 <site name="FR_foot" pos="0 0 -0.345" size="0.005"/>
 </body>
 </body>
@@ -51,7 +51,7 @@
 <body name="FL_shank" pos="0 0 -0.342">
 <joint name="FL_knee" type="hinge" axis="0 -1 0" range="0 2.95" armature="0.068" damping="0.1" frictionloss="1"/><inertial pos="0.025 0.004 -0.049" mass="0.902" fullinertia="0.0205 0.0244 0.005 0 0 0"/>
 <geom class="visual" type="capsule" size="0.018" fromto="0 0 0 0 0 -0.345"/>
-<geom name="FL_foot" class="robot_collision" type="sphere" size="0.02" pos="0 0 -0.345" friction="0.8 0.005 0.0001"/>
+<geom name="FL_foot" class="robot_collision" contype="3" type="sphere" size="0.02" pos="0 0 -0.345" friction="0.8 0.005 0.0001"/>
 <site name="FL_foot" pos="0 0 -0.345" size="0.005"/>
 </body>
 </body>
@@ -68,7 +68,7 @@
 <body name="HR_shank" pos="0 0 -0.342">
 <joint name="HR_knee" type="hinge" axis="0 -1 0" range="0 2.95" armature="0.068" damping="0.1" frictionloss="1"/><inertial pos="0.025 -0.004 -0.049" mass="0.902" fullinertia="0.0205 0.0244 0.005 0 0 0"/>
 <geom class="visual" type="capsule" size="0.018" fromto="0 0 0 0 0 -0.345"/>
-<geom name="HR_foot" class="robot_collision" type="sphere" size="0.02" pos="0 0 -0.345" friction="0.8 0.005 0.0001"/>
+<geom name="HR_foot" class="robot_collision" contype="3" type="sphere" size="0.02" pos="0 0 -0.345" friction="0.8 0.005 0.0001"/>
 <site name="HR_foot" pos="0 0 -0.345" size="0.005"/>
 </body>
 </body>
@@ -85,7 +85,7 @@
 <body name="HL_shank" pos="0 0 -0.342">
 <joint name="HL_knee" type="hinge" axis="0 -1 0" range="0 2.95" armature="0.068" damping="0.1" frictionloss="1"/><inertial pos="0.025 0.004 -0.049" mass="0.902" fullinertia="0.0205 0.0244 0.005 0 0 0"/>
 <geom class="visual" type="capsule" size="0.018" fromto="0 0 0 0 0 -0.345"/>
-<geom name="HL_foot" class="robot_collision" type="sphere" size="0.02" pos="0 0 -0.345" friction="0.8 0.005 0.0001"/>
+<geom name="HL_foot" class="robot_collision" contype="3" type="sphere" size="0.02" pos="0 0 -0.345" friction="0.8 0.005 0.0001"/>
 <site name="HL_foot" pos="0 0 -0.345" size="0.005"/>
 </body>
 </body>

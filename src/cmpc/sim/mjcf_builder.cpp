@@ -66,7 +66,7 @@ std::string leg_xml(const RobotModel& r, int leg, double foot_friction) {
     << joint_xml(r, L + "_knee", kKnee) << inertial_xml(link(kKnee)) << "\n"
     << "<geom class=\"visual\" type=\"capsule\" size=\"0.018\" fromto=\"0 0 0 0 0 " << mjcf_number(-r.shank_m)
     << "\"/>\n"
-    << "<geom name=\"" << L << "_foot\" class=\"robot_collision\" type=\"sphere\" size=\""
+    << "<geom name=\"" << L << "_foot\" class=\"robot_collision\" contype=\"3\" type=\"sphere\" size=\""
     << mjcf_number(r.foot_radius_m) << "\" pos=\"0 0 " << mjcf_number(-r.shank_m) << "\" friction=\""
     << mjcf_number(foot_friction) << " 0.005 0.0001\"/>\n"
     << "<site name=\"" << L << "_foot\" pos=\"0 0 " << mjcf_number(-r.shank_m) << "\" size=\"0.005\"/>\n"

@@ -7,8 +7,9 @@
 // joints L_abad (axis +x), L_hip (-y), L_knee (-y) (conventions: src/cmpc/robot/robot_model.hpp),
 // rotor bodies L_abad_rotor (on the trunk) and L_hip_rotor, L_knee_rotor (on L_abad), a sphere
 // geom and site L_foot at the shank's end; one torque motor per joint (gear 1, ctrlrange +-limit),
-// in joint_index order. Robot geoms use contype 1 / conaffinity 0 (no self-collision), terrain
-// geoms contype 1 / conaffinity 1.
+// in joint_index order. Contact bits (no self-collision): trunk contype 1 / conaffinity 0, feet
+// contype 3 / conaffinity 0; terrain geoms 1 / 1, heightfields 2 / 2 (feet and loose debris touch
+// them, the trunk does not), loose debris 3 / 3.
 #include <string>
 
 #include "cmpc/math/types.hpp"

@@ -276,7 +276,9 @@ std::string Terrain::world_xml() const {
   s << profile_xml();
   for (std::size_t i = 0; i < rough_.size(); ++i) {
     const RoughPatch& p = rough_[i];
-    s << "<geom name=\"rough_geom" << i << "\" class=\"terrain\" type=\"hfield\" hfield=\""
+    // contact bits 2: the feet and loose debris touch heightfields, the trunk box does not (its
+    // box-heightfield tests are costly; a trunk that low is a fall by height anyway)
+    s << "<geom name=\"rough_geom" << i << "\" class=\"terrain\" contype=\"2\" conaffinity=\"2\" type=\"hfield\" hfield=\""
       << hfield_name(static_cast<int>(i)) << "\" pos=\""
       << mjcf_vec(Vec3(0.5 * (p.x0 + p.x1), 0.5 * (p.y0 + p.y1), p.base_z_m)) << "\"/>\n";
   }
@@ -291,7 +293,7 @@ std::string Terrain::world_xml() const {
     const double volume = 8.0 * b.half_size_m[0] * b.half_size_m[1] * b.half_size_m[2];
     s << "<body name=\"" << name << "\" pos=\"" << mjcf_vec(Vec3(b.center_m[0], b.center_m[1], b.center_m[2] + 0.002))
       << "\" axisangle=\"0 0 1 " << mjcf_number(b.yaw_rad) << "\"><freejoint/>"
-      << "<geom class=\"terrain\" type=\"box\" size=\""
+      << "<geom class=\"terrain\" contype=\"3\" conaffinity=\"3\" type=\"box\" size=\""
       << mjcf_vec(Vec3(b.half_size_m[0], b.half_size_m[1], b.half_size_m[2])) << "\" mass=\""
       << mjcf_number(400.0 * volume) << "\" rgba=\"0.6 0.45 0.3 1\"/></body>\n";
   }

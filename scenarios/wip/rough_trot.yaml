@@ -1,0 +1,19 @@
+name: rough_trot
+description: "Trot at 0.5 m/s over 3 cm rough ground"
+robot: cheetah3
+duration_s: 10
+seed: 1
+estimator: ground_truth
+initial: lying
+terrain:
+  features:
+    - {type: rough, amplitude_m: 0.03, region_m: [1.0, 8.0, -1.5, 1.5], seed: 4}
+commands:
+  - {t_s: 0.0, gait: stand}
+  - {t_s: 2.0, gait: trot}
+  - {t_s: 2.5, vx_mps: 0.5, ramp_s: 1.0}
+expect:
+  no_fall: true
+  max_abs_roll_deg: 10
+  max_abs_pitch_deg: 10
+  min_x_m: 3.0
