@@ -95,10 +95,13 @@ int run_suite(const std::string& dir) {
     scenario::RunResult r;
     const int rc = run_one(a, false, &r);
     std::string failed;
-    for (const auto& c : r.checks)
-      if (!c.passed) failed += (failed.empty() ? "" : ", ") + c.name;
+    for (const auto& c : r.checks) {
+      if (c.passed) continue;
+      if (!failed.empty()) failed += ", ";
+      failed += c.name;
+    }
     if (rc == kExitBadInput) failed = "bad input (see above)";
-    if (r.diverged) failed = "diverged" + (failed.empty() ? "" : ", " + failed);
+    if (r.diverged) failed = failed.empty() ? std::string("diverged") : "diverged, " + failed;
     const char* result = rc == kExitOk ? "passed" : rc == kExitBadInput ? "BAD INPUT" : "FAILED";
     std::cout << " " << result << "\n";
     failures += rc != kExitOk;

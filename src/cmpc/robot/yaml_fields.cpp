@@ -98,7 +98,10 @@ void YamlMap::check_keys(const std::vector<std::string>& allowed) const {
     for (const auto& a : allowed) ok = ok || (a == key);
     if (ok) continue;
     std::string list;
-    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    for (const auto& a : allowed) {
+      if (!list.empty()) list += ", ";
+      list += a;
+    }
     throw YamlError(file_, field(key), "unknown key; expected one of: " + list, yaml_line(kv.first));
   }
 }

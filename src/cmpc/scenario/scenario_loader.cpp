@@ -126,7 +126,10 @@ CommandEntry read_command(const YamlMap& m) {
     c.gait = parse_gait(name);
     if (!c.gait) {
       std::string list;
-      for (auto n : kGaitNames) list += (list.empty() ? "" : ", ") + std::string(n);
+      for (auto n : kGaitNames) {
+        if (!list.empty()) list += ", ";
+        list += n;
+      }
       m.fail("gait", "unknown gait '" + name + "'; expected one of: " + list);
     }
   }
@@ -219,7 +222,8 @@ void flatten(const YAML::Node& n, const std::string& prefix, const std::string& 
     std::string s = "[";
     for (std::size_t i = 0; i < n.size(); ++i) {
       if (!n[i].IsScalar()) throw YamlError(file, prefix, "expected a list of scalars", yaml_line(n));
-      s += (i ? ", " : "") + n[i].Scalar();
+      if (i) s += ", ";
+      s += n[i].Scalar();
     }
     if (!out.emplace(prefix.substr(1), s + "]").second)
       throw YamlError(file, "controller_overrides" + prefix, "duplicate key", yaml_line(n));
