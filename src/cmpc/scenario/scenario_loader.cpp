@@ -272,7 +272,8 @@ void apply_assignment(YAML::Node root, const std::string& file, const std::strin
     const std::string idx_text = match[2];
     for (auto it = std::sregex_iterator(idx_text.begin(), idx_text.end(), idx); it != std::sregex_iterator(); ++it)
       indices.push_back(std::stoul((*it)[1]));
-    done += (done.empty() ? "" : ".") + std::string(match[1]);
+    if (!done.empty()) done += '.';
+    done += match[1].str();
     if (cur.IsDefined() && !cur.IsNull() && !cur.IsMap()) throw YamlError(file, key, "--set: " + done + " is not a mapping");
     if (last_part && indices.empty()) {
       cur[std::string(match[1])] = value;
