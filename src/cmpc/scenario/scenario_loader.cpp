@@ -283,7 +283,9 @@ void apply_assignment(YAML::Node root, const std::string& file, const std::strin
     for (std::size_t k = 0; k < indices.size(); ++k) {
       if (!next.IsSequence() || indices[k] >= next.size())
         throw YamlError(file, key, "--set: " + done + " has no entry [" + std::to_string(indices[k]) + "]");
-      done += "[" + std::to_string(indices[k]) + "]";
+      done += '[';
+      done += std::to_string(indices[k]);
+      done += ']';
       if (last_part && k + 1 == indices.size()) {
         next[indices[k]] = value;
         return;
