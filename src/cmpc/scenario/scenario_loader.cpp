@@ -272,7 +272,8 @@ void apply_assignment(YAML::Node root, const std::string& file, const std::strin
     const std::string idx_text = match[2];
     for (auto it = std::sregex_iterator(idx_text.begin(), idx_text.end(), idx); it != std::sregex_iterator(); ++it)
       indices.push_back(std::stoul((*it)[1]));
-    done += (done.empty() ? "" : ".") + std::string(match[1]);
+    if (!done.empty()) done += '.';
+    done += match[1].str();
     if (cur.IsDefined() && !cur.IsNull() && !cur.IsMap()) throw YamlError(file, key, "--set: " + done + " is not a mapping");
     if (last_part && indices.empty()) {
       cur[std::string(match[1])] = value;
@@ -282,7 +283,9 @@ void apply_assignment(YAML::Node root, const std::string& file, const std::strin
     for (std::size_t k = 0; k < indices.size(); ++k) {
       if (!next.IsSequence() || indices[k] >= next.size())
         throw YamlError(file, key, "--set: " + done + " has no entry [" + std::to_string(indices[k]) + "]");
-      done += "[" + std::to_string(indices[k]) + "]";
+      done += '[';
+      done += std::to_string(indices[k]);
+      done += ']';
       if (last_part && k + 1 == indices.size()) {
         next[indices[k]] = value;
         return;
