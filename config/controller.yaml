@@ -36,6 +36,7 @@ footholds:
   velocity_feedback_gain_s: 0.10
   centripetal_gain: 1.0
   max_step_from_hip_m: 0.30
+  max_rise_above_feet_m: 1.0        # footholds no higher than the highest stance foot + this (blind stairs)
 
 # Proprioceptive contact detection (src/cmpc/estimate/contact_detector.hpp).
 contact:

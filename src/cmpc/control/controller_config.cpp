@@ -93,10 +93,11 @@ ControllerConfig load_controller_config(const std::string& config_dir,
 
   const std::string fh = path + ": footholds";
   const YAML::Node f = root["footholds"];
-  only_keys(f, {"velocity_feedback_gain_s", "centripetal_gain", "max_step_from_hip_m"}, fh);
+  only_keys(f, {"velocity_feedback_gain_s", "centripetal_gain", "max_step_from_hip_m", "max_rise_above_feet_m"}, fh);
   c.footholds.velocity_feedback_gain_s = number(f, "velocity_feedback_gain_s", fh, 0.0, 1.0);
   c.footholds.centripetal_gain = number(f, "centripetal_gain", fh, 0.0, 5.0);
   c.footholds.max_step_from_hip_m = number(f, "max_step_from_hip_m", fh, 0.01, 1.0);
+  c.footholds.max_rise_above_feet_m = number(f, "max_rise_above_feet_m", fh, 0.0, 1.0);
 
   const std::string ct = path + ": contact";
   const YAML::Node k = root["contact"];

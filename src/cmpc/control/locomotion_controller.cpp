@@ -167,7 +167,16 @@ void LocomotionController::plan_footholds(const BodyState& state) {
   cmpc::plan_footholds(scheduler_.gait(), scheduler_.phase(), config_.footholds, nominal, state, motion_command(),
                        command_.body_height_m, ground_z_m_ + robot_.foot_radius_m - config_.leg.touchdown_depth_m, robot_.gravity_mps2, footholds,
                        ground_slope_ * config_.locomotion.footholds_follow_slope);
-  for (int leg = 0; leg < kNumLegs; ++leg) legs_[leg].foothold_world_m = footholds[leg];
+  // Blind: no foothold is planned higher than the highest foot on the ground by more than
+  // max_rise_above_feet_m (the felt plane extrapolates a staircase past its top landing).
+  double highest = -1e9;
+  for (const LegState& l : legs_)
+    if (l.contact) highest = std::max(highest, l.p_foot_world_m.z());
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    legs_[leg].foothold_world_m = footholds[leg];
+    if (highest > -1e8)
+      legs_[leg].foothold_world_m.z() = std::min(footholds[leg].z(), highest + config_.footholds.max_rise_above_feet_m);
+  }
 }
 
 void LocomotionController::run_mpc(const BodyState& state) {
