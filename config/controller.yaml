@@ -36,7 +36,7 @@ footholds:
   velocity_feedback_gain_s: 0.10
   centripetal_gain: 1.0
   max_step_from_hip_m: 0.30
-  max_rise_above_feet_m: 1.0        # footholds no higher than the highest stance foot + this (blind stairs)
+  max_rise_above_feet_m: 0.0        # footholds no higher than the highest stance foot + this (blind stairs)
 
 # Proprioceptive contact detection (src/cmpc/estimate/contact_detector.hpp).
 contact:
@@ -53,3 +53,4 @@ locomotion:
   min_replan_interval_s: 0.005       # re-plan at once on a touch-down or lift-off, at most this often
   pitch_follows_slope: 1.0          # 0: level body (paper); 1: pitch with the ground the feet feel
   footholds_follow_slope: 1.0       # 0: footholds at the ground height under the COM; 1: on the felt plane
+  max_pitch_reference_deg: 25.0     # clamp of the slope-following pitch reference

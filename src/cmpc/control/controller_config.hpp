@@ -33,7 +33,8 @@ struct LocomotionParams {
   double max_position_error_m = 0.1;
   double min_replan_interval_s = 0.005;
   double pitch_follows_slope = 1.0;
-  double footholds_follow_slope = 1.0;  ///< 0: footholds at the ground under the COM; 1: on the felt plane  ///< 0: level body (the paper); 1: pitch with the felt ground
+  double footholds_follow_slope = 1.0;
+  double max_pitch_reference_deg = 30.0;  ///< clamp of the slope-following pitch reference  ///< 0: footholds at the ground under the COM; 1: on the felt plane  ///< 0: level body (the paper); 1: pitch with the felt ground
 };
 
 struct ControllerConfig {

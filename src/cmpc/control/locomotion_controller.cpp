@@ -155,7 +155,9 @@ BodyMotionCommand LocomotionController::motion_command() const {
   cmd.v_heading_mps = Vec3(command_.vx_mps, command_.vy_mps, 0.0);
   cmd.yaw_rate_radps = command_.yaw_rate_radps;
   cmd.z_world_m = ground_z_m_ + command_.body_height_m;
-  cmd.pitch_rad = -std::atan(ground_slope_) * config_.locomotion.pitch_follows_slope;  // nose up when climbing
+  const double max_pitch = config_.locomotion.max_pitch_reference_deg * std::numbers::pi / 180.0;
+  cmd.pitch_rad = std::clamp(-std::atan(ground_slope_) * config_.locomotion.pitch_follows_slope, -max_pitch,
+                             max_pitch);  // nose up when climbing
   return cmd;
 }
 
