@@ -36,6 +36,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(mujoco 2.2 REQUIRED CONFIG)
+find_package(glfw3 3.3 REQUIRED)   # the viewer's window; off-screen GL (EGL, OSMesa) is opened with dlopen
 
 # --- the controller library: every stage folder, no simulator -------------------------------
 set(CMPC_STAGES math qp mpc robot gait plan control estimate util)
@@ -54,7 +55,7 @@ file(GLOB CMPC_SIM_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/src/cmpc/sim/*.cpp ${CMAKE_SOURCE_DIR}/src/cmpc/scenario/*.cpp)
 if(CMPC_SIM_SOURCES)
   add_library(cmpc_sim STATIC ${CMPC_SIM_SOURCES})
-  target_link_libraries(cmpc_sim PUBLIC cmpc_core mujoco::mujoco nlohmann_json::nlohmann_json)
+  target_link_libraries(cmpc_sim PUBLIC cmpc_core mujoco::mujoco nlohmann_json::nlohmann_json glfw ${CMAKE_DL_LIBS})
 else()
   add_library(cmpc_sim INTERFACE)
   target_link_libraries(cmpc_sim INTERFACE cmpc_core mujoco::mujoco nlohmann_json::nlohmann_json)

@@ -3,14 +3,18 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "app/command_registry.hpp"
+#include "app/plot_command.hpp"
 #include "cmpc/control/controller_factory.hpp"
 #include "cmpc/robot/yaml_fields.hpp"
 #include "cmpc/scenario/runner.hpp"
 #include "cmpc/scenario/scenario_loader.hpp"
+#include "cmpc/scenario/video_recorder.hpp"
 #include "cmpc/sim/mujoco_model.hpp"
 
 namespace cmpc::app {
@@ -24,7 +28,18 @@ struct RunArgs {
   std::vector<std::string> sets;
   double log_hz = 1000.0;
   bool deterministic = false;
+  bool plots = false;             ///< --plots: DIR/plots/*.png after the run
+  std::string video;              ///< --video FILE.mp4
+  int video_width = 640, video_height = 480;
 };
+
+/// "WxH" -> width, height (even, 16..4096); false when malformed.
+bool parse_size(const std::string& s, int& w, int& h) {
+  char x = 0, extra = 0;
+  std::istringstream in(s);
+  if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra)) return false;
+  return w >= 16 && h >= 16 && w <= 4096 && h <= 4096 && w % 2 == 0 && h % 2 == 0;
+}
 
 /// Runs one scenario file; returns the exit code (0 passed, 1 failed, 2 bad input).
 int run_one(const RunArgs& a, bool print, scenario::RunResult* result_out = nullptr) {
@@ -35,13 +50,36 @@ int run_one(const RunArgs& a, bool print, scenario::RunResult* result_out = null
     if (a.seed >= 0) opt.seed = static_cast<std::uint64_t>(a.seed);
     opt.log_hz = a.log_hz;
     opt.deterministic_log = a.deterministic;
+    std::unique_ptr<scenario::VideoRecorder> video;
+    if (!a.video.empty()) {
+      video = std::make_unique<scenario::VideoRecorder>(
+          scenario::VideoOptions{a.video, a.video_width, a.video_height, 30, sc.duration_s, print});
+      opt.on_tick = video->hook();
+    }
     const scenario::RunResult r = scenario::run_scenario(sc, opt);
+    if (video) video->finish();
     if (print) std::cout << scenario::format_human_summary(sc, r) << std::flush;
+    if (video && print)
+      std::cout << "  video: " << a.video << " (" << video->frames() << " frames at 30 fps, " << a.video_width << "x"
+                << a.video_height << ", rendered at " << std::fixed << std::setprecision(1) << video->render_fps()
+                << " fps)\n";
     if (result_out) *result_out = r;
+    if (a.plots) {
+      PlotOptions po;
+      po.quiet = true;
+      const int rc = write_plots(r.out_dir, po);
+      if (rc != kExitOk) {
+        std::cerr << "cmpc: the plots of " << r.out_dir << " failed (see above)\n";
+        return kExitFailed;
+      }
+    }
     return r.passed ? kExitOk : kExitFailed;
   } catch (const YamlError& e) {
     std::cerr << "cmpc: bad input: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const sim::RenderError& e) {
+    std::cerr << "cmpc: --video " << a.video << ": " << e.what() << "\n";
+    return kExitFailed;
   } catch (const sim::MujocoError& e) {
     std::cerr << "cmpc: " << a.scenario << ": " << e.what() << "\n";
     return kExitFailed;
@@ -63,8 +101,22 @@ void add_run(CLI::App& app, int* exit_code) {
       ->check(CLI::Range(0.001, 1000.0));
   run->add_flag("--deterministic", args->deterministic,
                 "write 0 in the timing column (mpc_solve_us) so log.csv is byte-identical across runs");
-  run->footer("Exit status: 0 every expectation held, 1 an expectation failed, 2 bad input.");
-  run->callback([args, exit_code] { *exit_code = run_one(*args, true); });
+  run->add_flag("--plots", args->plots, "write PNG figures of the run to DIR/plots/ (as `cmpc plot DIR`)");
+  run->add_option("--video", args->video, "render a video (30 fps, camera following the trunk) to FILE.mp4; "
+                                          "off-screen (EGL or OSMesa), needs ffmpeg");
+  auto size = std::make_shared<std::string>("640x480");
+  run->add_option("--video-size", *size, "video frame size WxH, even numbers (default 640x480)");
+  run->footer("Exit status: 0 every expectation held, 1 an expectation failed (or the video or plots failed), "
+              "2 bad input.");
+  run->callback([args, size, exit_code] {
+    if (!parse_size(*size, args->video_width, args->video_height)) {
+      std::cerr << "cmpc: bad input: --video-size " << *size << ": expected WxH, even numbers from 16 to 4096 "
+                << "(e.g. 640x480)\n";
+      *exit_code = kExitBadInput;
+      return;
+    }
+    *exit_code = run_one(*args, true);
+  });
 }
 
 std::string pad(const std::string& s, std::size_t n) { return s.size() >= n ? s : s + std::string(n - s.size(), ' '); }

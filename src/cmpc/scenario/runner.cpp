@@ -309,6 +309,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
       }
     }
     if (r.fell && t >= r.fall_time_s + kRunOnAfterFall_s) break;
+    if (opt.on_tick) opt.on_tick(sim, {t, &command, &truth, &telemetry});
     if (sim.tick() == sim::TickStatus::kDiverged) {
       r.diverged = true;
       break;
@@ -323,6 +324,8 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   r.passed = !r.diverged && (r.completed || r.fell) &&
              std::all_of(r.checks.begin(), r.checks.end(), [](const CheckResult& c) { return c.passed; });
   r.summary = summary_json(sc, m, r, seed, sim.warnings());
+  r.summary["limits"] = {{"joint_torque_Nm", robot.joint_torque_limit_Nm},
+                         {"joint_velocity_radps", robot.joint_velocity_limit_radps}};  // for the plots
 
   r.out_dir = opt.out_dir.empty() ? "out/" + sc.name : opt.out_dir;
   std::error_code ec;

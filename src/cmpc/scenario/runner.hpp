@@ -9,19 +9,37 @@
 // start for `initial: standing`. A run stops 0.5 s after a fall, or at a divergence.
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "cmpc/scenario/scenario.hpp"
 
+namespace cmpc::sim {
+class Simulation;
+}
+
 namespace cmpc::scenario {
+
+/// What the run loop shows a per-tick hook: the state at t_s (before the step) and what the
+/// controller made of it.
+struct TickView {
+  double t_s = 0.0;
+  const OperatorCommand* command = nullptr;
+  const BodyState* truth = nullptr;
+  const ControllerTelemetry* telemetry = nullptr;
+};
+
+/// Called once per controller tick, outside Controller::tick (e.g. to render a video frame).
+using TickHook = std::function<void(sim::Simulation& sim, const TickView& view)>;
 
 struct RunOptions {
   std::string out_dir;                ///< empty: out/<name>
   std::optional<std::uint64_t> seed;  ///< overrides the scenario's
   double log_hz = 1000.0;             ///< log rows per second (<= 1000)
   bool deterministic_log = false;     ///< timing columns (mpc_solve_us) written as 0
+  TickHook on_tick;                   ///< optional; called every tick before the simulation step
 };
 
 struct CheckResult {

@@ -1,0 +1,88 @@
+#pragma once
+// Teleoperation: the operator's command from key presses and a gamepad, as the paper's operator
+// drove Cheetah 3 with a game controller. Pure logic (no window, no GL), used by `cmpc view`;
+// the key bindings themselves live in src/cmpc/sim/viewer.hpp.
+//
+// Until the first input the viewer plays the scenario's `commands`; from the first input on, the
+// command is the operator's (engaged()).
+#include <array>
+
+#include "cmpc/control/io.hpp"
+
+namespace cmpc::scenario {
+
+/// What a key or button asks for.
+enum class TeleopAction {
+  kFaster, kSlower,          ///< forward velocity +/- one step
+  kLeft, kRight,             ///< lateral velocity (left positive)
+  kTurnLeft, kTurnRight,     ///< yaw rate (counter-clockwise positive)
+  kHigher, kLower,           ///< body height
+  kNextGait, kPreviousGait,
+  kSelectGait,               ///< the gait given with the action
+  kStop,                     ///< zero velocities, keep the gait
+  kStand,                    ///< zero velocities and the stand gait
+  kPush,                     ///< a sideways push on the trunk
+  kPause, kReset, kQuit, kToggleHelp, kToggleDecorations,
+};
+
+struct TeleopLimits {
+  double vx_step_mps = 0.1, vy_step_mps = 0.1, yaw_step_dps = 15.0, height_step_m = 0.02;
+  double max_vx_mps = 2.0, min_vx_mps = -1.0, max_vy_mps = 0.8, max_yaw_rate_dps = 120.0;
+  double min_height_m = 0.30, max_height_m = 0.55;
+  double stick_dead_zone = 0.12;   ///< |axis| below this reads as centred
+};
+
+/// A gamepad in GLFW's standard layout (GLFWgamepadstate): axes in [-1, 1] (stick up is
+/// negative), buttons 0/1.
+struct GamepadState {
+  enum Axis { kLeftX = 0, kLeftY, kRightX, kRightY, kLeftTrigger, kRightTrigger };
+  enum Button {
+    kA = 0, kB, kX, kY, kLeftBumper, kRightBumper, kBack, kStart, kGuide, kLeftThumb, kRightThumb,
+    kDpadUp, kDpadRight, kDpadDown, kDpadLeft
+  };
+  std::array<float, 6> axes{};
+  std::array<unsigned char, 15> buttons{};
+};
+
+/// Requests that are not part of the command; each is read (and cleared) once.
+struct TeleopRequests {
+  bool push = false, reset = false, quit = false, toggle_help = false, toggle_decorations = false;
+};
+
+class Teleop {
+ public:
+  explicit Teleop(const OperatorCommand& initial, const TeleopLimits& limits = {});
+
+  /// Applies one key or button action (kSelectGait takes `gait`). Engages teleoperation.
+  void apply(TeleopAction action, GaitId gait = GaitId::kStand);
+  /// The usual two-stick mapping: left stick forward/lateral velocity, right stick x yaw rate,
+  /// right stick y body height around the current height; buttons (edge-triggered): A trot,
+  /// B stand, X push, Y next gait, bumpers previous/next gait, D-pad up/down height, Start pause,
+  /// Back reset. Sticks override the velocities while out of the dead zone (and once more when
+  /// they return, which zeroes them).
+  void apply_gamepad(const GamepadState& pad);
+
+  /// Follows the scenario's command until the operator engages.
+  void follow(const OperatorCommand& scheduled);
+
+  /// The command to send (with the gamepad's height offset applied).
+  OperatorCommand command() const;
+  bool engaged() const { return engaged_; }
+  bool paused() const { return paused_; }
+  /// The pending requests, cleared.
+  TeleopRequests take_requests();
+
+ private:
+  void clamp();
+  OperatorCommand cmd_;
+  TeleopLimits lim_;
+  TeleopRequests requests_;
+  bool engaged_ = false, paused_ = false, sticks_active_ = false;
+  double stick_height_offset_m_ = 0.0;
+  GamepadState previous_pad_{};
+};
+
+/// The axis value with the dead zone removed and the rest rescaled to [-1, 1].
+double apply_dead_zone(double axis, double dead_zone);
+
+}  // namespace cmpc::scenario

@@ -1,0 +1,230 @@
+#include "cmpc/sim/viewer.hpp"
+
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+namespace cmpc::sim {
+
+using scenario::TeleopAction;
+
+const std::vector<KeyBinding>& key_bindings() {
+  using A = TeleopAction;
+  static const std::vector<KeyBinding> bindings = [] {
+    std::vector<KeyBinding> b = {
+        {GLFW_KEY_UP, "Up / W", A::kFaster, GaitId::kStand, true, "forward velocity +0.1 m/s"},
+        {GLFW_KEY_W, nullptr, A::kFaster, GaitId::kStand, true, nullptr},
+        {GLFW_KEY_DOWN, "Down / S", A::kSlower, GaitId::kStand, true, "forward velocity -0.1 m/s"},
+        {GLFW_KEY_S, nullptr, A::kSlower, GaitId::kStand, true, nullptr},
+        {GLFW_KEY_LEFT, "Left / A", A::kLeft, GaitId::kStand, true, "lateral velocity +0.1 m/s (left)"},
+        {GLFW_KEY_A, nullptr, A::kLeft, GaitId::kStand, true, nullptr},
+        {GLFW_KEY_RIGHT, "Right / D", A::kRight, GaitId::kStand, true, "lateral velocity -0.1 m/s (right)"},
+        {GLFW_KEY_D, nullptr, A::kRight, GaitId::kStand, true, nullptr},
+        {GLFW_KEY_Q, "Q / E", A::kTurnLeft, GaitId::kStand, true, "yaw rate +/-15 deg/s (turn left / right)"},
+        {GLFW_KEY_E, nullptr, A::kTurnRight, GaitId::kStand, true, nullptr},
+        {GLFW_KEY_PAGE_UP, "PgUp / PgDn", A::kHigher, GaitId::kStand, true, "body height +/-2 cm"},
+        {GLFW_KEY_PAGE_DOWN, nullptr, A::kLower, GaitId::kStand, true, nullptr},
+        {GLFW_KEY_EQUAL, nullptr, A::kHigher, GaitId::kStand, true, nullptr},
+        {GLFW_KEY_MINUS, nullptr, A::kLower, GaitId::kStand, true, nullptr},
+    };
+    for (int g = 0; g < kNumGaits; ++g)
+      b.push_back({GLFW_KEY_0 + g, g == 0 ? "0 .. 7" : nullptr, A::kSelectGait, static_cast<GaitId>(g), false,
+                   g == 0 ? "gait: 0 stand 1 trot 2 flying_trot 3 pace 4 bound 5 pronk 6 gallop 7 three_leg"
+                          : nullptr});
+    const std::vector<KeyBinding> rest = {
+        {GLFW_KEY_G, "G / Shift+G", A::kNextGait, GaitId::kStand, false, "next / previous gait"},
+        {GLFW_KEY_X, "X", A::kStand, GaitId::kStand, false, "stand: zero velocity, stand gait"},
+        {GLFW_KEY_Z, "Z", A::kStop, GaitId::kStand, false, "zero velocity, keep the gait"},
+        {GLFW_KEY_P, "P", A::kPush, GaitId::kStand, false, "push the trunk sideways (300 N, 0.1 s)"},
+        {GLFW_KEY_SPACE, "Space", A::kPause, GaitId::kStand, false, "pause / resume"},
+        {GLFW_KEY_BACKSPACE, "Backspace / R", A::kReset, GaitId::kStand, false, "reset the robot"},
+        {GLFW_KEY_R, nullptr, A::kReset, GaitId::kStand, false, nullptr},
+        {GLFW_KEY_F, "F", A::kToggleDecorations, GaitId::kStand, false, "show / hide forces and footholds"},
+        {GLFW_KEY_H, "H / F1", A::kToggleHelp, GaitId::kStand, false, "show / hide this help"},
+        {GLFW_KEY_F1, nullptr, A::kToggleHelp, GaitId::kStand, false, nullptr},
+        {GLFW_KEY_ESCAPE, "Esc", A::kQuit, GaitId::kStand, false, "quit"},
+    };
+    b.insert(b.end(), rest.begin(), rest.end());
+    return b;
+  }();
+  return bindings;
+}
+
+std::optional<KeyBinding> binding_for_key(int key, int mods, bool repeat) {
+  for (const KeyBinding& b : key_bindings()) {
+    if (b.key != key) continue;
+    if (repeat && !b.repeats) return std::nullopt;
+    KeyBinding out = b;
+    if (b.action == TeleopAction::kNextGait && (mods & GLFW_MOD_SHIFT)) out.action = TeleopAction::kPreviousGait;
+    return out;
+  }
+  return std::nullopt;
+}
+
+std::string key_help_text() {
+  std::string s;
+  char line[160];
+  for (const KeyBinding& b : key_bindings()) {
+    if (!b.name) continue;
+    std::snprintf(line, sizeof line, "  %-15s %s\n", b.name, b.what);
+    s += line;
+  }
+  s += "  mouse           left drag: rotate, right drag: pan, wheel: zoom\n";
+  return s;
+}
+
+void key_help_columns(std::string& keys, std::string& what) {
+  keys.clear();
+  what.clear();
+  for (const KeyBinding& b : key_bindings()) {
+    if (!b.name) continue;
+    keys += std::string(b.name) + "\n";
+    what += std::string(b.what) + "\n";
+  }
+  keys += "mouse";
+  what += "rotate (left), pan (right), zoom (wheel)";
+}
+
+std::string gamepad_help_text() {
+  return "  left stick      forward / lateral velocity (up to 2 m/s forward, 0.8 m/s sideways)\n"
+         "  right stick     x: yaw rate (120 deg/s), y: body height +/-8 cm\n"
+         "  A / B           trot / stand      X: push      Y, RB / LB: next / previous gait\n"
+         "  D-pad up/down   body height       Start: pause      Back: reset\n";
+}
+
+// --- the window --------------------------------------------------------------------------------
+
+Viewer::Viewer(const ViewerOptions& o) : options_(o) {
+  if (!glfwInit())
+    throw RenderError("cannot open a window: glfwInit failed (no display? DISPLAY=" +
+                      std::string(std::getenv("DISPLAY") ? std::getenv("DISPLAY") : "") +
+                      "; for a virtual display: Xvfb :99 & DISPLAY=:99 cmpc view)");
+  glfwWindowHint(GLFW_SAMPLES, o.msaa_samples);
+  glfwWindowHint(GLFW_VISIBLE, GLFW_TRUE);
+  window_ = glfwCreateWindow(o.width, o.height, o.title.c_str(), nullptr, nullptr);
+  if (!window_) {
+    glfwTerminate();
+    throw RenderError("cannot create a " + std::to_string(o.width) + "x" + std::to_string(o.height) +
+                      " OpenGL window (GLFW)");
+  }
+  glfwMakeContextCurrent(window_);
+  glfwSwapInterval(1);
+  glfwSetWindowUserPointer(window_, this);
+  glfwSetKeyCallback(window_, &Viewer::on_key);
+  glfwSetMouseButtonCallback(window_, &Viewer::on_mouse_button);
+  glfwSetCursorPosCallback(window_, &Viewer::on_cursor);
+  glfwSetScrollCallback(window_, &Viewer::on_scroll);
+  mjv_defaultScene(&scene_);
+  mjv_defaultOption(&option_);
+  mjr_defaultContext(&context_);
+  mjv_defaultCamera(&camera_);
+  last_frame_s_ = glfwGetTime();
+}
+
+Viewer::~Viewer() {
+  if (attached_) {
+    mjv_freeScene(&scene_);
+    mjr_freeContext(&context_);
+  }
+  glfwDestroyWindow(window_);
+  glfwTerminate();
+}
+
+void Viewer::attach(mjModel* m) {
+  const bool keep_camera = attached_;
+  const mjvCamera previous = camera_;
+  if (attached_) {
+    mjv_freeScene(&scene_);
+    mjr_freeContext(&context_);
+  }
+  mjv_makeScene(m, &scene_, 4000);
+  mjr_makeContext(m, &context_, mjFONTSCALE_100);
+  model_ = m;
+  attached_ = true;
+  camera_ = trunk_tracking_camera(m, 2.5);
+  if (keep_camera) {
+    camera_.azimuth = previous.azimuth;
+    camera_.elevation = previous.elevation;
+    camera_.distance = previous.distance;
+  }
+}
+
+bool Viewer::should_close() const { return glfwWindowShouldClose(window_); }
+
+std::vector<KeyBinding> Viewer::poll_keys() {
+  glfwPollEvents();
+  std::vector<KeyBinding> out;
+  out.swap(pending_);
+  return out;
+}
+
+std::optional<scenario::GamepadState> Viewer::gamepad() const {
+  for (int j = GLFW_JOYSTICK_1; j <= GLFW_JOYSTICK_LAST; ++j) {
+    GLFWgamepadstate s;
+    if (!glfwJoystickIsGamepad(j) || !glfwGetGamepadState(j, &s)) continue;
+    scenario::GamepadState g;
+    for (int a = 0; a <= GLFW_GAMEPAD_AXIS_LAST && a < static_cast<int>(g.axes.size()); ++a) g.axes[a] = s.axes[a];
+    for (int b = 0; b <= GLFW_GAMEPAD_BUTTON_LAST && b < static_cast<int>(g.buttons.size()); ++b)
+      g.buttons[b] = s.buttons[b];
+    return g;
+  }
+  return std::nullopt;
+}
+
+void Viewer::draw(const mjModel* m, mjData* d, const ControllerTelemetry* telemetry, const std::string& labels,
+                  const std::string& values, const std::string& help_keys, const std::string& help_what,
+                  const std::string& bottom) {
+  if (!attached_) return;
+  mjrRect viewport = {0, 0, 0, 0};
+  glfwGetFramebufferSize(window_, &viewport.width, &viewport.height);
+  mjv_updateScene(m, d, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+  if (telemetry) add_controller_geoms(m, d, *telemetry, draw_, &scene_);
+  mjr_render(viewport, &scene_, &context_);
+  if (!labels.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, labels.c_str(), values.c_str(), &context_);
+  if (!help_keys.empty())
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, viewport, help_keys.c_str(), help_what.c_str(), &context_);
+  if (!bottom.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport, bottom.c_str(), nullptr, &context_);
+  glfwSwapBuffers(window_);
+}
+
+void Viewer::pace() {
+  const double period = options_.max_fps > 0 ? 1.0 / options_.max_fps : 0.0;
+  const double wait = last_frame_s_ + period - glfwGetTime();
+  if (wait > 0) std::this_thread::sleep_for(std::chrono::duration<double>(wait));
+  last_frame_s_ = glfwGetTime();
+}
+
+void Viewer::on_key(GLFWwindow* w, int key, int, int action, int mods) {
+  auto* self = static_cast<Viewer*>(glfwGetWindowUserPointer(w));
+  if (action == GLFW_RELEASE) return;
+  if (auto b = binding_for_key(key, mods, action == GLFW_REPEAT)) self->pending_.push_back(*b);
+}
+
+void Viewer::on_mouse_button(GLFWwindow* w, int button, int action, int) {
+  auto* self = static_cast<Viewer*>(glfwGetWindowUserPointer(w));
+  const bool down = action == GLFW_PRESS;
+  if (button == GLFW_MOUSE_BUTTON_LEFT) self->left_down_ = down;
+  if (button == GLFW_MOUSE_BUTTON_RIGHT) self->right_down_ = down;
+  glfwGetCursorPos(w, &self->last_x_, &self->last_y_);
+}
+
+void Viewer::on_cursor(GLFWwindow* w, double x, double y) {
+  auto* self = static_cast<Viewer*>(glfwGetWindowUserPointer(w));
+  const double dx = x - self->last_x_, dy = y - self->last_y_;
+  self->last_x_ = x;
+  self->last_y_ = y;
+  if ((!self->left_down_ && !self->right_down_) || !self->attached_) return;
+  int width = 1, height = 1;
+  glfwGetWindowSize(w, &width, &height);
+  const int action = self->left_down_ ? mjMOUSE_ROTATE_V : mjMOUSE_MOVE_H;
+  mjv_moveCamera(self->model_, action, dx / height, dy / height, &self->scene_, &self->camera_);
+}
+
+void Viewer::on_scroll(GLFWwindow* w, double, double dy) {
+  auto* self = static_cast<Viewer*>(glfwGetWindowUserPointer(w));
+  if (self->attached_) mjv_moveCamera(self->model_, mjMOUSE_ZOOM, 0, -0.05 * dy, &self->scene_, &self->camera_);
+}
+
+}  // namespace cmpc::sim
