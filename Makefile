@@ -4,7 +4,8 @@ BUILD_DIR ?= build
 JOBS ?= 2
 DEBIAN_PACKAGES := build-essential cmake libeigen3-dev libmujoco-dev libqhull-dev libgl-dev \
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev libglfw3-dev \
-  libegl1-mesa-dev libosmesa6-dev ffmpeg xvfb xdotool python3-matplotlib
+  libegl1-mesa-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri ffmpeg xvfb xdotool imagemagick \
+  python3-matplotlib
 
 .PHONY: all deps configure build test demo bench clean
 
@@ -30,8 +31,8 @@ test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
 demo: build
-	$(BUILD_DIR)/cmpc run scenarios/demo.yaml --out out/demo
-	@echo "demo outputs: out/demo/ (log.csv, summary.json)"
+	$(BUILD_DIR)/cmpc run scenarios/demo.yaml --out out/demo --plots
+	@echo "demo outputs: out/demo/ (log.csv, summary.json, plots/*.png)"
 
 bench: build
 	$(BUILD_DIR)/cmpc bench

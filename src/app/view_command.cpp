@@ -309,7 +309,7 @@ void add_view_command(CLI::App& app, int* exit_code) {
       ->check(CLI::Range(0.05, 10.0));
   v->footer("Keys:\n" + sim::key_help_text() + "Gamepad (GLFW's standard mapping, first connected):\n" +
             sim::gamepad_help_text() +
-            "The scenario's commands play until the first key or stick input; then the operator drives.\n"
+            "The scenario's commands play until a key or stick changes the command; then the operator drives.\n"
             "Needs a display (for a virtual one: Xvfb :99 & DISPLAY=:99 cmpc view).\n"
             "Exit status: 0 closed normally, 1 no window or a failure, 2 bad input.");
   v->callback([a, exit_code] { *exit_code = view(*a); });

@@ -17,6 +17,16 @@ for tool in Xvfb xdotool import; do
   command -v "$tool" > /dev/null || { echo "FAIL: $tool is not installed (make deps installs it)"; exit 1; }
 done
 
+# without a display: a clear error, exit 1; --help lists the keys and the gamepad mapping
+env -u DISPLAY "$cmpc" view --duration 1 > /dev/null 2> "$out/nodisplay.err"
+rc=$?
+[ "$rc" -eq 1 ] || { echo "FAIL: without a display exit $rc, expected 1"; fail=1; }
+grep -q "no display" "$out/nodisplay.err" || { echo "FAIL: no clear message without a display"; cat "$out/nodisplay.err"; fail=1; }
+"$cmpc" view --help > "$out/help.txt"
+for w in "Up / W" "Q / E" "PgUp" "0 .. 7" "three_leg" "push" "Space" "Backspace" "left stick" "right stick"; do
+  grep -q "$w" "$out/help.txt" || { echo "FAIL: view --help lacks '$w'"; fail=1; }
+done
+
 # a virtual display on a free number (Xvfb writes the number it took to fd 3)
 Xvfb -displayfd 3 -screen 0 800x600x24 -nolisten tcp 3> "$out/display" 2> "$out/xvfb.err" &
 xvfb_pid=$!

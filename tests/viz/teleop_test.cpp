@@ -89,6 +89,20 @@ TEST(Teleop, FollowsTheScenarioUntilEngaged) {
   EXPECT_NEAR(t.command().vx_mps, 0.8, 1e-12);
 }
 
+TEST(Teleop, OnlyCommandChangesTakeOverFromTheScenario) {
+  Teleop t(standing());
+  for (TeleopAction a : {TeleopAction::kToggleHelp, TeleopAction::kToggleDecorations, TeleopAction::kPush,
+                         TeleopAction::kPause, TeleopAction::kPause})
+    t.apply(a);
+  EXPECT_FALSE(t.engaged());
+  OperatorCommand scheduled = standing();
+  scheduled.gait = GaitId::kTrot;
+  t.follow(scheduled);
+  EXPECT_EQ(t.command().gait, GaitId::kTrot);
+  t.apply(TeleopAction::kSelectGait, GaitId::kPace);
+  EXPECT_TRUE(t.engaged());
+}
+
 TEST(Teleop, RequestsAreReadOnce) {
   Teleop t(standing());
   t.apply(TeleopAction::kPush);

@@ -23,7 +23,8 @@ void Teleop::follow(const OperatorCommand& scheduled) {
 }
 
 void Teleop::apply(TeleopAction action, GaitId gait) {
-  engaged_ = true;
+  // only what changes the command takes over from the scenario (help, pause, a push do not)
+  engaged_ = engaged_ || action <= TeleopAction::kStand;
   const double yaw_step = lim_.yaw_step_dps * kDegToRad;
   const int g = static_cast<int>(cmd_.gait);
   switch (action) {

@@ -11,7 +11,7 @@
 
 namespace cmpc::scenario {
 
-/// What a key or button asks for.
+/// What a key or button asks for. The actions up to kStand change the command.
 enum class TeleopAction {
   kFaster, kSlower,          ///< forward velocity +/- one step
   kLeft, kRight,             ///< lateral velocity (left positive)
@@ -53,7 +53,8 @@ class Teleop {
  public:
   explicit Teleop(const OperatorCommand& initial, const TeleopLimits& limits = {});
 
-  /// Applies one key or button action (kSelectGait takes `gait`). Engages teleoperation.
+  /// Applies one key or button action (kSelectGait takes `gait`). Actions that change the
+  /// command engage teleoperation.
   void apply(TeleopAction action, GaitId gait = GaitId::kStand);
   /// The usual two-stick mapping: left stick forward/lateral velocity, right stick x yaw rate,
   /// right stick y body height around the current height; buttons (edge-triggered): A trot,

@@ -2,6 +2,7 @@
 
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <thread>
@@ -31,7 +32,7 @@ const std::vector<KeyBinding>& key_bindings() {
     };
     for (int g = 0; g < kNumGaits; ++g)
       b.push_back({GLFW_KEY_0 + g, g == 0 ? "0 .. 7" : nullptr, A::kSelectGait, static_cast<GaitId>(g), false,
-                   g == 0 ? "gait: 0 stand 1 trot 2 flying_trot 3 pace 4 bound 5 pronk 6 gallop 7 three_leg"
+                   g == 0 ? "gait: 0 stand, 1 trot, 2 flying_trot, 3 pace,\n4 bound, 5 pronk, 6 gallop, 7 three_leg"
                           : nullptr});
     const std::vector<KeyBinding> rest = {
         {GLFW_KEY_G, "G / Shift+G", A::kNextGait, GaitId::kStand, false, "next / previous gait"},
@@ -65,10 +66,13 @@ std::optional<KeyBinding> binding_for_key(int key, int mods, bool repeat) {
 
 std::string key_help_text() {
   std::string s;
-  char line[160];
+  char line[256];
   for (const KeyBinding& b : key_bindings()) {
     if (!b.name) continue;
-    std::snprintf(line, sizeof line, "  %-15s %s\n", b.name, b.what);
+    std::string what = b.what;
+    for (std::size_t i = what.find('\n'); i != std::string::npos; i = what.find('\n', i + 1))
+      what.replace(i, 1, "\n" + std::string(18, ' '));  // continuation lines line up
+    std::snprintf(line, sizeof line, "  %-15s %s\n", b.name, what.c_str());
     s += line;
   }
   s += "  mouse           left drag: rotate, right drag: pan, wheel: zoom\n";
@@ -80,11 +84,13 @@ void key_help_columns(std::string& keys, std::string& what) {
   what.clear();
   for (const KeyBinding& b : key_bindings()) {
     if (!b.name) continue;
-    keys += std::string(b.name) + "\n";
-    what += std::string(b.what) + "\n";
+    keys.append(b.name).append("\n");
+    what.append(b.what).append("\n");
+    for (const char* c = b.what; *c; ++c)
+      if (*c == '\n') keys.append("\n");  // a continuation line of the description
   }
-  keys += "mouse";
-  what += "rotate (left), pan (right), zoom (wheel)";
+  keys.append("mouse drag\nmouse wheel\n");
+  what.append("rotate (left button), pan (right button)\nzoom\n");
 }
 
 std::string gamepad_help_text() {
@@ -95,6 +101,29 @@ std::string gamepad_help_text() {
 }
 
 // --- the window --------------------------------------------------------------------------------
+
+namespace {
+
+/// Two text columns cut, at line ends, into panels that each fit in one MuJoCo overlay.
+std::vector<std::pair<std::string, std::string>> split_overlay(const std::string& left, const std::string& right) {
+  std::vector<std::pair<std::string, std::string>> panels(1);
+  std::size_t a = 0, b = 0;
+  while (a < left.size() || b < right.size()) {
+    const std::size_t ea = std::min(left.find('\n', a), left.size());
+    const std::size_t eb = std::min(right.find('\n', b), right.size());
+    const std::string l = left.substr(a, ea - a) + "\n", r = right.substr(b, eb - b) + "\n";
+    if (panels.back().first.size() + l.size() >= mjMAXOVERLAY || panels.back().second.size() + r.size() >= mjMAXOVERLAY)
+      panels.emplace_back();
+    panels.back().first += l;
+    panels.back().second += r;
+    a = std::min(ea + 1, left.size());
+    b = std::min(eb + 1, right.size());
+    if (ea >= left.size() && eb >= right.size()) break;
+  }
+  return panels;
+}
+
+}  // namespace
 
 Viewer::Viewer(const ViewerOptions& o) : options_(o) {
   if (!glfwInit())
@@ -183,8 +212,13 @@ void Viewer::draw(const mjModel* m, mjData* d, const ControllerTelemetry* teleme
   if (telemetry) add_controller_geoms(m, d, *telemetry, draw_, &scene_);
   mjr_render(viewport, &scene_, &context_);
   if (!labels.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, labels.c_str(), values.c_str(), &context_);
-  if (!help_keys.empty())
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, viewport, help_keys.c_str(), help_what.c_str(), &context_);
+  if (!help_keys.empty()) {
+    // MuJoCo draws at most mjMAXOVERLAY characters per overlay: the help goes in two panels
+    const auto panels = split_overlay(help_keys, help_what);
+    const int grid[2] = {mjGRID_TOPRIGHT, mjGRID_BOTTOMRIGHT};
+    for (std::size_t i = 0; i < panels.size() && i < 2; ++i)
+      mjr_overlay(mjFONT_NORMAL, grid[i], viewport, panels[i].first.c_str(), panels[i].second.c_str(), &context_);
+  }
   if (!bottom.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport, bottom.c_str(), nullptr, &context_);
   glfwSwapBuffers(window_);
 }
