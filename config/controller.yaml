@@ -49,3 +49,31 @@ locomotion:
   max_yaw_accel_radps2: 12.0
   max_position_error_m: 0.10        # the x-y reference starts at most this far from the body
   min_replan_interval_s: 0.005       # re-plan at once on a touch-down or lift-off, at most this often
+
+# Proprioceptive state estimator (`estimator: kalman`; src/cmpc/estimate/*.hpp give the
+# equations). Sensor figures are robots/cheetah3.yaml's `sensors:` section; the rest was tuned on
+# trot_forward / trot_turn / trot_kick with sensor noise on (see the README's estimator notes).
+estimator:
+  orientation:
+    correction_gain_per_s: 20.0     # IMU quaternion (0.001 rad white noise) low-passed at ~3 Hz; gyro fills in
+    bias_gain_per_s2: 5.0           # gyro bias (0.002 rad/s) learnt with a ~4 s time constant
+    max_gyro_bias_radps: 0.05       # a bias larger than this is a broken sensor, not a bias
+  kalman:
+    # process noise densities (variance per tick = value^2 * dt)
+    accel_noise_mps2_per_sqrt_hz: 0.02       # 0.05 m/s^2 white per 1 kHz sample = 0.0016/sqrt(Hz), x12 for the 0.04 m/s^2 bias and vibration
+    position_noise_m_per_sqrt_hz: 0.002      # integration/timing error of p; small
+    foot_noise_m_per_sqrt_hz: 0.01           # stance foot creep: soft contact and slip (~1 mm over a stance)
+    untrusted_foot_noise_m_per_sqrt_hz: 10.0 # a swing foot moves freely (re-anchored by its kinematics)
+    # measurement noise, one sample
+    kinematic_position_noise_m: 0.002        # encoders 0.0002 rad x 0.7 m leg = 0.14 mm; contact penetration and foot rolling dominate
+    kinematic_velocity_noise_mps: 0.05       # encoder velocity 0.02 rad/s x 0.7 m = 0.014 m/s per joint, x3 for impacts and creep (0.05-0.1 tried: 0.1 misses the trot_kick roll limit)
+    untrusted_variance_scale: 1.0e6          # variance multiplier of a foot with trust 0
+    touchdown_ramp_s: 0.02                   # trust ramps in after touch-down (impact, bounce)
+    vertical_settle_s: 0.10                  # z trust ramps in slower: the foot sinks ~1 cm into the soft ground at impact and rises back over ~100 ms
+    liftoff_ramp_s: 0.02                     # and out before lift-off (the foot unloads, may slide)
+    foothold_height_noise_m: 0.01            # prior, per sample: a settled foot is as high as its previous foothold (stops the ~1 cm/step settling drift)
+    foothold_step_gate_m: 0.04               # ... unless it landed this far off it (a stair, debris): larger than the settling, smaller than a step
+    slip_velocity_mps: 0.3                   # a stance leg implying a velocity this far off the estimate is slipping or airborne: ignored that tick
+    initial_position_sigma_m: 0.01
+    initial_velocity_sigma_mps: 0.1
+    dropped_input_accel_sigma_mps2: 5.0      # a lost accelerometer sample: constant velocity, this uncertain

@@ -75,7 +75,7 @@ ControllerConfig load_controller_config(const std::string& config_dir,
   const std::string path = config_dir + "/controller.yaml";
   YAML::Node root = load_file(path);
   for (const auto& [key, value] : overrides) apply_override(root, key, value, path);
-  only_keys(root, {"mpc", "leg_control", "footholds", "contact", "locomotion"}, path + ": ");
+  only_keys(root, {"mpc", "leg_control", "footholds", "contact", "locomotion", "estimator"}, path + ": ");
   ControllerConfig c;
   c.mpc = mpc_params_from_yaml(root["mpc"], path);
 
@@ -112,6 +112,8 @@ ControllerConfig load_controller_config(const std::string& config_dir,
   c.locomotion.max_yaw_accel_radps2 = number(m, "max_yaw_accel_radps2", lo, 0.1, 1000.0);
   c.locomotion.max_position_error_m = number(m, "max_position_error_m", lo, 0.0, 1.0);
   c.locomotion.min_replan_interval_s = number(m, "min_replan_interval_s", lo, 0.001, 0.05);
+
+  c.estimator = estimator_params_from_yaml(root["estimator"], path);
 
   const std::string gait_path = config_dir + "/gaits.yaml";
   c.gaits = gait_table_from_yaml(load_file(gait_path), gait_path);

@@ -4,6 +4,7 @@
 #include <map>
 #include <string>
 
+#include "cmpc/estimate/estimator_params.hpp"
 #include "cmpc/gait/gait_schedule.hpp"
 #include "cmpc/mpc/mpc_params.hpp"
 #include "cmpc/plan/footholds.hpp"
@@ -39,6 +40,7 @@ struct ControllerConfig {
   FootholdParams footholds;
   ContactDetectorParams contact;
   LocomotionParams locomotion;
+  EstimatorParams estimator;  ///< `estimator:` section (src/cmpc/estimate/estimator_params.hpp)
   GaitTable gaits;
 };
 

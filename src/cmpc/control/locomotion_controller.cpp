@@ -28,7 +28,8 @@ Vec3 leg_vec(const Vec12& v, int leg) { return v.segment<3>(3 * leg); }
 
 LocomotionController::LocomotionController(const RobotModel& robot, const ControllerConfig& config,
                                            std::unique_ptr<Controller> startup)
-    : robot_(robot), config_(config), startup_(std::move(startup)), scheduler_(config.gaits, GaitId::kStand) {
+    : robot_(robot), config_(config), startup_(std::move(startup)), scheduler_(config.gaits, GaitId::kStand),
+      estimator_(robot, config.estimator) {
   for (int g = 0; g < kNumGaits; ++g) {
     MpcParams p = config_.mpc;
     p.horizon = config_.gaits[g].horizon_steps;
@@ -39,7 +40,6 @@ LocomotionController::LocomotionController(const RobotModel& robot, const Contro
   for (LegState& l : legs_) l.observer = ContactObserver(obs);
   command_.body_height_m = robot_.nominal_body_height_m;
   command_.swing_height_m = config_.leg.default_swing_height_m;
-  odometry_ = LegOdometry(LegOdometryParams{0.2, robot_.gravity_mps2});
   if (!startup_) locomotion_ = true;
 }
 
@@ -232,11 +232,10 @@ void LocomotionController::fill_telemetry(const BodyState& state, ControllerTele
 void LocomotionController::tick(const SensorReadings& sensors, const BodyState* ground_truth,
                                 const OperatorCommand& command, JointTorques& torques, ControllerTelemetry& telemetry) {
   // estimate
-  std::array<LegDynamics, kNumLegs> dyn;
-  for (int leg = 0; leg < kNumLegs; ++leg) dyn[leg] = legs_[leg].dyn;
-  std::array<bool, kNumLegs> contact;
-  for (int leg = 0; leg < kNumLegs; ++leg) contact[leg] = legs_[leg].contact;
-  state_ = ground_truth ? *ground_truth : odometry_.update(sensors, dyn, contact, kTickS);
+  EstimatorContacts contacts;
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    contacts[leg] = {legs_[leg].contact, scheduler_.leg(leg).stance, scheduler_.leg(leg).time_left_s};
+  state_ = ground_truth ? *ground_truth : estimator_.update(sensors, contacts, kTickS);
   update_leg_models(sensors, state_);
   if (!locomotion_) {
     startup_->tick(sensors, ground_truth, command, torques, telemetry);

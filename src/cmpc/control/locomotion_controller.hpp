@@ -14,7 +14,7 @@
 #include "cmpc/control/controller_config.hpp"
 #include "cmpc/control/io.hpp"
 #include "cmpc/estimate/contact_detector.hpp"
-#include "cmpc/estimate/leg_odometry.hpp"
+#include "cmpc/estimate/state_estimator.hpp"
 #include "cmpc/mpc/convex_mpc.hpp"
 #include "cmpc/plan/reference.hpp"
 #include "cmpc/robot/leg_model.hpp"
@@ -71,7 +71,7 @@ class LocomotionController final : public Controller {
   const MpcOutput* last_mpc_ = nullptr;
   std::array<Vec3, kNumLegs> f_cmd_world_N_{};
   GaitId mpc_gait_ = GaitId::kStand;
-  LegOdometry odometry_;
+  StateEstimator estimator_;        ///< `estimator: kalman` (unused with ground truth)
   std::array<LegState, kNumLegs> legs_{};
   OperatorCommand command_;         ///< rate-limited command
   double ground_z_m_ = 0.0;
