@@ -3,7 +3,7 @@ description: "The demo: Cheetah 3 stands up, trots forward at 1 m/s, turns, and 
 robot: cheetah3
 duration_s: 12
 seed: 1
-estimator: ground_truth
+estimator: kalman
 initial: lying
 commands:
   - {t_s: 0.0, gait: stand}

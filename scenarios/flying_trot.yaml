@@ -3,7 +3,7 @@ description: "Flying trot at 1.7 m/s (paper Sec. V-B)"
 robot: cheetah3
 duration_s: 9
 seed: 1
-estimator: ground_truth
+estimator: kalman
 initial: lying
 commands:
   - {t_s: 0.0, gait: stand}

@@ -3,7 +3,7 @@ description: "Stand, trot, flying trot, trot, stand in one run"
 robot: cheetah3
 duration_s: 12
 seed: 1
-estimator: ground_truth
+estimator: kalman
 initial: lying
 commands:
   - {t_s: 0.0, gait: stand}

@@ -3,7 +3,7 @@ description: "Balancing on four feet under the MPC for 10 s (paper Sec. V)"
 robot: cheetah3
 duration_s: 10
 seed: 1
-estimator: ground_truth
+estimator: kalman
 initial: lying
 commands:
   - {t_s: 0.0, gait: stand}

@@ -3,7 +3,7 @@ description: "Trot acceleration from -1 to 1 m/s in 2 s (paper Fig. 5)"
 robot: cheetah3
 duration_s: 11
 seed: 1
-estimator: ground_truth
+estimator: kalman
 initial: lying
 commands:
   - {t_s: 0.0, gait: stand}

@@ -3,7 +3,7 @@ description: "Trot along a diagonal, 0.6 m/s forward and 0.6 m/s left (paper Sec
 robot: cheetah3
 duration_s: 9
 seed: 1
-estimator: ground_truth
+estimator: kalman
 initial: lying
 commands:
   - {t_s: 0.0, gait: stand}

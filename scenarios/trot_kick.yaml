@@ -3,7 +3,7 @@ description: "Kicked sideways while trotting: the body is pushed past 1 m/s side
 robot: cheetah3
 duration_s: 8
 seed: 1
-estimator: ground_truth
+estimator: kalman
 initial: lying
 commands:
   - {t_s: 0.0, gait: stand}

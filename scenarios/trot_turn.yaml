@@ -3,7 +3,7 @@ description: "Trot turning in place at 150 deg/s (paper Fig. 5)"
 robot: cheetah3
 duration_s: 8
 seed: 1
-estimator: ground_truth
+estimator: kalman
 initial: lying
 commands:
   - {t_s: 0.0, gait: stand}
