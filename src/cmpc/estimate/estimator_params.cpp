@@ -35,7 +35,7 @@ void read_section(const YAML::Node& node, const std::string& where, const std::m
 
 EstimatorParams estimator_params_from_yaml(const YAML::Node& node, const std::string& source) {
   EstimatorParams p = default_estimator_params();
-  if (!node) return p;
+  if (!node || node.IsNull()) return p;
   const std::string at = source + ": estimator";
   if (!node.IsMap()) throw std::invalid_argument(at + ": expected a map");
   for (const auto& kv : node) {

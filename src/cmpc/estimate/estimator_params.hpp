@@ -49,7 +49,7 @@ EstimatorParams default_estimator_params();
 
 /// Reads the `estimator:` section (keys `orientation.*` and `kalman.*`, each optional; missing
 /// keys keep the defaults). Throws std::invalid_argument naming `source` and the field on an
-/// unknown key, a non-number or a non-positive value. A missing (undefined) node gives the defaults.
+/// unknown key, a non-number or a non-positive value. A missing or null node gives the defaults.
 EstimatorParams estimator_params_from_yaml(const YAML::Node& node, const std::string& source);
 
 }  // namespace cmpc

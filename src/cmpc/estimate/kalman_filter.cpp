@@ -77,16 +77,13 @@ bool PositionVelocityFilter::update_leg(int leg, const LegMeasurement& m) {
   S.bottomRows<3>() = PHt.middleRows<3>(kKfVel);
   const KalmanFilterParams& k = params_;
   Vec3 untrusted = distrust(m.trust);
-  if (y.tail<3>().norm() > k.slip_velocity_mps) {
-    // slipping (or not really on the ground): this tick the foot is free and its leg says nothing
+  if (m.slipping) {
+    // this tick the foot is free and its leg says nothing about the trunk
     untrusted.setOnes();
     P_.diagonal().segment<3>(f).array() += k.untrusted_foot_noise_m_per_sqrt_hz * k.untrusted_foot_noise_m_per_sqrt_hz * last_dt_s_;
     PHt.leftCols<3>() = P_.middleCols<3>(f) - P_.middleCols<3>(kKfPos);
     S.topRows<3>() = PHt.middleRows<3>(f) - PHt.middleRows<3>(kKfPos);
     S.bottomRows<3>() = PHt.middleRows<3>(kKfVel);
-    slipping_[leg] = true;
-  } else {
-    slipping_[leg] = false;
   }
   const Vec3 inflation = (1.0 + untrusted.array() * k.untrusted_variance_scale).matrix();
   S.diagonal().head<3>() += k.kinematic_position_noise_m * k.kinematic_position_noise_m * inflation;

@@ -58,6 +58,7 @@ struct LegMeasurement {
   Vec3 v_trunk_world_mps = Vec3::Zero();   ///< the trunk velocity this leg implies
   Vec3 u_roll_world_mps = Vec3::Zero();    ///< rolling velocity of the foot centre (process input)
   Vec3 trust = Vec3::Zero();               ///< [0, 1] per world axis (x, y, z)
+  bool slipping = false;                   ///< the foot moves: its state is freed, the leg ignored
 };
 
 class PositionVelocityFilter {
@@ -83,15 +84,12 @@ class PositionVelocityFilter {
   Vec3 p_foot_world_m(int leg) const { return x_.segment<3>(kf_foot(leg)); }
   const KfVector& x() const { return x_; }
   const KfMatrix& P() const { return P_; }
-  /// The leg's last update was rejected as a slip (velocity innovation over slip_velocity_mps).
-  bool slipping(int leg) const { return slipping_[leg]; }
 
  private:
   KalmanFilterParams params_;
   bool initialised_ = false;
   KfVector x_ = KfVector::Zero();
   KfMatrix P_ = KfMatrix::Identity();
-  std::array<bool, kNumLegs> slipping_{};
   double last_dt_s_ = 0.001;
 };
 

@@ -21,6 +21,7 @@ void StateEstimator::reset() {
   t_since_touchdown_s_.fill(1e9);  // feet that start in contact are fully trusted
   was_contact_.fill(true);
   trust_.fill(Vec3::Zero());
+  slipping_.fill(false);
   foothold_z_world_m_.fill(0.0);
   prior_state_.fill(0);
   state_ = BodyState{};
@@ -69,6 +70,24 @@ void StateEstimator::leg_measurements(const SensorReadings& s, const EstimatorCo
   }
 }
 
+void StateEstimator::detect_slips() {
+  // A trusted foot whose leg implies a trunk velocity more than slip_velocity_mps off the
+  // prediction is slipping (or not really down), provided another trusted foot agrees with the
+  // prediction; when none does, the prediction is what is wrong (e.g. after an IMU outage).
+  const double limit = params_.kalman.slip_velocity_mps;
+  const Vec3 v = kf_.v_world_mps();
+  bool any_agrees = false;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    LegMeasurement& m = meas_[leg];
+    m.slipping = meas_ok_[leg] && m.trust.x() > 0.0 && (m.v_trunk_world_mps - v).norm() > limit;
+    any_agrees |= meas_ok_[leg] && m.trust.x() > 0.0 && !m.slipping;
+  }
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (!any_agrees) meas_[leg].slipping = false;
+    slipping_[leg] = meas_[leg].slipping;
+  }
+}
+
 void StateEstimator::initialise_kalman() {
   // the ground under the feet is z = 0; x-y start at the origin, at rest
   double z = 0.0;
@@ -97,6 +116,7 @@ const BodyState& StateEstimator::update(const SensorReadings& s, const Estimator
       accel_ok ? Vec3(orientation_.R_body_to_world() * s.accel_body_mps2 - Vec3(0.0, 0.0, robot_.gravity_mps2))
                : Vec3::Zero();
   kf_.predict(a_world, accel_ok, meas_, dt);
+  detect_slips();
   for (int leg = 0; leg < kNumLegs; ++leg)
     if (meas_ok_[leg] && !kf_.update_leg(leg, meas_[leg])) ++rejected_legs_;
   // ground prior: a foot that has settled (z fully trusted) rests as high as its last foothold

@@ -47,6 +47,8 @@ class StateEstimator {
   const OrientationFilter& orientation() const { return orientation_; }
   /// Trust used for each foot on the last tick, per world axis.
   const std::array<Vec3, kNumLegs>& trust() const { return trust_; }
+  /// Feet judged slipping on the last tick (ignored, their position state freed).
+  const std::array<bool, kNumLegs>& slipping() const { return slipping_; }
   /// Ticks on which the IMU sample or a leg's encoders were rejected (diagnostics).
   long rejected_imu_samples() const { return rejected_imu_; }
   long rejected_leg_samples() const { return rejected_legs_; }
@@ -54,6 +56,7 @@ class StateEstimator {
  private:
   void leg_measurements(const SensorReadings& s, const EstimatorContacts& contacts, double dt_s);
   void initialise_kalman();
+  void detect_slips();
 
   RobotModel robot_;
   EstimatorParams params_;
@@ -64,6 +67,7 @@ class StateEstimator {
   std::array<double, kNumLegs> t_since_touchdown_s_{};
   std::array<bool, kNumLegs> was_contact_{};
   std::array<Vec3, kNumLegs> trust_{};
+  std::array<bool, kNumLegs> slipping_{};
   std::array<double, kNumLegs> foothold_z_world_m_{};  ///< settled height of each foot's last stance
   std::array<int, kNumLegs> prior_state_{};            ///< this stance: 0 undecided, 1 prior on, -1 off (a step)
   long rejected_imu_ = 0;

@@ -41,6 +41,11 @@ struct Metrics {
   int mpc_failures = 0;
   double est_v_sq = 0, est_z_sq = 0, est_angle_sq = 0;
   int est_samples = 0;
+  // x-y position drift: the estimate's error at the end minus at the start (after standing up),
+  // over the true path length walked meanwhile
+  Eigen::Vector2d est_xy_err_start = Eigen::Vector2d::Zero(), est_xy_err_last = Eigen::Vector2d::Zero();
+  Eigen::Vector2d last_true_xy = Eigen::Vector2d::Zero();
+  double path_length_m = 0;
   BodyState final_state;
 };
 
@@ -82,6 +87,11 @@ void accumulate(const Scenario& sc, double t, const BodyState& truth, double hei
     m.est_z_sq += std::pow(e.p_world_m.z() - truth.p_world_m.z(), 2);
     const Eigen::AngleAxisd err(e.R_body_to_world.transpose() * truth.R_body_to_world);
     m.est_angle_sq += std::pow(err.angle() * kRadToDeg, 2);
+    const Eigen::Vector2d xy_err = (e.p_world_m - truth.p_world_m).head<2>();
+    if (m.est_samples == 0) m.est_xy_err_start = xy_err;
+    else m.path_length_m += (truth.p_world_m.head<2>() - m.last_true_xy).norm();
+    m.last_true_xy = truth.p_world_m.head<2>();
+    m.est_xy_err_last = xy_err;
     ++m.est_samples;
   }
 }
@@ -208,6 +218,11 @@ nlohmann::ordered_json summary_json(const Scenario& sc, const Metrics& m, const 
                     {"velocity_rms_error_mps", rms(m.est_v_sq, 1e4)},
                     {"height_rms_error_m", rms(m.est_z_sq, 1e5)},
                     {"orientation_rms_error_deg", rms(m.est_angle_sq, 1e3)}};
+  const double drift = (m.est_xy_err_last - m.est_xy_err_start).norm();
+  j["estimator"]["distance_travelled_m"] = ne > 0 ? rounded(m.path_length_m, 1e3) : nlohmann::json(nullptr);
+  j["estimator"]["position_drift_m"] = ne > 0 ? rounded(drift, 1e4) : nlohmann::json(nullptr);
+  // per metre only when the robot went somewhere (a standing robot's drift is in metres)
+  j["estimator"]["position_drift_per_m"] = m.path_length_m >= 0.5 ? rounded(drift / m.path_length_m, 1e4) : nlohmann::json(nullptr);
   nlohmann::json checks = nlohmann::json::array();
   for (const CheckResult& c : r.checks)
     checks.push_back({{"name", c.name}, {"passed", c.passed}, {"value", c.value}, {"expected", c.expected}});
