@@ -28,6 +28,7 @@ leg_control:
   stance_damping_Ns_per_m: 0.0      # optional foot-velocity damping in stance (paper: none)
   default_swing_height_m: 0.10
   late_contact_reach_speed_mps: 0.6 # a foot not down at its touch-down time keeps reaching down
+  max_late_reach_m: 0.15            # a late foot is declared down after reaching this far
   touchdown_depth_m: 0.02           # swing feet aim this far below the believed ground (firm touch-down)
 
 # Footholds (eq. 33 and the documented extra terms in src/cmpc/plan/footholds.hpp).
@@ -35,6 +36,7 @@ footholds:
   velocity_feedback_gain_s: 0.10
   centripetal_gain: 1.0
   max_step_from_hip_m: 0.30
+  max_rise_above_feet_m: 0.0        # footholds no higher than the highest stance foot + this (blind stairs)
 
 # Proprioceptive contact detection (src/cmpc/estimate/contact_detector.hpp).
 contact:
@@ -49,10 +51,13 @@ locomotion:
   max_yaw_accel_radps2: 12.0
   max_position_error_m: 0.10        # the x-y reference starts at most this far from the body
   min_replan_interval_s: 0.005       # re-plan at once on a touch-down or lift-off, at most this often
+  pitch_follows_slope: 1.0          # 0: level body (paper); 1: pitch with the ground the feet feel
+  footholds_follow_slope: 1.0       # 0: footholds at the ground height under the COM; 1: on the felt plane
+  max_pitch_reference_deg: 25.0     # clamp of the slope-following pitch reference
 
 # Proprioceptive state estimator (`estimator: kalman`; src/cmpc/estimate/*.hpp give the
 # equations). Sensor figures are robots/cheetah3.yaml's `sensors:` section; the rest was tuned on
-# trot_forward / trot_turn / trot_kick with sensor noise on (see the README's estimator notes).
+# trot_forward / trot_turn / trot_kick with sensor noise on.
 estimator:
   orientation:
     correction_gain_per_s: 20.0     # IMU quaternion (0.001 rad white noise) low-passed at ~3 Hz; gyro fills in

@@ -17,6 +17,7 @@ struct LegControlParams {
   double stance_damping_Ns_per_m = 0.0;
   double default_swing_height_m = 0.10;
   double late_contact_reach_speed_mps = 0.6;
+  double max_late_reach_m = 0.15;
   double touchdown_depth_m = 0.0;  ///< swing feet aim this far below the believed ground
 };
 
@@ -32,6 +33,9 @@ struct LocomotionParams {
   double max_yaw_accel_radps2 = 12.0;
   double max_position_error_m = 0.1;
   double min_replan_interval_s = 0.005;
+  double pitch_follows_slope = 1.0;
+  double footholds_follow_slope = 1.0;
+  double max_pitch_reference_deg = 30.0;  ///< clamp of the slope-following pitch reference  ///< 0: footholds at the ground under the COM; 1: on the felt plane  ///< 0: level body (the paper); 1: pitch with the felt ground
 };
 
 struct ControllerConfig {

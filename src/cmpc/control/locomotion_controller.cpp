@@ -15,8 +15,8 @@ namespace cmpc {
 namespace {
 
 constexpr double kTickS = 0.001;
-constexpr double kMaxLateReachM = 0.15;
-constexpr double kTouchdownBandM = 0.03;  // a late foot this close to the believed ground is down
+constexpr double kTouchdownBandM = 0.03;
+constexpr double kMaxGroundSlope = 0.7;  // |dz/dx| the ground estimate allows (35 deg)  // a late foot this close to the believed ground is down
 
 double approach(double value, double target, double max_step) {
   return value + std::clamp(target - value, -max_step, max_step);
@@ -54,6 +54,7 @@ void LocomotionController::begin_locomotion(const BodyState& state) {
   double z = 0.0;
   for (const LegState& l : legs_) z += l.p_foot_world_m.z();
   ground_z_m_ = z / kNumLegs - robot_.foot_radius_m;
+  ground_slope_ = 0.0;
   command_.body_height_m = state.p_world_m.z() - ground_z_m_;
   time_since_mpc_s_ = 1e9;
   p_target_xy_m_ = state.p_world_m.head<2>();
@@ -97,7 +98,7 @@ void LocomotionController::update_leg_models(const SensorReadings& s, const Body
 void LocomotionController::update_contacts(double dt) {
   const GaitParams& gait = scheduler_.gait();
   const ContactStateParams params{config_.contact.min_swing_phase, config_.leg.late_contact_reach_speed_mps,
-                                  kMaxLateReachM};
+                                  config_.leg.max_late_reach_m};
   for (int leg = 0; leg < kNumLegs; ++leg) {
     LegState& l = legs_[leg];
     const LegPhase lp = scheduler_.leg(leg);
@@ -119,16 +120,34 @@ void LocomotionController::update_contacts(double dt) {
 }
 
 void LocomotionController::update_ground_height(double dt) {
-  double z = 0.0;
+  // The ground the feet have felt (blind: proprioception only): a line z = a + b dx along the
+  // heading through the stance feet (dx: forward distance from the COM), low-passed over 100 ms.
+  // a is the ground under the COM; b the slope (stairs, ramps). One foot, or feet side by side,
+  // update a with the last slope.
+  const double yaw = state_.rpy_rad.z();
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  double sx = 0, sz = 0, sxx = 0, sxz = 0;
   int n = 0;
-  for (const LegState& l : legs_)
-    if (l.contact) {
-      z += l.p_foot_world_m.z() - robot_.foot_radius_m;
-      ++n;
-    }
+  for (const LegState& l : legs_) {
+    if (!l.contact) continue;
+    const Vec3 rel = l.p_foot_world_m - state_.p_world_m;
+    const double dx = c * rel.x() + s * rel.y();
+    const double z = l.p_foot_world_m.z() - robot_.foot_radius_m;
+    sx += dx;
+    sz += z;
+    sxx += dx * dx;
+    sxz += dx * z;
+    ++n;
+  }
   if (n == 0) return;
-  const double alpha = std::min(1.0, dt / 0.1);  // 100 ms low-pass of the feet's ground height
-  ground_z_m_ += alpha * (z / n - ground_z_m_);
+  const double alpha = std::min(1.0, dt / 0.1);
+  const double var = sxx / n - (sx / n) * (sx / n);
+  if (n >= 2 && var > 0.01) {  // feet at least ~0.2 m apart fore-aft
+    const double slope = std::clamp((sxz / n - (sx / n) * (sz / n)) / var, -kMaxGroundSlope, kMaxGroundSlope);
+    ground_slope_ += alpha * (slope - ground_slope_);
+  }
+  const double a = sz / n - ground_slope_ * sx / n;
+  ground_z_m_ += alpha * (a - ground_z_m_);
 }
 
 BodyMotionCommand LocomotionController::motion_command() const {
@@ -136,6 +155,9 @@ BodyMotionCommand LocomotionController::motion_command() const {
   cmd.v_heading_mps = Vec3(command_.vx_mps, command_.vy_mps, 0.0);
   cmd.yaw_rate_radps = command_.yaw_rate_radps;
   cmd.z_world_m = ground_z_m_ + command_.body_height_m;
+  const double max_pitch = config_.locomotion.max_pitch_reference_deg * std::numbers::pi / 180.0;
+  cmd.pitch_rad = std::clamp(-std::atan(ground_slope_) * config_.locomotion.pitch_follows_slope, -max_pitch,
+                             max_pitch);  // nose up when climbing
   return cmd;
 }
 
@@ -145,8 +167,18 @@ void LocomotionController::plan_footholds(const BodyState& state) {
     for (int leg = 0; leg < kNumLegs; ++leg) nominal[leg].y() = leg_side_sign(leg) * 0.5 * command_.stance_width_m;
   std::array<Vec3, kNumLegs> footholds;
   cmpc::plan_footholds(scheduler_.gait(), scheduler_.phase(), config_.footholds, nominal, state, motion_command(),
-                       command_.body_height_m, ground_z_m_ + robot_.foot_radius_m - config_.leg.touchdown_depth_m, robot_.gravity_mps2, footholds);
-  for (int leg = 0; leg < kNumLegs; ++leg) legs_[leg].foothold_world_m = footholds[leg];
+                       command_.body_height_m, ground_z_m_ + robot_.foot_radius_m - config_.leg.touchdown_depth_m, robot_.gravity_mps2, footholds,
+                       ground_slope_ * config_.locomotion.footholds_follow_slope);
+  // Blind: no foothold is planned higher than the highest foot on the ground by more than
+  // max_rise_above_feet_m (the felt plane extrapolates a staircase past its top landing).
+  double highest = -1e9;
+  for (const LegState& l : legs_)
+    if (l.contact) highest = std::max(highest, l.p_foot_world_m.z());
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    legs_[leg].foothold_world_m = footholds[leg];
+    if (highest > -1e8)
+      legs_[leg].foothold_world_m.z() = std::min(footholds[leg].z(), highest + config_.footholds.max_rise_above_feet_m);
+  }
 }
 
 void LocomotionController::run_mpc(const BodyState& state) {

@@ -18,7 +18,8 @@ struct ContactObserverParams {
 
 class ContactObserver {
  public:
-  explicit ContactObserver(const ContactObserverParams& params = {}) : params_(params) {}
+  ContactObserver() = default;
+  explicit ContactObserver(const ContactObserverParams& params) : params_(params) {}
   /// Restart the observer at the current momentum (e.g. at lift-off).
   void reset(const LegDynamics& dyn, const Vec3& dq_radps);
   /// One tick: `tau_applied_Nm` are the torques of the previous tick, `dyn` and dq the current

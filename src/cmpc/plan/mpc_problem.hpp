@@ -24,11 +24,13 @@ struct PlanState {
 
 /// Footholds of all legs by eq. (33) and the terms of footholds.hpp: for each leg, the hip's
 /// nominal foot point (body frame, `nominal_feet_body_m`, its z ignored) carried along the
-/// reference to the leg's next touch-down.
+/// reference to the leg's next touch-down. The footholds' z lies on the ground plane
+/// z = ground_z_m + ground_slope * dx, dx the foothold's forward distance from the COM (heading frame).
 void plan_footholds(const GaitParams& gait, double phase, const FootholdParams& params,
                     const std::array<Vec3, kNumLegs>& nominal_feet_body_m, const BodyState& body,
                     const BodyMotionCommand& command, double body_height_m, double ground_z_m,
-                    double gravity_mps2, std::array<Vec3, kNumLegs>& footholds_world_m);
+                    double gravity_mps2, std::array<Vec3, kNumLegs>& footholds_world_m,
+                    double ground_slope = 0.0);
 
 /// Fills `in` (x0, x_ref, contacts, r_world_m) for a horizon of `horizon` steps of dt_s. Step 0's
 /// contacts are the feet down now (early and late touch-downs included), later steps follow the
@@ -36,5 +38,20 @@ void plan_footholds(const GaitParams& gait, double phase, const FootholdParams& 
 /// foothold.
 void build_mpc_input(const GaitParams& gait, double phase, int horizon, double dt_s, double gravity_mps2,
                      const PlanState& plan, MpcInput& in);
+
+}  // namespace cmpc
+
+namespace cmpc {
+
+/// Makes the height reference dynamically feasible where the gait has every foot in the air:
+/// over a flight of duration T (from the gait's schedule, even where it extends past the
+/// horizon or began before now) the reference follows the symmetric ballistic arc
+///   z = z_nom + (g/2) tau (T - tau),   vz = g (T/2 - tau)      (tau: time since take-off),
+/// and the state at take-off asks for the take-off speed g T / 2. The paper keeps z constant;
+/// with a constant z a long flight (the pronk's 350 ms) is unreachable and the optimum is a
+/// short hop that lands too low. With the arc, the MPC plans the jump of about g T^2 / 8
+/// (15 cm for the pronk) that the paper reports. Gaits without flight are untouched.
+void ballistic_flight_reference(const GaitParams& gait, double phase, int horizon, double dt_s, double gravity_mps2,
+                                std::array<StateVec, kMaxHorizon>& x_ref);
 
 }  // namespace cmpc

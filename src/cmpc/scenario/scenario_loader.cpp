@@ -126,7 +126,10 @@ CommandEntry read_command(const YamlMap& m) {
     c.gait = parse_gait(name);
     if (!c.gait) {
       std::string list;
-      for (auto n : kGaitNames) list += (list.empty() ? "" : ", ") + std::string(n);
+      for (auto n : kGaitNames) {
+        if (!list.empty()) list += ", ";
+        list += n;
+      }
       m.fail("gait", "unknown gait '" + name + "'; expected one of: " + list);
     }
   }
@@ -219,11 +222,14 @@ void flatten(const YAML::Node& n, const std::string& prefix, const std::string& 
     std::string s = "[";
     for (std::size_t i = 0; i < n.size(); ++i) {
       if (!n[i].IsScalar()) throw YamlError(file, prefix, "expected a list of scalars", yaml_line(n));
-      s += (i ? ", " : "") + n[i].Scalar();
+      if (i) s += ", ";
+      s += n[i].Scalar();
     }
-    out[prefix.substr(1)] = s + "]";
+    if (!out.emplace(prefix.substr(1), s + "]").second)
+      throw YamlError(file, "controller_overrides" + prefix, "duplicate key", yaml_line(n));
   } else if (n.IsScalar()) {
-    out[prefix.substr(1)] = n.Scalar();
+    if (!out.emplace(prefix.substr(1), n.Scalar()).second)
+      throw YamlError(file, "controller_overrides" + prefix, "duplicate key", yaml_line(n));
   } else {
     throw YamlError(file, "controller_overrides" + prefix, "expected a value", yaml_line(n));
   }
@@ -266,7 +272,8 @@ void apply_assignment(YAML::Node root, const std::string& file, const std::strin
     const std::string idx_text = match[2];
     for (auto it = std::sregex_iterator(idx_text.begin(), idx_text.end(), idx); it != std::sregex_iterator(); ++it)
       indices.push_back(std::stoul((*it)[1]));
-    done += (done.empty() ? "" : ".") + std::string(match[1]);
+    if (!done.empty()) done += '.';
+    done += match[1].str();
     if (cur.IsDefined() && !cur.IsNull() && !cur.IsMap()) throw YamlError(file, key, "--set: " + done + " is not a mapping");
     if (last_part && indices.empty()) {
       cur[std::string(match[1])] = value;
@@ -276,7 +283,9 @@ void apply_assignment(YAML::Node root, const std::string& file, const std::strin
     for (std::size_t k = 0; k < indices.size(); ++k) {
       if (!next.IsSequence() || indices[k] >= next.size())
         throw YamlError(file, key, "--set: " + done + " has no entry [" + std::to_string(indices[k]) + "]");
-      done += "[" + std::to_string(indices[k]) + "]";
+      done += '[';
+      done += std::to_string(indices[k]);
+      done += ']';
       if (last_part && k + 1 == indices.size()) {
         next[indices[k]] = value;
         return;
