@@ -3,7 +3,7 @@ description: "Bounding at 2.5 m/s: 90 ms stance, 210 ms swing (paper Sec. V-E)"
 robot: cheetah3
 duration_s: 10
 seed: 1
-estimator: ground_truth
+estimator: kalman
 initial: lying
 
 commands:

@@ -3,7 +3,7 @@ description: "Bounding with the left-right foot spacing narrowed to 10 cm for 20
 robot: cheetah3
 duration_s: 24
 seed: 1
-estimator: ground_truth
+estimator: kalman
 initial: lying
 
 commands:

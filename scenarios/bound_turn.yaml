@@ -3,7 +3,7 @@ description: "Bounding while turning in place at 180 deg/s (paper Sec. V-E)"
 robot: cheetah3
 duration_s: 9
 seed: 1
-estimator: ground_truth
+estimator: kalman
 initial: lying
 
 commands:

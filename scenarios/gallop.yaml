@@ -3,7 +3,7 @@ description: "Galloping, accelerating to 3.0 m/s with the nominal 21 rad/s legs 
 robot: cheetah3
 duration_s: 12
 seed: 1
-estimator: ground_truth
+estimator: kalman
 initial: lying
 
 commands:

@@ -3,7 +3,7 @@ description: "Galloping to 2.5 m/s with the 15 rad/s legs of the paper's high-sp
 robot: cheetah3
 duration_s: 12
 seed: 1
-estimator: ground_truth
+estimator: kalman
 initial: lying
 robot_overrides:
   joint_velocity_limit_rad_s: 15

@@ -3,7 +3,7 @@ description: "Top gallop with 30 rad/s legs (the paper reached 6 m/s in its simu
 robot: cheetah3
 duration_s: 14
 seed: 1
-estimator: ground_truth
+estimator: kalman
 initial: lying
 robot_overrides:
   joint_velocity_limit_rad_s: 30

@@ -3,7 +3,7 @@ description: "Trotting at 1 m/s on friction 0.35 (mud)"
 robot: cheetah3
 duration_s: 9
 seed: 1
-estimator: ground_truth
+estimator: kalman
 initial: lying
 terrain:
   friction: 0.35

@@ -3,7 +3,7 @@ description: "Pacing at 1.0 m/s"
 robot: cheetah3
 duration_s: 9
 seed: 1
-estimator: ground_truth
+estimator: kalman
 initial: lying
 
 commands:

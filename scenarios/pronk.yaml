@@ -3,7 +3,7 @@ description: "Pronking in place: 150 ms on the ground, 350 ms of flight (paper S
 robot: cheetah3
 duration_s: 22
 seed: 1
-estimator: ground_truth
+estimator: kalman
 initial: lying
 
 commands:

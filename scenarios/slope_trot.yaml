@@ -3,7 +3,7 @@ description: "Trotting up and down a 15 deg slope at 0.6 m/s, blind"
 robot: cheetah3
 duration_s: 18
 seed: 1
-estimator: ground_truth
+estimator: kalman
 initial: lying
 terrain:
   friction: 0.8

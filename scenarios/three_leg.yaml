@@ -3,7 +3,7 @@ description: "Walking on three legs (front right held up) at 0.5 m/s for 10 s"
 robot: cheetah3
 duration_s: 13
 seed: 1
-estimator: ground_truth
+estimator: kalman
 initial: lying
 
 commands:
