@@ -75,7 +75,7 @@ ControllerConfig load_controller_config(const std::string& config_dir,
   const std::string path = config_dir + "/controller.yaml";
   YAML::Node root = load_file(path);
   for (const auto& [key, value] : overrides) apply_override(root, key, value, path);
-  only_keys(root, {"mpc", "leg_control", "footholds", "contact", "locomotion"}, path + ": ");
+  only_keys(root, {"mpc", "leg_control", "footholds", "contact", "locomotion", "estimator"}, path + ": ");
   ControllerConfig c;
   c.mpc = mpc_params_from_yaml(root["mpc"], path);
 
@@ -117,6 +117,8 @@ ControllerConfig load_controller_config(const std::string& config_dir,
   c.locomotion.pitch_follows_slope = number(m, "pitch_follows_slope", lo, 0.0, 1.0);
   c.locomotion.footholds_follow_slope = number(m, "footholds_follow_slope", lo, 0.0, 1.0);
   c.locomotion.max_pitch_reference_deg = number(m, "max_pitch_reference_deg", lo, 0.0, 45.0);
+
+  c.estimator = estimator_params_from_yaml(root["estimator"], path);
 
   const std::string gait_path = config_dir + "/gaits.yaml";
   c.gaits = gait_table_from_yaml(load_file(gait_path), gait_path);
