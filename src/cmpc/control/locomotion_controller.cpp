@@ -209,6 +209,7 @@ void LocomotionController::run_mpc(const BodyState& state) {
   }
   // On a failed update the previous forces are kept (the previous plan, held).
   time_since_mpc_s_ = 0.0;
+  replan_pending_ = false;
 }
 
 void LocomotionController::leg_torques(const BodyState& state, JointTorques& torques) {
@@ -284,15 +285,15 @@ void LocomotionController::tick(const SensorReadings& sensors, const BodyState* 
   std::array<bool, kNumLegs> contact_before;
   for (int leg = 0; leg < kNumLegs; ++leg) contact_before[leg] = legs_[leg].contact;
   update_contacts(kTickS);
-  bool contact_changed = false;
-  for (int leg = 0; leg < kNumLegs; ++leg) contact_changed |= contact_before[leg] != legs_[leg].contact;
+  // A contact change within min_replan_interval_s of the last update stays pending until then.
+  for (int leg = 0; leg < kNumLegs; ++leg) replan_pending_ |= contact_before[leg] != legs_[leg].contact;
   update_ground_height(kTickS);
   plan_footholds(state_);
   time_since_mpc_s_ += kTickS;
   // Re-plan on schedule, and at once when a foot touches down or lifts off (early/late contact
   // changes which feet can push: Sec. II-D "immediately switches to stance").
   if (time_since_mpc_s_ >= config_.locomotion.mpc_update_period_s - 1e-9 ||
-      (contact_changed && time_since_mpc_s_ >= config_.locomotion.min_replan_interval_s - 1e-9))
+      (replan_pending_ && time_since_mpc_s_ >= config_.locomotion.min_replan_interval_s - 1e-9))
     run_mpc(state_);
   leg_torques(state_, torques);
   fill_telemetry(state_, telemetry);

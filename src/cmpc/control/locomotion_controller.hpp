@@ -80,6 +80,7 @@ class LocomotionController final : public Controller {
   double time_since_mpc_s_ = 1e9;
   double mpc_solve_us_ = 0.0;
   bool mpc_ran_ = false;
+  bool replan_pending_ = false;  ///< a foot touched down or lifted off since the last update
   BodyState state_;
 };
 
