@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "../qp/allocation_counter.hpp"
+#include "support/allocation_counter.hpp"
 #include "cmpc/mpc/convex_mpc.hpp"
 #include "cmpc/plan/reference.hpp"
 

@@ -75,7 +75,7 @@ ControllerConfig load_controller_config(const std::string& config_dir,
   const std::string path = config_dir + "/controller.yaml";
   YAML::Node root = load_file(path);
   for (const auto& [key, value] : overrides) apply_override(root, key, value, path);
-  only_keys(root, {"mpc", "leg_control", "footholds", "contact", "locomotion"}, path + ": ");
+  only_keys(root, {"mpc", "leg_control", "footholds", "contact", "locomotion", "estimator"}, path + ": ");
   ControllerConfig c;
   c.mpc = mpc_params_from_yaml(root["mpc"], path);
 
@@ -93,10 +93,11 @@ ControllerConfig load_controller_config(const std::string& config_dir,
 
   const std::string fh = path + ": footholds";
   const YAML::Node f = root["footholds"];
-  only_keys(f, {"velocity_feedback_gain_s", "centripetal_gain", "max_step_from_hip_m"}, fh);
+  only_keys(f, {"velocity_feedback_gain_s", "centripetal_gain", "max_step_from_hip_m", "max_rise_above_feet_m"}, fh);
   c.footholds.velocity_feedback_gain_s = number(f, "velocity_feedback_gain_s", fh, 0.0, 1.0);
   c.footholds.centripetal_gain = number(f, "centripetal_gain", fh, 0.0, 5.0);
   c.footholds.max_step_from_hip_m = number(f, "max_step_from_hip_m", fh, 0.01, 1.0);
+  c.footholds.max_rise_above_feet_m = number(f, "max_rise_above_feet_m", fh, 0.0, 1.0);
 
   const std::string ct = path + ": contact";
   const YAML::Node k = root["contact"];
@@ -107,13 +108,17 @@ ControllerConfig load_controller_config(const std::string& config_dir,
 
   const std::string lo = path + ": locomotion";
   const YAML::Node m = root["locomotion"];
-  only_keys(m, {"mpc_update_period_s", "max_accel_mps2", "max_yaw_accel_radps2", "max_position_error_m", "min_replan_interval_s", "pitch_follows_slope"}, lo);
+  only_keys(m, {"mpc_update_period_s", "max_accel_mps2", "max_yaw_accel_radps2", "max_position_error_m", "min_replan_interval_s", "pitch_follows_slope", "footholds_follow_slope", "max_pitch_reference_deg"}, lo);
   c.locomotion.mpc_update_period_s = number(m, "mpc_update_period_s", lo, 0.005, 0.05);
   c.locomotion.max_accel_mps2 = number(m, "max_accel_mps2", lo, 0.1, 100.0);
   c.locomotion.max_yaw_accel_radps2 = number(m, "max_yaw_accel_radps2", lo, 0.1, 1000.0);
   c.locomotion.max_position_error_m = number(m, "max_position_error_m", lo, 0.0, 1.0);
   c.locomotion.min_replan_interval_s = number(m, "min_replan_interval_s", lo, 0.001, 0.05);
   c.locomotion.pitch_follows_slope = number(m, "pitch_follows_slope", lo, 0.0, 1.0);
+  c.locomotion.footholds_follow_slope = number(m, "footholds_follow_slope", lo, 0.0, 1.0);
+  c.locomotion.max_pitch_reference_deg = number(m, "max_pitch_reference_deg", lo, 0.0, 45.0);
+
+  c.estimator = estimator_params_from_yaml(root["estimator"], path);
 
   const std::string gait_path = config_dir + "/gaits.yaml";
   c.gaits = gait_table_from_yaml(load_file(gait_path), gait_path);

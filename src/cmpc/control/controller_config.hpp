@@ -4,6 +4,7 @@
 #include <map>
 #include <string>
 
+#include "cmpc/estimate/estimator_params.hpp"
 #include "cmpc/gait/gait_schedule.hpp"
 #include "cmpc/mpc/mpc_params.hpp"
 #include "cmpc/plan/footholds.hpp"
@@ -32,7 +33,9 @@ struct LocomotionParams {
   double max_yaw_accel_radps2 = 12.0;
   double max_position_error_m = 0.1;
   double min_replan_interval_s = 0.005;
-  double pitch_follows_slope = 1.0;  ///< 0: level body (the paper); 1: pitch with the felt ground
+  double pitch_follows_slope = 1.0;
+  double footholds_follow_slope = 1.0;
+  double max_pitch_reference_deg = 30.0;  ///< clamp of the slope-following pitch reference  ///< 0: footholds at the ground under the COM; 1: on the felt plane  ///< 0: level body (the paper); 1: pitch with the felt ground
 };
 
 struct ControllerConfig {
@@ -41,6 +44,7 @@ struct ControllerConfig {
   FootholdParams footholds;
   ContactDetectorParams contact;
   LocomotionParams locomotion;
+  EstimatorParams estimator;  ///< `estimator:` section (src/cmpc/estimate/estimator_params.hpp)
   GaitTable gaits;
 };
 

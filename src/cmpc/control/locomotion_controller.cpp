@@ -28,7 +28,8 @@ Vec3 leg_vec(const Vec12& v, int leg) { return v.segment<3>(3 * leg); }
 
 LocomotionController::LocomotionController(const RobotModel& robot, const ControllerConfig& config,
                                            std::unique_ptr<Controller> startup)
-    : robot_(robot), config_(config), startup_(std::move(startup)), scheduler_(config.gaits, GaitId::kStand) {
+    : robot_(robot), config_(config), startup_(std::move(startup)), scheduler_(config.gaits, GaitId::kStand),
+      estimator_(robot, config.estimator) {
   for (int g = 0; g < kNumGaits; ++g) {
     MpcParams p = config_.mpc;
     p.horizon = config_.gaits[g].horizon_steps;
@@ -39,7 +40,6 @@ LocomotionController::LocomotionController(const RobotModel& robot, const Contro
   for (LegState& l : legs_) l.observer = ContactObserver(obs);
   command_.body_height_m = robot_.nominal_body_height_m;
   command_.swing_height_m = config_.leg.default_swing_height_m;
-  odometry_ = LegOdometry(LegOdometryParams{0.2, robot_.gravity_mps2});
   if (!startup_) locomotion_ = true;
 }
 
@@ -155,7 +155,9 @@ BodyMotionCommand LocomotionController::motion_command() const {
   cmd.v_heading_mps = Vec3(command_.vx_mps, command_.vy_mps, 0.0);
   cmd.yaw_rate_radps = command_.yaw_rate_radps;
   cmd.z_world_m = ground_z_m_ + command_.body_height_m;
-  cmd.pitch_rad = -std::atan(ground_slope_) * config_.locomotion.pitch_follows_slope;  // nose up when climbing
+  const double max_pitch = config_.locomotion.max_pitch_reference_deg * std::numbers::pi / 180.0;
+  cmd.pitch_rad = std::clamp(-std::atan(ground_slope_) * config_.locomotion.pitch_follows_slope, -max_pitch,
+                             max_pitch);  // nose up when climbing
   return cmd;
 }
 
@@ -166,8 +168,17 @@ void LocomotionController::plan_footholds(const BodyState& state) {
   std::array<Vec3, kNumLegs> footholds;
   cmpc::plan_footholds(scheduler_.gait(), scheduler_.phase(), config_.footholds, nominal, state, motion_command(),
                        command_.body_height_m, ground_z_m_ + robot_.foot_radius_m - config_.leg.touchdown_depth_m, robot_.gravity_mps2, footholds,
-                       ground_slope_);
-  for (int leg = 0; leg < kNumLegs; ++leg) legs_[leg].foothold_world_m = footholds[leg];
+                       ground_slope_ * config_.locomotion.footholds_follow_slope);
+  // Blind: no foothold is planned higher than the highest foot on the ground by more than
+  // max_rise_above_feet_m (the felt plane extrapolates a staircase past its top landing).
+  double highest = -1e9;
+  for (const LegState& l : legs_)
+    if (l.contact) highest = std::max(highest, l.p_foot_world_m.z());
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    legs_[leg].foothold_world_m = footholds[leg];
+    if (highest > -1e8)
+      legs_[leg].foothold_world_m.z() = std::min(footholds[leg].z(), highest + config_.footholds.max_rise_above_feet_m);
+  }
 }
 
 void LocomotionController::run_mpc(const BodyState& state) {
@@ -198,6 +209,7 @@ void LocomotionController::run_mpc(const BodyState& state) {
   }
   // On a failed update the previous forces are kept (the previous plan, held).
   time_since_mpc_s_ = 0.0;
+  replan_pending_ = false;
 }
 
 void LocomotionController::leg_torques(const BodyState& state, JointTorques& torques) {
@@ -253,11 +265,10 @@ void LocomotionController::fill_telemetry(const BodyState& state, ControllerTele
 void LocomotionController::tick(const SensorReadings& sensors, const BodyState* ground_truth,
                                 const OperatorCommand& command, JointTorques& torques, ControllerTelemetry& telemetry) {
   // estimate
-  std::array<LegDynamics, kNumLegs> dyn;
-  for (int leg = 0; leg < kNumLegs; ++leg) dyn[leg] = legs_[leg].dyn;
-  std::array<bool, kNumLegs> contact;
-  for (int leg = 0; leg < kNumLegs; ++leg) contact[leg] = legs_[leg].contact;
-  state_ = ground_truth ? *ground_truth : odometry_.update(sensors, dyn, contact, kTickS);
+  EstimatorContacts contacts;
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    contacts[leg] = {legs_[leg].contact, scheduler_.leg(leg).stance, scheduler_.leg(leg).time_left_s};
+  state_ = ground_truth ? *ground_truth : estimator_.update(sensors, contacts, kTickS);
   update_leg_models(sensors, state_);
   if (!locomotion_) {
     startup_->tick(sensors, ground_truth, command, torques, telemetry);
@@ -274,15 +285,15 @@ void LocomotionController::tick(const SensorReadings& sensors, const BodyState* 
   std::array<bool, kNumLegs> contact_before;
   for (int leg = 0; leg < kNumLegs; ++leg) contact_before[leg] = legs_[leg].contact;
   update_contacts(kTickS);
-  bool contact_changed = false;
-  for (int leg = 0; leg < kNumLegs; ++leg) contact_changed |= contact_before[leg] != legs_[leg].contact;
+  // A contact change within min_replan_interval_s of the last update stays pending until then.
+  for (int leg = 0; leg < kNumLegs; ++leg) replan_pending_ |= contact_before[leg] != legs_[leg].contact;
   update_ground_height(kTickS);
   plan_footholds(state_);
   time_since_mpc_s_ += kTickS;
   // Re-plan on schedule, and at once when a foot touches down or lifts off (early/late contact
   // changes which feet can push: Sec. II-D "immediately switches to stance").
   if (time_since_mpc_s_ >= config_.locomotion.mpc_update_period_s - 1e-9 ||
-      (contact_changed && time_since_mpc_s_ >= config_.locomotion.min_replan_interval_s - 1e-9))
+      (replan_pending_ && time_since_mpc_s_ >= config_.locomotion.min_replan_interval_s - 1e-9))
     run_mpc(state_);
   leg_torques(state_, torques);
   fill_telemetry(state_, telemetry);

@@ -14,7 +14,7 @@
 #include "cmpc/control/controller_config.hpp"
 #include "cmpc/control/io.hpp"
 #include "cmpc/estimate/contact_detector.hpp"
-#include "cmpc/estimate/leg_odometry.hpp"
+#include "cmpc/estimate/state_estimator.hpp"
 #include "cmpc/mpc/convex_mpc.hpp"
 #include "cmpc/plan/reference.hpp"
 #include "cmpc/robot/leg_model.hpp"
@@ -71,7 +71,7 @@ class LocomotionController final : public Controller {
   const MpcOutput* last_mpc_ = nullptr;
   std::array<Vec3, kNumLegs> f_cmd_world_N_{};
   GaitId mpc_gait_ = GaitId::kStand;
-  LegOdometry odometry_;
+  StateEstimator estimator_;        ///< `estimator: kalman` (unused with ground truth)
   std::array<LegState, kNumLegs> legs_{};
   OperatorCommand command_;         ///< rate-limited command
   double ground_z_m_ = 0.0;
@@ -80,6 +80,7 @@ class LocomotionController final : public Controller {
   double time_since_mpc_s_ = 1e9;
   double mpc_solve_us_ = 0.0;
   bool mpc_ran_ = false;
+  bool replan_pending_ = false;  ///< a foot touched down or lifted off since the last update
   BodyState state_;
 };
 
