@@ -74,6 +74,10 @@ file(GLOB_RECURSE CMPC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/
 file(GLOB CMPC_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/support/*.cpp)
 add_executable(cmpc_tests ${CMPC_TEST_SOURCES} ${CMPC_TEST_SUPPORT})
 target_include_directories(cmpc_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 false positive inside its AVX-512 header when Eigen stores 3-vectors in tests.
+  target_compile_options(cmpc_tests PRIVATE -Wno-array-bounds)
+endif()
 target_link_libraries(cmpc_tests PRIVATE cmpc_sim GTest::gtest GTest::gtest_main)
 target_compile_definitions(cmpc_tests PRIVATE CMPC_BINARY="$<TARGET_FILE:cmpc>")
 add_dependencies(cmpc_tests cmpc)
