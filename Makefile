@@ -4,9 +4,17 @@ BUILD_DIR ?= build
 JOBS ?= 2
 DEBIAN_PACKAGES := build-essential cmake libeigen3-dev libmujoco-dev libqhull-dev libgl-dev \
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev libglfw3-dev \
-  libegl1-mesa-dev libosmesa6-dev ffmpeg xvfb xdotool python3-matplotlib
+  libegl1-mesa-dev libosmesa6-dev ffmpeg xvfb xdotool python3-matplotlib clang libclang-rt-14-dev
+SANITIZE_DIR ?= build-asan
+FUZZ_DIR ?= build-fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS := qp_solver scenario_loader qp_file
+# Sanitizer and fuzz builds: -O1 with debug info, only the targets they run.
+DEBUG_O1 := -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g"
+export ASAN_OPTIONS ?= abort_on_error=1:detect_leaks=1
+export UBSAN_OPTIONS ?= abort_on_error=1:print_stacktrace=1
 
-.PHONY: all deps configure build test demo bench clean
+.PHONY: all deps configure build test demo bench sanitize fuzz clean
 
 all: build
 
@@ -36,5 +44,24 @@ demo: build
 bench: build
 	$(BUILD_DIR)/cmpc bench
 
+# ASan + UBSan: the unit tests, a short trot and the forced-fault CLI test.
+sanitize: deps
+	cmake -S . -B $(SANITIZE_DIR) $(DEBUG_O1) -DCMPC_SANITIZE=ON
+	cmake --build $(SANITIZE_DIR) -j $(JOBS) --target cmpc cmpc_tests
+	$(SANITIZE_DIR)/cmpc_tests --gtest_brief=1
+	$(SANITIZE_DIR)/cmpc run scenarios/trot_forward.yaml --out $(SANITIZE_DIR)/scenario-out --log-hz 50 \
+	  --set duration_s=5 --set 'expect.windows[0].from_s=4.5' --set 'expect.windows[0].to_s=5'
+	bash tests/cli/rel_faults.sh $(SANITIZE_DIR)/cmpc
+
+# libFuzzer (clang): FUZZ_SECONDS per target, from the seed corpus in fuzz/corpus/<target>/.
+fuzz: deps
+	cmake -S . -B $(FUZZ_DIR) $(DEBUG_O1) -DCMAKE_CXX_COMPILER=clang++ -DCMPC_FUZZ=ON
+	cmake --build $(FUZZ_DIR) -j $(JOBS) --target $(addprefix fuzz_,$(FUZZ_TARGETS))
+	for t in $(FUZZ_TARGETS); do \
+	  mkdir -p $(FUZZ_DIR)/corpus/$$t && \
+	  $(FUZZ_DIR)/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+	    $(FUZZ_DIR)/corpus/$$t fuzz/corpus/$$t || exit 1; \
+	done
+
 clean:
-	rm -rf $(BUILD_DIR)
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR) $(FUZZ_DIR)

@@ -4,6 +4,7 @@
 
 #include "cmpc/control/controller_config.hpp"
 #include "cmpc/control/locomotion_controller.hpp"
+#include "cmpc/control/safety.hpp"
 #include "cmpc/control/standup.hpp"
 
 namespace cmpc {
@@ -51,6 +52,44 @@ StandupParams standup_params(const std::map<std::string, std::string>& overrides
   return p;
 }
 
+/// The safety guard's keys (src/cmpc/control/safety.hpp), plus `safety.enabled` (default true)
+/// and `safety.mpc_time_budget_us` (default 0: overruns of the MPC update period are only counted).
+struct SafetySetup {
+  SafetyParams params;
+  bool enabled = true;
+  double mpc_time_budget_us = 0.0;
+};
+
+SafetySetup safety_setup(const std::map<std::string, std::string>& overrides) {
+  SafetySetup s;
+  auto integer = [](const std::string& key, const std::string& text) {
+    const double v = positive_number(key, text);
+    if (v != std::floor(v) || v > 1e9) throw ControllerConfigError(key, "expected a positive integer, got '" + text + "'");
+    return static_cast<int>(v);
+  };
+  for (const auto& [key, value] : overrides) {
+    if (key.rfind("safety.", 0) != 0) continue;
+    SafetyParams& p = s.params;
+    if (key == "safety.enabled") {
+      if (value != "true" && value != "false") throw ControllerConfigError(key, "expected true or false");
+      s.enabled = value == "true";
+    } else if (key == "safety.mpc_time_budget_us") s.mpc_time_budget_us = positive_number(key, value);
+    else if (key == "safety.fault_persist_ticks") p.fault_persist_ticks = integer(key, value);
+    else if (key == "safety.mpc_fault_persist_updates") p.mpc_fault_persist_updates = integer(key, value);
+    else if (key == "safety.joint_range_margin_rad") p.joint_range_margin_rad = positive_number(key, value);
+    else if (key == "safety.max_joint_speed_radps") p.max_joint_speed_radps = positive_number(key, value);
+    else if (key == "safety.max_gyro_radps") p.max_gyro_radps = positive_number(key, value);
+    else if (key == "safety.max_accel_mps2") p.max_accel_mps2 = positive_number(key, value);
+    else if (key == "safety.damping_Nms_per_rad") p.damping_Nms_per_rad = positive_number(key, value);
+    else
+      throw ControllerConfigError(key, "unknown safety setting; known: safety.enabled, safety.mpc_time_budget_us, "
+                                       "safety.fault_persist_ticks, safety.mpc_fault_persist_updates, "
+                                       "safety.joint_range_margin_rad, safety.max_joint_speed_radps, "
+                                       "safety.max_gyro_radps, safety.max_accel_mps2, safety.damping_Nms_per_rad");
+  }
+  return s;
+}
+
 }  // namespace
 
 std::unique_ptr<Controller> make_controller(const ControllerSetup& setup) {
@@ -59,7 +98,8 @@ std::unique_ptr<Controller> make_controller(const ControllerSetup& setup) {
   // Every other key overrides config/controller.yaml (dotted path, e.g. mpc.alpha).
   std::map<std::string, std::string> locomotion_overrides;
   for (const auto& [key, value] : setup.overrides)
-    if (key.rfind("standup.", 0) != 0) locomotion_overrides[key] = value;
+    if (key.rfind("standup.", 0) != 0 && key.rfind("safety.", 0) != 0) locomotion_overrides[key] = value;
+  const SafetySetup safety = safety_setup(setup.overrides);
   ControllerConfig config;
   try {
     config = load_controller_config(setup.config_dir, locomotion_overrides);
@@ -67,7 +107,10 @@ std::unique_ptr<Controller> make_controller(const ControllerSetup& setup) {
     const std::string key = locomotion_overrides.empty() ? std::string("config") : locomotion_overrides.begin()->first;
     throw ControllerConfigError(key, e.what());
   }
-  return std::make_unique<LocomotionController>(*setup.robot, config, std::move(standup));
+  auto locomotion = std::make_unique<LocomotionController>(*setup.robot, config, std::move(standup));
+  locomotion->set_mpc_time_budget_us(safety.mpc_time_budget_us);
+  if (!safety.enabled) return locomotion;
+  return std::make_unique<SafetyGuard>(*setup.robot, safety.params, std::move(locomotion));
 }
 
 }  // namespace cmpc

@@ -45,7 +45,8 @@ class ControllerConfigError : public std::runtime_error {
 
 /// Builds the controller for one run. Throws ControllerConfigError for an unknown or malformed
 /// override (the runner reports it as bad input, exit 2). Keys understood today:
-/// standup.duration_s, standup.kp_Nm_per_rad, standup.kd_Nms_per_rad, standup.weight_feedforward, and any
+/// standup.duration_s, standup.kp_Nm_per_rad, standup.kd_Nms_per_rad, standup.weight_feedforward,
+/// safety.* (the safety guard that wraps the controller, src/cmpc/control/safety.hpp), and any
 /// dotted key of config/controller.yaml (e.g. mpc.alpha, leg_control.swing_natural_frequency_hz).
 std::unique_ptr<Controller> make_controller(const ControllerSetup& setup);
 

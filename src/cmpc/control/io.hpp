@@ -50,6 +50,17 @@ struct JointTorques {
   Vec12 tau_Nm = Vec12::Zero();
 };
 
+/// Events counted by the safety guard (src/cmpc/control/safety.hpp) since the start of the run.
+struct SafetyCounters {
+  int nonfinite_ticks = 0;     ///< ticks with a NaN or infinite sensor value (rejected, held)
+  int out_of_range_ticks = 0;  ///< ticks with a joint reading out of range (rejected, held)
+  int imu_lost_ticks = 0;      ///< ticks with a lost or implausible IMU sample (held)
+  int held_ticks = 0;          ///< ticks that ran on (partly) held readings
+  int torque_nonfinite = 0;    ///< non-finite torques replaced by 0
+  int torque_clamped = 0;      ///< torques clamped to the joint limit
+  int safe_mode_reason = 0;    ///< 0 none, 1 sensor fault persisted, 2 MPC faults persisted
+};
+
 /// What the controller reports each tick, for the log and the viewer.
 struct ControllerTelemetry {
   std::array<bool, kNumLegs> contact_scheduled{};   ///< the gait schedules stance
@@ -60,9 +71,14 @@ struct ControllerTelemetry {
   GaitId gait = GaitId::kStand;                     ///< the gait running now
   double mpc_solve_us = 0.0;   ///< last MPC update time (0 on ticks without an update)
   bool mpc_solved_this_tick = false;
-  int mpc_status = 0;          ///< 0 ok; otherwise a QpStatus value
+  int mpc_status = 0;          ///< MpcStatus of the latest update (0 ok)
+  bool mpc_fault = false;      ///< the latest update failed or overran: the previous plan, shifted, is used
+  int mpc_consecutive_faults = 0;  ///< failed or overrun updates in a row (0 after a good one)
+  int mpc_overruns = 0;        ///< updates slower than their time budget, since the start
+  int mpc_qp_failures = 0;     ///< updates whose QP failed (or whose input was invalid), since the start
   bool standing_up = false;    ///< the start-up controller is running
   bool safe_mode = false;      ///< damping-only fallback
+  SafetyCounters safety;       ///< filled by the safety guard
 };
 
 /// A controller: called once per 1 kHz tick. Implementations must not allocate, throw or do I/O

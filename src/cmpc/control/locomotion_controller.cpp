@@ -57,6 +57,7 @@ void LocomotionController::begin_locomotion(const BodyState& state) {
   ground_slope_ = 0.0;
   command_.body_height_m = state.p_world_m.z() - ground_z_m_;
   time_since_mpc_s_ = 1e9;
+  plan_steps_ = 0;
   p_target_xy_m_ = state.p_world_m.head<2>();
   for (auto& m : mpcs_) m->reset_warm_start();
 }
@@ -201,12 +202,37 @@ void LocomotionController::run_mpc(const BodyState& state) {
   mpc_gait_ = gid;
   mpc_solve_us_ = out.info.total_us;
   mpc_ran_ = true;
-  if (out.info.status == MpcStatus::kOk || out.info.status == MpcStatus::kNoStanceFeet) {
+  const bool solved = out.info.status == MpcStatus::kOk || out.info.status == MpcStatus::kNoStanceFeet;
+  const double budget_us =
+      mpc_time_budget_us_ > 0.0 ? mpc_time_budget_us_ : config_.locomotion.mpc_update_period_s * 1e6;
+  const bool overrun = out.info.total_us > budget_us;
+  mpc_status_ = static_cast<int>(out.info.status);
+  mpc_qp_failures_ += solved ? 0 : 1;
+  mpc_overruns_ += overrun ? 1 : 0;
+  // Without an explicit budget an overrun is only counted: simulated time waits for the solve,
+  // and acting on wall-clock time would make runs depend on the machine's load.
+  mpc_fault_ = !solved || (overrun && mpc_time_budget_us_ > 0.0);
+  if (!mpc_fault_) {
     last_mpc_ = &out;
     f_cmd_world_N_ = out.f_world_N;
+    plan_forces_world_N_ = out.forces_world_N;
+    plan_steps_ = gait.horizon_steps;
+    plan_dt_s_ = dt;
+    time_since_plan_s_ = 0.0;
+    mpc_consecutive_faults_ = 0;
+  } else {
+    ++mpc_consecutive_faults_;
+    hold_previous_plan();
   }
-  // On a failed update the previous forces are kept (the previous plan, held).
   time_since_mpc_s_ = 0.0;
+}
+
+void LocomotionController::hold_previous_plan() {
+  // A failed or late update: follow the last good plan at the step the time has reached (the
+  // plan shifted in time; its last step repeats). The safety guard damps if this persists.
+  if (plan_steps_ == 0) return;  // no plan yet: the previous forces stay
+  const int step = std::min(plan_steps_ - 1, static_cast<int>(time_since_plan_s_ / plan_dt_s_));
+  f_cmd_world_N_ = plan_forces_world_N_[step];
 }
 
 void LocomotionController::leg_torques(const BodyState& state, JointTorques& torques) {
@@ -254,7 +280,11 @@ void LocomotionController::fill_telemetry(const BodyState& state, ControllerTele
   t.gait = scheduler_.current();
   t.mpc_solved_this_tick = mpc_ran_;
   t.mpc_solve_us = mpc_ran_ ? mpc_solve_us_ : 0.0;
-  t.mpc_status = last_mpc_ ? static_cast<int>(last_mpc_->info.status) : 0;
+  t.mpc_status = mpc_status_;
+  t.mpc_fault = mpc_fault_;
+  t.mpc_consecutive_faults = mpc_consecutive_faults_;
+  t.mpc_overruns = mpc_overruns_;
+  t.mpc_qp_failures = mpc_qp_failures_;
   t.standing_up = false;
   t.safe_mode = false;
 }
@@ -288,6 +318,7 @@ void LocomotionController::tick(const SensorReadings& sensors, const BodyState* 
   update_ground_height(kTickS);
   plan_footholds(state_);
   time_since_mpc_s_ += kTickS;
+  time_since_plan_s_ += kTickS;
   // Re-plan on schedule, and at once when a foot touches down or lifts off (early/late contact
   // changes which feet can push: Sec. II-D "immediately switches to stance").
   if (time_since_mpc_s_ >= config_.locomotion.mpc_update_period_s - 1e-9 ||

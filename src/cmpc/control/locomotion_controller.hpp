@@ -47,6 +47,10 @@ class LocomotionController final : public Controller {
 
   const LegState& leg(int i) const { return legs_[i]; }
   const MpcOutput* last_mpc() const { return last_mpc_; }
+  /// Wall time an MPC update may take. A slower update is an overrun: counted, and treated like
+  /// a failed one (the previous plan, shifted, is used). 0 (the default): overruns of the MPC
+  /// update period are only counted (in simulation the clock waits for the solve).
+  void set_mpc_time_budget_us(double budget_us) { mpc_time_budget_us_ = budget_us; }
 
  private:
   void begin_locomotion(const BodyState& state);
@@ -58,6 +62,7 @@ class LocomotionController final : public Controller {
   BodyMotionCommand motion_command() const;
   void plan_footholds(const BodyState& state);
   void run_mpc(const BodyState& state);
+  void hold_previous_plan();
   void leg_torques(const BodyState& state, JointTorques& torques);
   void fill_telemetry(const BodyState& state, ControllerTelemetry& telemetry) const;
 
@@ -81,6 +86,15 @@ class LocomotionController final : public Controller {
   double mpc_solve_us_ = 0.0;
   bool mpc_ran_ = false;
   BodyState state_;
+  // MPC faults (a failed QP, an overrun): the last good plan's forces, followed in time.
+  std::array<std::array<Vec3, kNumLegs>, kMaxHorizon> plan_forces_world_N_{};
+  int plan_steps_ = 0;              ///< steps of the last good plan (0: none yet)
+  double plan_dt_s_ = 0.0;
+  double time_since_plan_s_ = 0.0;  ///< since the last good update
+  double mpc_time_budget_us_ = 0.0;
+  int mpc_status_ = 0;
+  bool mpc_fault_ = false;
+  int mpc_consecutive_faults_ = 0, mpc_overruns_ = 0, mpc_qp_failures_ = 0;
 };
 
 }  // namespace cmpc

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cmpc/control/controller_factory.hpp"
+#include "cmpc/control/safety.hpp"
 #include "cmpc/math/rotation.hpp"
 #include "cmpc/robot/yaml_fields.hpp"
 #include "cmpc/scenario/command_schedule.hpp"
@@ -39,6 +40,9 @@ struct Metrics {
   std::vector<WindowStats> windows;
   std::vector<double> mpc_solve_us;
   int mpc_failures = 0;
+  int mpc_qp_failures = 0, mpc_overruns = 0;  ///< the controller's counters (telemetry)
+  SafetyCounters safety;                      ///< the safety guard's counters (telemetry)
+  double safe_mode_time_s = -1.0;             ///< when the safe damping mode began (-1: never)
   double est_v_sq = 0, est_z_sq = 0, est_angle_sq = 0;
   int est_samples = 0;
   BodyState final_state;
@@ -76,6 +80,10 @@ void accumulate(const Scenario& sc, double t, const BodyState& truth, double hei
     if (m.mpc_solve_us.size() < m.mpc_solve_us.capacity()) m.mpc_solve_us.push_back(tel.mpc_solve_us);
     if (tel.mpc_status != 0) ++m.mpc_failures;
   }
+  m.mpc_qp_failures = tel.mpc_qp_failures;
+  m.mpc_overruns = tel.mpc_overruns;
+  m.safety = tel.safety;
+  if (tel.safe_mode && m.safe_mode_time_s < 0.0) m.safe_mode_time_s = t;
   if (!tel.standing_up) {
     const BodyState& e = tel.estimate;
     m.est_v_sq += (e.v_world_mps - truth.v_world_mps).squaredNorm();
@@ -201,7 +209,14 @@ nlohmann::ordered_json summary_json(const Scenario& sc, const Metrics& m, const 
                             {"max_abs_pitch_deg", rounded(s.max_abs_pitch_deg, 1e3)}});
   }
   j["mpc"] = {{"solves", m.mpc_solve_us.size()}, {"solve_us", percentile_stats(m.mpc_solve_us)},
-              {"failures", m.mpc_failures}};
+              {"failures", m.mpc_failures}, {"qp_failures", m.mpc_qp_failures}, {"overruns", m.mpc_overruns}};
+  const SafetyCounters& sf = m.safety;
+  j["safety"] = {{"safe_mode", m.safe_mode_time_s >= 0.0},
+                 {"safe_mode_time_s", m.safe_mode_time_s >= 0.0 ? rounded(m.safe_mode_time_s, 1e3) : nlohmann::json(nullptr)},
+                 {"safe_mode_reason", safe_mode_reason_name(sf.safe_mode_reason)},
+                 {"nonfinite_ticks", sf.nonfinite_ticks}, {"out_of_range_ticks", sf.out_of_range_ticks},
+                 {"imu_lost_ticks", sf.imu_lost_ticks}, {"held_ticks", sf.held_ticks},
+                 {"torque_nonfinite", sf.torque_nonfinite}, {"torque_clamped", sf.torque_clamped}};
   const double ne = m.est_samples;
   auto rms = [&](double sq, double scale) { return ne > 0 ? rounded(std::sqrt(sq / ne), scale) : nlohmann::json(nullptr); };
   j["estimator"] = {{"kind", std::string(estimator_name(sc.estimator))},

@@ -1,0 +1,17 @@
+name: trot_forward
+description: "Trot forward at 1.0 m/s (paper Sec. V-B)"
+robot: cheetah3
+duration_s: 9
+seed: 1
+estimator: ground_truth
+initial: lying
+commands:
+  - {t_s: 0.0, gait: stand}
+  - {t_s: 2.0, gait: trot}
+  - {t_s: 2.5, vx_mps: 1.0, ramp_s: 1.0}
+expect:
+  no_fall: true
+  max_abs_roll_deg: 10
+  max_abs_pitch_deg: 10
+  windows:
+    - {from_s: 6.0, to_s: 9.0, vx_mps: [0.9, 1.1], vy_mps: [-0.1, 0.1]}

@@ -1,0 +1,390 @@
+#include "cmpc/scenario/sweep.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "cmpc/robot/robot_model.hpp"
+#include "cmpc/scenario/runner.hpp"
+
+namespace cmpc::scenario {
+
+namespace {
+
+/// splitmix64: a small, portable, well-mixed generator (std:: distributions differ between
+/// standard libraries; these draws must not).
+class Draws {
+ public:
+  explicit Draws(std::uint64_t seed) : state_(seed) {}
+  std::uint64_t next() {
+    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  /// Uniform in [0, 1).
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+  double uniform(const Range& r) { return r[0] + (r[1] - r[0]) * uniform(); }
+
+ private:
+  std::uint64_t state_;
+};
+
+Range default_push_window(const Scenario& sc) {
+  // From 0.5 s after the last command settles (its ramp done) to 1.5 s before the end.
+  double settled = 0.0;
+  for (const CommandEntry& c : sc.commands) settled = std::max(settled, c.t_s + c.ramp_s);
+  const double lo = settled + 0.5, hi = sc.duration_s - 1.5;
+  if (hi > lo) return {lo, hi};
+  return {0.5 * sc.duration_s, 0.5 * sc.duration_s};
+}
+
+const char* const kDirections[4] = {"front", "back", "left", "right"};
+const Vec3 kDirectionVectors[4] = {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0)};
+
+}  // namespace
+
+std::optional<unsigned> parse_vary(const std::string& text) {
+  unsigned flags = 0;
+  std::stringstream in(text);
+  std::string word;
+  while (std::getline(in, word, ',')) {
+    if (word == "push") flags |= kVaryPush;
+    else if (word == "friction") flags |= kVaryFriction;
+    else if (word == "payload") flags |= kVaryPayload;
+    else if (word == "terrain_seed") flags |= kVaryTerrainSeed;
+    else if (word == "all") flags |= kVaryAll;
+    else return std::nullopt;
+  }
+  if (flags == 0) return std::nullopt;
+  return flags;
+}
+
+std::string vary_name(unsigned vary) {
+  if ((vary & kVaryAll) == kVaryAll) return "all";
+  std::string s;
+  auto add = [&](unsigned flag, const char* name) {
+    if (!(vary & flag)) return;
+    if (!s.empty()) s += ',';
+    s += name;
+  };
+  add(kVaryPush, "push");
+  add(kVaryFriction, "friction");
+  add(kVaryPayload, "payload");
+  add(kVaryTerrainSeed, "terrain_seed");
+  return s;
+}
+
+Variant make_variant(const Scenario& base, const SweepSpec& spec, int index, double robot_mass_kg) {
+  // Every draw is taken whatever `vary` says, in a fixed order: variant i's push is the same
+  // whether or not friction varies too.
+  Draws d(spec.seed * 0xD1B54A32D192ED03ull + static_cast<std::uint64_t>(index) + 1);
+  Variant v;
+  v.index = index;
+  v.seed = d.next() >> 33;  // < 2^31: usable as `cmpc run --seed`
+  const Range window = spec.push_window_s.value_or(default_push_window(base));
+  const double push_t = d.uniform(window);
+  const double impulse = d.uniform() * spec.push_speed_mps * robot_mass_kg;
+  const int direction = static_cast<int>(d.next() % 4);
+  const double friction = d.uniform(spec.friction_range);
+  const double payload = d.uniform(spec.payload_range_kg);
+  const std::uint64_t terrain_seed = d.next() >> 33;
+  if (spec.vary & kVaryPush) {
+    v.push = true;
+    v.push_t_s = push_t;
+    v.push_impulse_Ns = impulse;
+    v.push_direction = kDirections[direction];
+    v.push_force_body_N = kDirectionVectors[direction] * (impulse / spec.push_duration_s);
+  }
+  if (spec.vary & kVaryFriction) v.friction = friction;
+  if (spec.vary & kVaryPayload) v.payload_kg = payload;
+  if (spec.vary & kVaryTerrainSeed) v.terrain_seed = terrain_seed;
+  (void)base;
+  return v;
+}
+
+Scenario apply_variant(const Scenario& base, const Variant& v) {
+  Scenario s = base;
+  s.seed = v.seed;
+  if (v.push) {
+    Disturbance d;
+    d.t_s = v.push_t_s;
+    d.duration_s = v.push_impulse_Ns > 0 ? v.push_impulse_Ns / std::max(1e-9, v.push_force_body_N.norm()) : 0.1;
+    d.force_N = v.push_force_body_N;
+    d.force_in_body_frame = true;
+    s.disturbances.push_back(d);
+  }
+  if (v.friction) s.terrain.friction = *v.friction;
+  if (v.payload_kg) s.robot_overrides.payload_kg = *v.payload_kg;
+  if (v.terrain_seed) {
+    std::uint64_t k = 0;
+    for (sim::TerrainFeature& f : s.terrain.features) f.seed = *v.terrain_seed + 7919 * k++;
+  }
+  return s;
+}
+
+Interval wilson_interval(int successes, int n, double z) {
+  if (n <= 0) return {0.0, 1.0};
+  const double p = static_cast<double>(successes) / n, z2 = z * z;
+  const double denom = 1.0 + z2 / n;
+  const double centre = (p + z2 / (2.0 * n)) / denom;
+  const double half = z / denom * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+std::array<int, 2> shard_range(int runs, int index, int count) {
+  const long long lo = static_cast<long long>(runs) * index / count;
+  const long long hi = static_cast<long long>(runs) * (index + 1) / count;
+  return {static_cast<int>(lo), static_cast<int>(hi)};
+}
+
+std::vector<RunRecord> worst_cases(std::vector<RunRecord> r, std::size_t count) {
+  std::stable_sort(r.begin(), r.end(), [](const RunRecord& a, const RunRecord& b) {
+    if (a.survived != b.survived) return !a.survived;
+    if (!a.survived) return a.fall_time_s < b.fall_time_s;
+    return std::max(a.max_abs_roll_deg, a.max_abs_pitch_deg) > std::max(b.max_abs_roll_deg, b.max_abs_pitch_deg);
+  });
+  if (r.size() > count) r.resize(count);
+  return r;
+}
+
+// --- runs.csv ------------------------------------------------------------------------------------
+
+namespace {
+
+const char* const kCsvHeader =
+    "index,seed,push_t_s,push_impulse_Ns,push_direction,push_fx_body_N,push_fy_body_N,friction,payload_kg,"
+    "terrain_seed,survived,completed,fell,fall_time_s,fall_reason,diverged,safe_mode,expect_passed,error,"
+    "max_abs_roll_deg,max_abs_pitch_deg,mpc_failures,mpc_qp_failures,mpc_overruns,wall_time_s";
+constexpr int kCsvColumns = 25;
+
+std::string num(double x) {
+  std::ostringstream s;
+  s.precision(10);
+  s << x;
+  return s.str();
+}
+
+std::string csv_text(std::string s) {
+  for (char& c : s)
+    if (c == ',' || c == '\n' || c == '"') c = ';';
+  return s;
+}
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> out;
+  std::string field;
+  std::stringstream in(line);
+  while (std::getline(in, field, ',')) out.push_back(field);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+}  // namespace
+
+void write_runs_csv(const std::string& path, const std::vector<RunRecord>& records) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot write " + path);
+  f << kCsvHeader << "\n";
+  for (const RunRecord& r : records) {
+    const Variant& v = r.variant;
+    f << v.index << ',' << v.seed << ',' << (v.push ? num(v.push_t_s) : "") << ','
+      << (v.push ? num(v.push_impulse_Ns) : "") << ',' << v.push_direction << ','
+      << (v.push ? num(v.push_force_body_N.x()) : "") << ',' << (v.push ? num(v.push_force_body_N.y()) : "") << ','
+      << (v.friction ? num(*v.friction) : "") << ',' << (v.payload_kg ? num(*v.payload_kg) : "") << ','
+      << (v.terrain_seed ? std::to_string(*v.terrain_seed) : "") << ',' << r.survived << ',' << r.completed << ','
+      << r.fell << ',' << (r.fell ? num(r.fall_time_s) : "") << ',' << csv_text(r.fall_reason) << ',' << r.diverged
+      << ',' << r.safe_mode << ',' << r.expect_passed << ',' << r.error << ',' << num(r.max_abs_roll_deg) << ','
+      << num(r.max_abs_pitch_deg) << ',' << r.mpc_failures << ',' << r.mpc_qp_failures << ',' << r.mpc_overruns
+      << ',' << num(r.wall_time_s) << "\n";
+  }
+  if (!f) throw std::runtime_error("cannot write " + path);
+}
+
+std::vector<RunRecord> read_runs_csv(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error(path + ": cannot open");
+  std::string line;
+  if (!std::getline(f, line) || line != kCsvHeader)
+    throw std::runtime_error(path + ":1: not a runs.csv of cmpc sweep (unexpected header)");
+  std::vector<RunRecord> out;
+  int line_no = 1;
+  while (std::getline(f, line)) {
+    ++line_no;
+    if (line.empty()) continue;
+    const std::vector<std::string> c = split_csv(line);
+    const std::string where = path + ":" + std::to_string(line_no);
+    if (static_cast<int>(c.size()) != kCsvColumns)
+      throw std::runtime_error(where + ": expected " + std::to_string(kCsvColumns) + " fields, got " +
+                               std::to_string(c.size()));
+    try {
+      RunRecord r;
+      Variant& v = r.variant;
+      auto flag = [&](const std::string& s) {
+        if (s != "0" && s != "1") throw std::invalid_argument("expected 0 or 1, got '" + s + "'");
+        return s == "1";
+      };
+      v.index = std::stoi(c[0]);
+      v.seed = std::stoull(c[1]);
+      v.push = !c[2].empty();
+      if (v.push) {
+        v.push_t_s = std::stod(c[2]);
+        v.push_impulse_Ns = std::stod(c[3]);
+        v.push_direction = c[4];
+        v.push_force_body_N = Vec3(std::stod(c[5]), std::stod(c[6]), 0.0);
+      }
+      if (!c[7].empty()) v.friction = std::stod(c[7]);
+      if (!c[8].empty()) v.payload_kg = std::stod(c[8]);
+      if (!c[9].empty()) v.terrain_seed = std::stoull(c[9]);
+      r.survived = flag(c[10]);
+      r.completed = flag(c[11]);
+      r.fell = flag(c[12]);
+      if (r.fell) r.fall_time_s = std::stod(c[13]);
+      r.fall_reason = c[14];
+      r.diverged = flag(c[15]);
+      r.safe_mode = flag(c[16]);
+      r.expect_passed = flag(c[17]);
+      r.error = flag(c[18]);
+      r.max_abs_roll_deg = std::stod(c[19]);
+      r.max_abs_pitch_deg = std::stod(c[20]);
+      r.mpc_failures = std::stoi(c[21]);
+      r.mpc_qp_failures = std::stoi(c[22]);
+      r.mpc_overruns = std::stoi(c[23]);
+      r.wall_time_s = std::stod(c[24]);
+      out.push_back(r);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(where + ": malformed row (" + e.what() + ")");
+    }
+  }
+  return out;
+}
+
+// --- sweep.json ----------------------------------------------------------------------------------
+
+void write_sweep_meta(const std::string& path, const SweepMeta& m) {
+  nlohmann::ordered_json j;
+  j["scenario_file"] = m.scenario_file;
+  j["scenario"] = m.scenario_name;
+  j["sets"] = m.sets;
+  j["runs"] = m.spec.runs;
+  j["vary"] = vary_name(m.spec.vary);
+  j["seed"] = m.spec.seed;
+  j["push_speed_mps"] = m.spec.push_speed_mps;
+  j["push_duration_s"] = m.spec.push_duration_s;
+  j["push_window_s"] = m.spec.push_window_s ? nlohmann::json(*m.spec.push_window_s) : nlohmann::json(nullptr);
+  j["friction_range"] = m.spec.friction_range;
+  j["payload_range_kg"] = m.spec.payload_range_kg;
+  j["shard"] = {m.shard_index + 1, m.shard_count};
+  std::ofstream f(path);
+  f << j.dump(2) << "\n";
+  if (!f) throw std::runtime_error("cannot write " + path);
+}
+
+SweepMeta read_sweep_meta(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error(path + ": cannot open");
+  try {
+    const nlohmann::json j = nlohmann::json::parse(f);
+    SweepMeta m;
+    m.scenario_file = j.at("scenario_file").get<std::string>();
+    m.scenario_name = j.at("scenario").get<std::string>();
+    m.sets = j.at("sets").get<std::vector<std::string>>();
+    m.spec.runs = j.at("runs").get<int>();
+    const auto vary = parse_vary(j.at("vary").get<std::string>());
+    if (!vary) throw std::runtime_error("unknown vary");
+    m.spec.vary = *vary;
+    m.spec.seed = j.at("seed").get<std::uint64_t>();
+    m.spec.push_speed_mps = j.at("push_speed_mps").get<double>();
+    m.spec.push_duration_s = j.at("push_duration_s").get<double>();
+    if (!j.at("push_window_s").is_null()) m.spec.push_window_s = j.at("push_window_s").get<Range>();
+    m.spec.friction_range = j.at("friction_range").get<Range>();
+    m.spec.payload_range_kg = j.at("payload_range_kg").get<Range>();
+    m.shard_index = j.at("shard").at(0).get<int>() - 1;
+    m.shard_count = j.at("shard").at(1).get<int>();
+    return m;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": not a sweep.json of cmpc sweep (" + e.what() + ")");
+  }
+}
+
+// --- running -------------------------------------------------------------------------------------
+
+namespace {
+
+RunRecord run_variant(const Scenario& base, const Variant& v, const SweepOptions& opt) {
+  RunRecord rec;
+  rec.variant = v;
+  const Scenario sc = apply_variant(base, v);
+  RunOptions ro;
+  ro.log_hz = opt.log_hz;
+  ro.deterministic_log = true;
+  ro.out_dir = opt.out_dir.empty() ? std::string() : opt.out_dir + "/runs/" + std::to_string(v.index);
+  try {
+    if (opt.out_dir.empty()) ro.out_dir = (std::filesystem::temp_directory_path() / ("cmpc-sweep-" +
+                                           std::to_string(::getpid()) + "-" + std::to_string(v.index))).string();
+    const RunResult r = run_scenario(sc, ro);
+    if (opt.out_dir.empty()) std::filesystem::remove_all(ro.out_dir);
+    const auto& j = r.summary;
+    rec.completed = r.completed;
+    rec.fell = r.fell;
+    rec.diverged = r.diverged;
+    rec.fall_time_s = r.fall_time_s;
+    rec.fall_reason = r.fall_reason;
+    rec.expect_passed = r.passed;
+    rec.safe_mode = j["safety"]["safe_mode"].get<bool>();
+    rec.max_abs_roll_deg = j["max_abs_roll_deg"].get<double>();
+    rec.max_abs_pitch_deg = j["max_abs_pitch_deg"].get<double>();
+    rec.mpc_failures = j["mpc"]["failures"].get<int>();
+    rec.mpc_qp_failures = j["mpc"]["qp_failures"].get<int>();
+    rec.mpc_overruns = j["mpc"]["overruns"].get<int>();
+    rec.wall_time_s = r.wall_time_s;
+    if (rec.safe_mode && !rec.fell) rec.fall_reason = "safe mode (" + j["safety"]["safe_mode_reason"].get<std::string>() + ")";
+    if (rec.diverged && rec.fall_reason.empty()) rec.fall_reason = "simulation diverged";
+    rec.survived = r.completed && !r.fell && !r.diverged && !rec.safe_mode;
+    if (rec.safe_mode && !rec.fell) rec.fall_time_s = j["safety"]["safe_mode_time_s"].get<double>();
+  } catch (const std::exception& e) {
+    rec.error = true;
+    rec.fall_reason = std::string("error: ") + e.what();
+  }
+  return rec;
+}
+
+}  // namespace
+
+std::vector<RunRecord> run_sweep(const Scenario& base, const SweepSpec& spec, int first, int last,
+                                 const SweepOptions& opt) {
+  const RobotModel robot = load_robot_model(base.robot_path);
+  const double mass = robot.total_mass_kg();
+  const int total = std::max(0, last - first);
+  std::vector<RunRecord> records(static_cast<std::size_t>(total));
+  std::atomic<int> next{0};
+  std::mutex done_mutex;
+  int done = 0;
+  auto worker = [&] {
+    for (int k = next++; k < total; k = next++) {
+      const Variant v = make_variant(base, spec, first + k, mass);
+      records[static_cast<std::size_t>(k)] = run_variant(base, v, opt);
+      std::lock_guard<std::mutex> lock(done_mutex);
+      ++done;
+      if (opt.progress) opt.progress(records[static_cast<std::size_t>(k)], done, total);
+    }
+  };
+  const int jobs = std::clamp(opt.jobs, 1, std::max(1, total));
+  std::vector<std::thread> threads;
+  for (int i = 1; i < jobs; ++i) threads.emplace_back(worker);
+  worker();
+  for (std::thread& t : threads) t.join();
+  return records;
+}
+
+}  // namespace cmpc::scenario

@@ -1,0 +1,136 @@
+// MPC faults: a QP that fails (iteration limit) and an update that overruns its time budget.
+// Each is forced; the controller counts it, follows the previous plan shifted in time, and the
+// safety guard falls back to damping only when the faults persist.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cmpc/control/controller_config.hpp"
+#include "cmpc/control/controller_factory.hpp"
+#include "cmpc/control/locomotion_controller.hpp"
+#include "cmpc/control/safety.hpp"
+#include "cmpc/sim/simulation.hpp"
+
+namespace cmpc {
+namespace {
+
+const std::string kSource = CMPC_SOURCE_DIR;
+
+struct Loop {
+  RobotModel robot = load_robot_model(kSource + "/robots/cheetah3.yaml");
+  sim::Simulation simulation{robot, [] {
+                               sim::SimulationOptions o;
+                               o.initial_lying = false;
+                               return o;
+                             }()};
+  SensorReadings sensors;
+  BodyState truth;
+  JointTorques torques;
+  ControllerTelemetry telemetry;
+  OperatorCommand command;
+
+  void tick(Controller& c, int i) {
+    command.gait = i < 300 ? GaitId::kStand : GaitId::kTrot;
+    simulation.read_sensors(sensors);
+    simulation.true_state(truth);
+    c.tick(sensors, &truth, command, torques, telemetry);
+    ASSERT_TRUE(torques.tau_Nm.allFinite());
+    ASSERT_LE(torques.tau_Nm.cwiseAbs().maxCoeff(), robot.joint_torque_limit_Nm + 1e-9);
+    simulation.set_torques(torques.tau_Nm);
+    ASSERT_EQ(simulation.tick(), sim::TickStatus::kOk);
+  }
+  bool standing() {
+    simulation.true_state(truth);
+    return truth.p_world_m.z() > 0.35 && std::abs(truth.rpy_rad.x()) < 0.3 && std::abs(truth.rpy_rad.y()) < 0.3;
+  }
+};
+
+std::unique_ptr<Controller> guarded(const Loop& loop, std::map<std::string, std::string> overrides) {
+  ControllerSetup setup;
+  setup.robot = &loop.robot;
+  setup.config_dir = kSource + "/config";
+  setup.overrides = std::move(overrides);
+  setup.estimator = EstimatorChoice::kGroundTruth;
+  setup.starts_lying = false;
+  return make_controller(setup);
+}
+
+TEST(MpcFaults, OverrunsFollowThePreviousPlanShiftedInTime) {
+  Loop loop;
+  const ControllerConfig config = load_controller_config(kSource + "/config");
+  LocomotionController c(loop.robot, config, nullptr);
+  const GaitParams& trot = config.gaits[static_cast<int>(GaitId::kTrot)];
+  const double dt = trot.mpc_dt_s();
+  int i = 0;
+  for (; i < 1000; ++i) loop.tick(c, i);  // stand, then trot
+  // wait for a good update, and keep its plan
+  while (!loop.telemetry.mpc_solved_this_tick) loop.tick(c, i++);
+  ASSERT_FALSE(loop.telemetry.mpc_fault);
+  ASSERT_NE(c.last_mpc(), nullptr);
+  const auto plan = c.last_mpc()->forces_world_N;
+  const int good_tick = i - 1;
+  // every update overruns a 1 ns budget: three updates are counted and follow the kept plan
+  c.set_mpc_time_budget_us(1e-3);
+  int faulted = 0;
+  while (faulted < 3) {
+    loop.tick(c, i++);
+    if (!loop.telemetry.mpc_solved_this_tick) continue;
+    ++faulted;
+    EXPECT_TRUE(loop.telemetry.mpc_fault);
+    EXPECT_EQ(loop.telemetry.mpc_overruns, faulted);
+    EXPECT_EQ(loop.telemetry.mpc_consecutive_faults, faulted);
+    const int step = std::min(trot.horizon_steps - 1, static_cast<int>((i - 1 - good_tick) * 0.001 / dt + 1e-9));
+    // the plan's step the elapsed time has reached (+-1: the tick sum rounds at step boundaries)
+    bool matched = false;
+    for (int s = std::max(0, step - 1); s <= std::min(trot.horizon_steps - 1, step + 1); ++s) {
+      bool all = true;
+      for (int leg = 0; leg < kNumLegs; ++leg)
+        if (c.leg(leg).contact) all = all && loop.telemetry.f_world_N[leg].isApprox(plan[s][leg], 1e-12);
+      matched = matched || all;
+    }
+    EXPECT_TRUE(matched) << "update " << faulted << ": forces are not the kept plan's step " << step;
+  }
+  // back within budget: the count stays, the streak resets
+  c.set_mpc_time_budget_us(0.0);
+  for (int k = 0; k < 200; ++k) loop.tick(c, i++);
+  EXPECT_EQ(loop.telemetry.mpc_overruns, 3);
+  EXPECT_EQ(loop.telemetry.mpc_consecutive_faults, 0);
+  EXPECT_TRUE(loop.standing());
+}
+
+TEST(MpcFaults, PersistentOverrunsFallBackToDamping) {
+  Loop loop;
+  auto c = guarded(loop, {{"safety.mpc_time_budget_us", "0.001"}});
+  for (int i = 0; i < 600; ++i) loop.tick(*c, i);
+  EXPECT_TRUE(loop.telemetry.safe_mode);
+  EXPECT_EQ(loop.telemetry.safety.safe_mode_reason, static_cast<int>(SafeModeReason::kMpcFault));
+  EXPECT_GE(loop.telemetry.mpc_overruns, SafetyParams{}.mpc_fault_persist_updates);
+}
+
+TEST(MpcFaults, QpIterationLimitIsCountedAndPersistentFailureDamps) {
+  Loop loop;
+  // one iteration for a QP whose force bounds make many rows active at once
+  auto c = guarded(loop, {{"mpc.qp_max_iterations", "1"}, {"mpc.f_min_N", "300"}});
+  int first_failure_tick = -1;
+  for (int i = 0; i < 600; ++i) {
+    loop.tick(*c, i);
+    if (first_failure_tick < 0 && loop.telemetry.mpc_qp_failures > 0) first_failure_tick = i;
+  }
+  EXPECT_GE(first_failure_tick, 0);
+  EXPECT_EQ(loop.telemetry.mpc_status, 2);  // MpcStatus::kQpFailed
+  EXPECT_TRUE(loop.telemetry.safe_mode);
+  EXPECT_EQ(loop.telemetry.safety.safe_mode_reason, static_cast<int>(SafeModeReason::kMpcFault));
+  EXPECT_GE(loop.telemetry.mpc_qp_failures, SafetyParams{}.mpc_fault_persist_updates);
+}
+
+TEST(MpcFaults, SafetyOverridesAreValidated) {
+  Loop loop;
+  EXPECT_THROW(guarded(loop, {{"safety.bogus", "1"}}), ControllerConfigError);
+  EXPECT_THROW(guarded(loop, {{"safety.fault_persist_ticks", "2.5"}}), ControllerConfigError);
+  EXPECT_THROW(guarded(loop, {{"safety.enabled", "maybe"}}), ControllerConfigError);
+  EXPECT_NE(dynamic_cast<SafetyGuard*>(guarded(loop, {}).get()), nullptr);
+  EXPECT_EQ(dynamic_cast<SafetyGuard*>(guarded(loop, {{"safety.enabled", "false"}}).get()), nullptr);
+}
+
+}  // namespace
+}  // namespace cmpc

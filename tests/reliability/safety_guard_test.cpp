@@ -1,0 +1,211 @@
+// The safety guard (src/cmpc/control/safety.hpp): each sensor fault injected into a closed loop
+// (NaN, inf, a joint reading out of range, lost IMU samples; transient and persistent), bad torques
+// from the inner controller, and no allocation inside its tick.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+
+#include "cmpc/control/controller_config.hpp"
+#include "cmpc/control/locomotion_controller.hpp"
+#include "cmpc/control/safety.hpp"
+#include "cmpc/sim/simulation.hpp"
+#include "support/allocation_counter.hpp"
+
+namespace cmpc {
+namespace {
+
+const std::string kSource = CMPC_SOURCE_DIR;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+using Fault = std::function<void(int tick, SensorReadings&)>;
+
+/// A standing robot under the guarded locomotion controller, trotting in place from 0.3 s.
+struct GuardedLoop {
+  RobotModel robot = load_robot_model(kSource + "/robots/cheetah3.yaml");
+  sim::Simulation simulation{robot, [] {
+                               sim::SimulationOptions o;
+                               o.initial_lying = false;
+                               return o;
+                             }()};
+  SafetyGuard guard{robot, SafetyParams{},
+                    std::make_unique<LocomotionController>(robot, load_controller_config(kSource + "/config"), nullptr)};
+  SensorReadings sensors;
+  BodyState truth;
+  JointTorques torques;
+  ControllerTelemetry telemetry;
+  int first_safe_tick = -1;
+
+  /// Runs `ticks` ticks with `fault` applied to the readings; checks the torques every tick.
+  /// `counter` (optional) counts allocations inside guard.tick only.
+  void run(int ticks, const Fault& fault, int tick0 = 0, test::AllocationCounter* counter = nullptr) {
+    OperatorCommand command;
+    for (int i = tick0; i < tick0 + ticks; ++i) {
+      command.gait = i < 300 ? GaitId::kStand : GaitId::kTrot;
+      simulation.read_sensors(sensors);
+      simulation.true_state(truth);
+      if (fault) fault(i, sensors);
+      if (counter) counter->resume();
+      guard.tick(sensors, &truth, command, torques, telemetry);
+      if (counter) counter->pause();
+      ASSERT_TRUE(torques.tau_Nm.allFinite()) << "tick " << i;
+      ASSERT_LE(torques.tau_Nm.cwiseAbs().maxCoeff(), robot.joint_torque_limit_Nm) << "tick " << i;
+      if (telemetry.safe_mode && first_safe_tick < 0) first_safe_tick = i;
+      simulation.set_torques(torques.tau_Nm);
+      ASSERT_EQ(simulation.tick(), sim::TickStatus::kOk) << "tick " << i;
+    }
+  }
+  bool standing() {
+    simulation.true_state(truth);
+    return truth.p_world_m.z() > 0.35 && std::abs(truth.rpy_rad.x()) < 0.3 && std::abs(truth.rpy_rad.y()) < 0.3;
+  }
+};
+
+TEST(SafetyGuard, CleanReadingsCountNothing) {
+  GuardedLoop loop;
+  loop.run(1500, nullptr);
+  const SafetyCounters& c = loop.guard.counters();
+  EXPECT_EQ(c.nonfinite_ticks + c.out_of_range_ticks + c.imu_lost_ticks + c.held_ticks + c.torque_nonfinite, 0);
+  EXPECT_FALSE(loop.telemetry.safe_mode);
+  EXPECT_TRUE(loop.standing());
+}
+
+TEST(SafetyGuard, TransientNaNJointReadingIsRejectedAndHeld) {
+  GuardedLoop loop;
+  loop.run(1500, [](int i, SensorReadings& s) {
+    if (i >= 800 && i < 820) s.q_rad[4] = kNaN;
+    if (i >= 900 && i < 905) s.dq_radps[7] = -kInf;
+  });
+  const SafetyCounters& c = loop.guard.counters();
+  EXPECT_EQ(c.nonfinite_ticks, 25);
+  EXPECT_EQ(c.held_ticks, 25);
+  EXPECT_FALSE(loop.telemetry.safe_mode);
+  EXPECT_TRUE(loop.standing());
+}
+
+TEST(SafetyGuard, JointReadingOutOfRangeIsRejected) {
+  GuardedLoop loop;
+  loop.run(1500, [](int i, SensorReadings& s) {
+    if (i >= 700 && i < 710) s.q_rad[2] = 12.0;           // a knee encoder glitch
+    if (i >= 750 && i < 753) s.dq_radps[0] = 5000.0;      // a velocity spike
+  });
+  EXPECT_EQ(loop.guard.counters().out_of_range_ticks, 13);
+  EXPECT_EQ(loop.guard.counters().nonfinite_ticks, 0);
+  EXPECT_FALSE(loop.telemetry.safe_mode);
+  EXPECT_TRUE(loop.standing());
+}
+
+TEST(SafetyGuard, LostAndCorruptImuSamplesAreHeld) {
+  GuardedLoop loop;
+  loop.run(2000, [](int i, SensorReadings& s) {
+    if (i >= 600 && i < 1000 && i % 3 == 0) s.imu_valid = false;  // every third sample lost
+    if (i == 1100) s.gyro_body_radps.x() = kNaN;
+    if (i == 1101) s.imu_quat_body_to_world.coeffs() << 0.0, 0.0, 0.0, 0.0;
+    if (i == 1102) s.accel_body_mps2.z() = kInf;
+  });
+  const SafetyCounters& c = loop.guard.counters();
+  EXPECT_EQ(c.imu_lost_ticks, 134 + 3);
+  EXPECT_FALSE(loop.telemetry.safe_mode);
+  EXPECT_TRUE(loop.standing());
+}
+
+TEST(SafetyGuard, PersistentFaultLatchesSafeDampingMode) {
+  GuardedLoop loop;
+  loop.run(1000, [](int i, SensorReadings& s) {
+    if (i >= 600) s.q_rad[5] = kNaN;  // an encoder dies for good
+  });
+  EXPECT_TRUE(loop.telemetry.safe_mode);
+  EXPECT_EQ(loop.first_safe_tick, 600 + SafetyParams{}.fault_persist_ticks - 1);
+  EXPECT_EQ(loop.telemetry.safety.safe_mode_reason, static_cast<int>(SafeModeReason::kSensorFault));
+  // damping only: tau = -kd dq of the held readings
+  const Vec12 expected = -SafetyParams{}.damping_Nms_per_rad * loop.sensors.dq_radps;
+  for (int j = 0; j < kNumJoints; ++j)
+    if (j != 5) EXPECT_NEAR(loop.torques.tau_Nm[j], expected[j], 1e-9) << "joint " << j;
+  // latched: good readings again do not bring the controller back
+  loop.run(200, nullptr, 1000);
+  EXPECT_TRUE(loop.telemetry.safe_mode);
+}
+
+TEST(SafetyGuard, PersistentImuLossLatchesSafeMode) {
+  GuardedLoop loop;
+  loop.run(800, [](int i, SensorReadings& s) {
+    if (i >= 500) s.imu_valid = false;
+  });
+  EXPECT_TRUE(loop.telemetry.safe_mode);
+  EXPECT_EQ(loop.guard.counters().imu_lost_ticks, 300);
+}
+
+/// An inner controller that emits garbage torques.
+class GarbageController final : public Controller {
+ public:
+  void tick(const SensorReadings&, const BodyState*, const OperatorCommand&, JointTorques& torques,
+            ControllerTelemetry&) override {
+    torques.tau_Nm.setConstant(1e6);
+    torques.tau_Nm[3] = kNaN;
+    torques.tau_Nm[4] = -kInf;
+    ++ticks;
+  }
+  int ticks = 0;
+};
+
+TEST(SafetyGuard, TorquesAreAlwaysFiniteAndWithinLimits) {
+  const RobotModel robot = load_robot_model(kSource + "/robots/cheetah3.yaml");
+  auto inner = std::make_unique<GarbageController>();
+  GarbageController* garbage = inner.get();
+  SafetyGuard guard(robot, SafetyParams{}, std::move(inner));
+  SensorReadings s;
+  s.q_rad.setZero();
+  JointTorques tau;
+  ControllerTelemetry t;
+  guard.tick(s, nullptr, OperatorCommand{}, tau, t);
+  EXPECT_EQ(garbage->ticks, 1);
+  EXPECT_TRUE(tau.tau_Nm.allFinite());
+  EXPECT_EQ(tau.tau_Nm[3], 0.0);
+  EXPECT_EQ(tau.tau_Nm[4], 0.0);
+  EXPECT_EQ(tau.tau_Nm[0], robot.joint_torque_limit_Nm);
+  EXPECT_EQ(t.safety.torque_nonfinite, 1);
+  EXPECT_EQ(t.safety.torque_clamped, 1);
+}
+
+TEST(SafetyGuard, NeverRunsTheControllerBeforeAGoodReading) {
+  const RobotModel robot = load_robot_model(kSource + "/robots/cheetah3.yaml");
+  auto inner = std::make_unique<GarbageController>();
+  GarbageController* garbage = inner.get();
+  SafetyGuard guard(robot, SafetyParams{}, std::move(inner));
+  SensorReadings s;
+  s.q_rad.setConstant(kNaN);
+  JointTorques tau;
+  ControllerTelemetry t;
+  for (int i = 0; i < 100; ++i) guard.tick(s, nullptr, OperatorCommand{}, tau, t);
+  EXPECT_EQ(garbage->ticks, 0);
+  EXPECT_TRUE(tau.tau_Nm.isZero());
+  EXPECT_TRUE(t.safe_mode);
+}
+
+TEST(SafetyGuard, RejectsInvalidParams) {
+  const RobotModel robot = load_robot_model(kSource + "/robots/cheetah3.yaml");
+  SafetyParams p;
+  p.fault_persist_ticks = 0;
+  EXPECT_THROW(SafetyGuard(robot, p, std::make_unique<GarbageController>()), std::invalid_argument);
+  EXPECT_THROW(SafetyGuard(robot, SafetyParams{}, nullptr), std::invalid_argument);
+}
+
+TEST(SafetyGuard, NoAllocationWhileRejectingFaults) {
+  GuardedLoop loop;
+  loop.run(600, nullptr);  // warm-up: stand, first MPC updates, trot starts
+  test::AllocationCounter counter;
+  counter.pause();
+  loop.run(2000, [](int i, SensorReadings& s) {
+    if (i % 97 == 0) s.q_rad[1] = kNaN;
+    if (i % 89 == 0) s.imu_valid = false;
+    if (i % 83 == 0) s.dq_radps[8] = 1e4;
+    if (i >= 2500) s.gyro_body_radps.z() = kInf;  // persists: safe mode inside the counted ticks
+  }, 600, &counter);
+  EXPECT_EQ(counter.count(), 0);
+  EXPECT_TRUE(loop.telemetry.safe_mode);
+}
+
+}  // namespace
+}  // namespace cmpc

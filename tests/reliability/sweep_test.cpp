@@ -1,0 +1,155 @@
+// The robustness sweep's pieces: Wilson intervals, shards, seeded variants, runs.csv.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <set>
+
+#include "cmpc/scenario/scenario_loader.hpp"
+#include "cmpc/scenario/sweep.hpp"
+
+namespace cmpc::scenario {
+namespace {
+
+const std::string kSource = CMPC_SOURCE_DIR;
+
+TEST(Sweep, WilsonIntervalMatchesReferenceValues) {
+  // reference values: Wilson score interval, z = 1.96
+  Interval a = wilson_interval(5, 10);
+  EXPECT_NEAR(a.lo, 0.2366, 1e-4);
+  EXPECT_NEAR(a.hi, 0.7634, 1e-4);
+  Interval b = wilson_interval(10, 10);
+  EXPECT_NEAR(b.lo, 0.7225, 1e-4);
+  EXPECT_DOUBLE_EQ(b.hi, 1.0);
+  Interval c = wilson_interval(0, 10);
+  EXPECT_DOUBLE_EQ(c.lo, 0.0);
+  EXPECT_NEAR(c.hi, 0.2775, 1e-4);
+  Interval d = wilson_interval(196, 200);
+  EXPECT_NEAR(d.lo, 0.9497, 1e-4);
+  EXPECT_NEAR(d.hi, 0.9922, 1e-4);
+  Interval e = wilson_interval(0, 0);
+  EXPECT_EQ(e.lo, 0.0);
+  EXPECT_EQ(e.hi, 1.0);
+}
+
+TEST(Sweep, ShardsPartitionTheRuns) {
+  for (int runs : {1, 7, 200})
+    for (int count : {1, 3, 8}) {
+      int next = 0;
+      for (int i = 0; i < count; ++i) {
+        const auto [lo, hi] = shard_range(runs, i, count);
+        EXPECT_EQ(lo, next);
+        EXPECT_LE(hi - lo, runs / count + 1);
+        next = hi;
+      }
+      EXPECT_EQ(next, runs);
+    }
+}
+
+TEST(Sweep, ParsesVary) {
+  EXPECT_EQ(parse_vary("push"), kVaryPush);
+  EXPECT_EQ(parse_vary("friction,payload"), kVaryFriction | kVaryPayload);
+  EXPECT_EQ(parse_vary("all"), kVaryAll);
+  EXPECT_FALSE(parse_vary("wind"));
+  EXPECT_FALSE(parse_vary(""));
+  EXPECT_EQ(vary_name(kVaryFriction | kVaryPayload), "friction,payload");
+  EXPECT_EQ(vary_name(kVaryAll), "all");
+}
+
+TEST(Sweep, VariantsAreSeededReproducibleAndInRange) {
+  const Scenario base = load_scenario(kSource + "/scenarios/trot_forward.yaml");
+  SweepSpec spec;
+  spec.vary = kVaryAll;
+  spec.seed = 7;
+  const double mass = 47.4;
+  std::set<std::uint64_t> seeds;
+  std::set<std::string> directions;
+  for (int i = 0; i < 200; ++i) {
+    const Variant v = make_variant(base, spec, i, mass);
+    const Variant again = make_variant(base, spec, i, mass);
+    EXPECT_EQ(v.seed, again.seed);
+    EXPECT_EQ(v.push_t_s, again.push_t_s);
+    EXPECT_EQ(v.push_force_body_N, again.push_force_body_N);
+    seeds.insert(v.seed);
+    directions.insert(v.push_direction);
+    EXPECT_GE(v.push_t_s, 4.0);  // trot_forward: the ramp ends at 3.5 s
+    EXPECT_LE(v.push_t_s, 7.5);
+    EXPECT_GE(v.push_impulse_Ns, 0.0);
+    EXPECT_LE(v.push_impulse_Ns, 1.2 * mass + 1e-9);
+    EXPECT_NEAR(v.push_force_body_N.norm() * spec.push_duration_s, v.push_impulse_Ns, 1e-9);
+    ASSERT_TRUE(v.friction && v.payload_kg && v.terrain_seed);
+    EXPECT_GE(*v.friction, 0.4);
+    EXPECT_LE(*v.friction, 0.8);
+    EXPECT_GE(*v.payload_kg, 0.0);
+    EXPECT_LE(*v.payload_kg, 10.0);
+    // the push does not depend on what else varies
+    SweepSpec push_only = spec;
+    push_only.vary = kVaryPush;
+    const Variant p = make_variant(base, push_only, i, mass);
+    EXPECT_EQ(p.push_t_s, v.push_t_s);
+    EXPECT_FALSE(p.friction.has_value());
+  }
+  EXPECT_GT(seeds.size(), 195u);
+  EXPECT_EQ(directions.size(), 4u);
+  spec.seed = 8;
+  EXPECT_NE(make_variant(base, spec, 0, mass).seed, make_variant(base, SweepSpec{}, 0, mass).seed);
+}
+
+TEST(Sweep, ApplyVariantChangesTheScenario) {
+  const Scenario base = load_scenario(kSource + "/scenarios/trot_forward.yaml");
+  SweepSpec spec;
+  spec.vary = kVaryAll;
+  const Variant v = make_variant(base, spec, 3, 47.4);
+  const Scenario s = apply_variant(base, v);
+  ASSERT_EQ(s.disturbances.size(), base.disturbances.size() + 1);
+  EXPECT_TRUE(s.disturbances.back().force_in_body_frame);
+  EXPECT_NEAR(s.disturbances.back().duration_s, 0.1, 1e-9);
+  EXPECT_EQ(s.terrain.friction, *v.friction);
+  EXPECT_EQ(s.robot_overrides.payload_kg, *v.payload_kg);
+  EXPECT_EQ(s.seed, v.seed);
+}
+
+TEST(Sweep, RunsCsvRoundTripsAndRejectsGarbage) {
+  const Scenario base = load_scenario(kSource + "/scenarios/trot_forward.yaml");
+  SweepSpec spec;
+  spec.vary = kVaryPush | kVaryPayload;
+  std::vector<RunRecord> records(3);
+  for (int i = 0; i < 3; ++i) {
+    records[i].variant = make_variant(base, spec, i, 47.4);
+    records[i].survived = i != 1;
+    records[i].completed = true;
+    records[i].fell = i == 1;
+    records[i].fall_time_s = 5.25;
+    records[i].fall_reason = i == 1 ? "roll over 60 deg, then more" : "";
+    records[i].max_abs_roll_deg = 3.5 + i;
+    records[i].mpc_qp_failures = i;
+  }
+  const std::string path = (std::filesystem::temp_directory_path() / "cmpc_sweep_test_runs.csv").string();
+  write_runs_csv(path, records);
+  const std::vector<RunRecord> back = read_runs_csv(path);
+  ASSERT_EQ(back.size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(back[i].variant.index, i);
+    EXPECT_EQ(back[i].variant.seed, records[i].variant.seed);
+    EXPECT_NEAR(back[i].variant.push_impulse_Ns, records[i].variant.push_impulse_Ns, 1e-6);
+    EXPECT_NEAR(*back[i].variant.payload_kg, *records[i].variant.payload_kg, 1e-6);
+    EXPECT_FALSE(back[i].variant.friction.has_value());
+    EXPECT_EQ(back[i].survived, records[i].survived);
+    EXPECT_EQ(back[i].mpc_qp_failures, i);
+  }
+  EXPECT_EQ(back[1].fall_reason, "roll over 60 deg; then more");
+  const auto worst = worst_cases(back, 2);
+  ASSERT_EQ(worst.size(), 2u);
+  EXPECT_EQ(worst[0].variant.index, 1);  // the failure first
+  EXPECT_EQ(worst[1].variant.index, 2);  // then the largest roll
+  {
+    std::FILE* f = std::fopen(path.c_str(), "a");
+    std::fputs("3,1,2\n", f);
+    std::fclose(f);
+  }
+  EXPECT_THROW(read_runs_csv(path), std::runtime_error);
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace cmpc::scenario
