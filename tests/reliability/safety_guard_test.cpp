@@ -121,8 +121,11 @@ TEST(SafetyGuard, PersistentFaultLatchesSafeDampingMode) {
   EXPECT_EQ(loop.telemetry.safety.safe_mode_reason, static_cast<int>(SafeModeReason::kSensorFault));
   // damping only: tau = -kd dq of the held readings
   const Vec12 expected = -SafetyParams{}.damping_Nms_per_rad * loop.sensors.dq_radps;
-  for (int j = 0; j < kNumJoints; ++j)
-    if (j != 5) EXPECT_NEAR(loop.torques.tau_Nm[j], expected[j], 1e-9) << "joint " << j;
+  for (int j = 0; j < kNumJoints; ++j) {
+    if (j != 5) {
+      EXPECT_NEAR(loop.torques.tau_Nm[j], expected[j], 1e-9) << "joint " << j;
+    }
+  }
   // latched: good readings again do not bring the controller back
   loop.run(200, nullptr, 1000);
   EXPECT_TRUE(loop.telemetry.safe_mode);
@@ -197,11 +200,11 @@ TEST(SafetyGuard, NoAllocationWhileRejectingFaults) {
   loop.run(600, nullptr);  // warm-up: stand, first MPC updates, trot starts
   test::AllocationCounter counter;
   counter.pause();
-  loop.run(2000, [](int i, SensorReadings& s) {
+  loop.run(10000, [](int i, SensorReadings& s) {  // 10,000 guarded ticks of a trot with faults
     if (i % 97 == 0) s.q_rad[1] = kNaN;
     if (i % 89 == 0) s.imu_valid = false;
     if (i % 83 == 0) s.dq_radps[8] = 1e4;
-    if (i >= 2500) s.gyro_body_radps.z() = kInf;  // persists: safe mode inside the counted ticks
+    if (i >= 10000) s.gyro_body_radps.z() = kInf;  // persists: safe mode inside the counted ticks
   }, 600, &counter);
   EXPECT_EQ(counter.count(), 0);
   EXPECT_TRUE(loop.telemetry.safe_mode);
