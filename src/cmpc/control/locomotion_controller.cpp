@@ -28,7 +28,8 @@ Vec3 leg_vec(const Vec12& v, int leg) { return v.segment<3>(3 * leg); }
 
 LocomotionController::LocomotionController(const RobotModel& robot, const ControllerConfig& config,
                                            std::unique_ptr<Controller> startup)
-    : robot_(robot), config_(config), startup_(std::move(startup)), scheduler_(config.gaits, GaitId::kStand) {
+    : robot_(robot), config_(config), startup_(std::move(startup)), scheduler_(config.gaits, GaitId::kStand),
+      estimator_(robot, config.estimator) {
   for (int g = 0; g < kNumGaits; ++g) {
     MpcParams p = config_.mpc;
     p.horizon = config_.gaits[g].horizon_steps;
@@ -39,7 +40,6 @@ LocomotionController::LocomotionController(const RobotModel& robot, const Contro
   for (LegState& l : legs_) l.observer = ContactObserver(obs);
   command_.body_height_m = robot_.nominal_body_height_m;
   command_.swing_height_m = config_.leg.default_swing_height_m;
-  odometry_ = LegOdometry(LegOdometryParams{0.2, robot_.gravity_mps2});
   if (!startup_) locomotion_ = true;
 }
 
@@ -156,7 +156,9 @@ BodyMotionCommand LocomotionController::motion_command() const {
   cmd.v_heading_mps = Vec3(command_.vx_mps, command_.vy_mps, 0.0);
   cmd.yaw_rate_radps = command_.yaw_rate_radps;
   cmd.z_world_m = ground_z_m_ + command_.body_height_m;
-  cmd.pitch_rad = -std::atan(ground_slope_) * config_.locomotion.pitch_follows_slope;  // nose up when climbing
+  const double max_pitch = config_.locomotion.max_pitch_reference_deg * std::numbers::pi / 180.0;
+  cmd.pitch_rad = std::clamp(-std::atan(ground_slope_) * config_.locomotion.pitch_follows_slope, -max_pitch,
+                             max_pitch);  // nose up when climbing
   return cmd;
 }
 
@@ -225,6 +227,7 @@ void LocomotionController::run_mpc(const BodyState& state) {
     hold_previous_plan();
   }
   time_since_mpc_s_ = 0.0;
+  replan_pending_ = false;
 }
 
 void LocomotionController::hold_previous_plan() {
@@ -292,11 +295,10 @@ void LocomotionController::fill_telemetry(const BodyState& state, ControllerTele
 void LocomotionController::tick(const SensorReadings& sensors, const BodyState* ground_truth,
                                 const OperatorCommand& command, JointTorques& torques, ControllerTelemetry& telemetry) {
   // estimate
-  std::array<LegDynamics, kNumLegs> dyn;
-  for (int leg = 0; leg < kNumLegs; ++leg) dyn[leg] = legs_[leg].dyn;
-  std::array<bool, kNumLegs> contact;
-  for (int leg = 0; leg < kNumLegs; ++leg) contact[leg] = legs_[leg].contact;
-  state_ = ground_truth ? *ground_truth : odometry_.update(sensors, dyn, contact, kTickS);
+  EstimatorContacts contacts;
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    contacts[leg] = {legs_[leg].contact, scheduler_.leg(leg).stance, scheduler_.leg(leg).time_left_s};
+  state_ = ground_truth ? *ground_truth : estimator_.update(sensors, contacts, kTickS);
   update_leg_models(sensors, state_);
   if (!locomotion_) {
     startup_->tick(sensors, ground_truth, command, torques, telemetry);
@@ -313,8 +315,8 @@ void LocomotionController::tick(const SensorReadings& sensors, const BodyState* 
   std::array<bool, kNumLegs> contact_before;
   for (int leg = 0; leg < kNumLegs; ++leg) contact_before[leg] = legs_[leg].contact;
   update_contacts(kTickS);
-  bool contact_changed = false;
-  for (int leg = 0; leg < kNumLegs; ++leg) contact_changed |= contact_before[leg] != legs_[leg].contact;
+  // A contact change within min_replan_interval_s of the last update stays pending until then.
+  for (int leg = 0; leg < kNumLegs; ++leg) replan_pending_ |= contact_before[leg] != legs_[leg].contact;
   update_ground_height(kTickS);
   plan_footholds(state_);
   time_since_mpc_s_ += kTickS;
@@ -322,7 +324,7 @@ void LocomotionController::tick(const SensorReadings& sensors, const BodyState* 
   // Re-plan on schedule, and at once when a foot touches down or lifts off (early/late contact
   // changes which feet can push: Sec. II-D "immediately switches to stance").
   if (time_since_mpc_s_ >= config_.locomotion.mpc_update_period_s - 1e-9 ||
-      (contact_changed && time_since_mpc_s_ >= config_.locomotion.min_replan_interval_s - 1e-9))
+      (replan_pending_ && time_since_mpc_s_ >= config_.locomotion.min_replan_interval_s - 1e-9))
     run_mpc(state_);
   leg_torques(state_, torques);
   fill_telemetry(state_, telemetry);
