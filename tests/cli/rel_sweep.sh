@@ -17,12 +17,13 @@ grep -q "worst cases:" "$out/all.txt" || { echo "FAIL: no worst cases"; fail=1; 
 grep -q "3/3" "$out/all.err" || { echo "FAIL: no progress"; cat "$out/all.err"; fail=1; }
 [ "$(($(wc -l < "$out/all/runs.csv") - 1))" -eq 3 ] || { echo "FAIL: runs.csv rows"; fail=1; }
 [ -f "$out/all/sweep.json" ] && [ -f "$out/all/runs/2/summary.json" ] || { echo "FAIL: sweep.json or runs/2"; fail=1; }
-# shards 1/2 and 2/2, merged, give the whole sweep's runs (the columns but wall time)
+# shards 1/2 and 2/2, merged, give the whole sweep's runs (all columns but the wall-clock ones:
+# mpc_overruns and wall_time_s)
 "$cmpc" sweep "${common[@]}" --jobs 1 --shard 1/2 --out "$out/s1" > /dev/null 2>&1 || { echo "FAIL: shard 1/2"; fail=1; }
 "$cmpc" sweep "${common[@]}" --jobs 1 --shard 2/2 --out "$out/s2" > /dev/null 2>&1 || { echo "FAIL: shard 2/2"; fail=1; }
 "$cmpc" sweep --merge "$out/s1" "$out/s2" --out "$out/merged" > "$out/merge.txt" 2>&1 \
   || { echo "FAIL: merge"; cat "$out/merge.txt"; fail=1; }
-strip() { cut -d, -f1-24 "$1"; }
+strip() { cut -d, -f1-23 "$1"; }
 diff <(strip "$out/all/runs.csv") <(strip "$out/merged/runs.csv") > /dev/null \
   || { echo "FAIL: merged shards differ from the whole sweep"; diff <(strip "$out/all/runs.csv") <(strip "$out/merged/runs.csv"); fail=1; }
 # a merge of slices of different sweeps, a bad --vary, a bad --shard: exit 2
