@@ -1,4 +1,4 @@
-// libFuzzer target: our two QP solvers on random problems decoded from the input bytes (sizes,
+// libFuzzer target: our three QP solvers on random problems decoded from the input bytes (sizes,
 // H (positive definite, semidefinite or indefinite), g, C, bounds with infinities, NaN, huge and
 // tiny values, lb > ub). Every solve must return a status, never crash, trip a sanitizer or hang
 // (libFuzzer's -timeout); an optimal answer must be finite.
@@ -13,6 +13,7 @@
 
 #include "cmpc/qp/dual_active_set.hpp"
 #include "cmpc/qp/interior_point.hpp"
+#include "cmpc/qp/least_distance.hpp"
 
 namespace {
 
@@ -87,6 +88,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   settings.ipm_max_iterations = 60;
   static cmpc::DualActiveSetSolver active_set(kMaxN, kMaxM, settings);
   static cmpc::InteriorPointSolver interior_point(kMaxN, kMaxM, settings);
+  static cmpc::LeastDistanceSolver least_distance(kMaxN, kMaxM, settings);
   Eigen::VectorXd U = Eigen::VectorXd::Zero(n), lambda = Eigen::VectorXd::Zero(m);
   const cmpc::QpInfo a = active_set.solve(H, g, C, lb, ub, U, lambda,
                                           use_warm ? cmpc::WorkingSetView(warm, m) : cmpc::WorkingSetView{});
@@ -95,5 +97,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   lambda.setZero();
   const cmpc::QpInfo b = interior_point.solve(H, g, C, lb, ub, U, lambda);
   check(b, U, "interior point");
+  U.setZero();
+  lambda.setZero();
+  const cmpc::QpInfo c = least_distance.solve(H, g, C, lb, ub, U, lambda,
+                                              use_warm ? cmpc::WorkingSetView(warm, m) : cmpc::WorkingSetView{});
+  check(c, U, "least distance");
   return 0;
 }
