@@ -49,7 +49,10 @@ bench: build
 sanitize: deps
 	cmake -S . -B $(SANITIZE_DIR) $(DEBUG_O1) -DCMPC_SANITIZE=ON
 	cmake --build $(SANITIZE_DIR) -j $(JOBS) --target cmpc cmpc_tests
-	$(SANITIZE_DIR)/cmpc_tests --gtest_brief=1
+	$(SANITIZE_DIR)/cmpc_tests --gtest_brief=1 --gtest_filter='-Render.*'
+	@# Mesa's EGL/OSMesa stack (dlopen'ed, then unloaded) leaks a few strdup/calloc blocks at exit
+	@# that LeakSanitizer can only attribute to <unknown module>: the render tests run without it.
+	ASAN_OPTIONS=detect_leaks=0 $(SANITIZE_DIR)/cmpc_tests --gtest_brief=1 --gtest_filter='Render.*'
 	$(SANITIZE_DIR)/cmpc run scenarios/trot_forward.yaml --out $(SANITIZE_DIR)/scenario-out --log-hz 50 \
 	  --set duration_s=5 --set 'expect.windows[0].from_s=4.5' --set 'expect.windows[0].to_s=5'
 	bash tests/cli/rel_faults.sh $(SANITIZE_DIR)/cmpc
