@@ -1,7 +1,14 @@
 // `cmpc bench`: MPC update timing (build + solve) on the canonical cases of bench/cases.
+//
+// Beside each case's percentiles it prints the machine's own floor: the p99 of a pure arithmetic
+// loop (no memory traffic, no branches to mispredict) timed the same way and calibrated to last as
+// long as the case's median update. Whatever that loop's p99 exceeds its median by is added to
+// every timed section of that length by the machine (interrupts, a hypervisor taking the core),
+// not by the code under test; the MPC's p99 should be read against it.
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <vector>
@@ -25,6 +32,40 @@ Percentiles percentiles(std::vector<double> v) {
 
 nlohmann::json to_json(const Percentiles& p) { return {{"median", p.median}, {"p90", p.p90}, {"p99", p.p99}}; }
 
+// A dependent chain of multiply-adds: `iterations` of them take a fixed number of cycles.
+double arithmetic_chain(long iterations) {
+  volatile double seed = 1.0;
+  double x = seed;
+  for (long i = 0; i < iterations; ++i) x = x * 0.999999999 + 1e-9;
+  return x;
+}
+
+double elapsed_us(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Percentiles of `samples` timings of an arithmetic loop whose median lasts about target_us.
+Percentiles machine_floor(double target_us, int samples) {
+  constexpr long kCalibration = 2'000'000;
+  double best_us = 1e300;  // the fastest of a few runs: the loop's own speed, without interference
+  for (int i = 0; i < 5; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    volatile double sink = arithmetic_chain(kCalibration);
+    (void)sink;
+    best_us = std::min(best_us, elapsed_us(t0));
+  }
+  const long iterations = std::max(1L, static_cast<long>(target_us / best_us * kCalibration));
+  std::vector<double> t;
+  t.reserve(samples);
+  for (int i = 0; i < samples; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    volatile double sink = arithmetic_chain(iterations);
+    (void)sink;
+    t.push_back(elapsed_us(t0));
+  }
+  return percentiles(t);
+}
+
 struct BenchOptions {
   std::string case_name = "all";
   int horizon = 0;
@@ -37,8 +78,8 @@ struct BenchOptions {
 int run_bench(const BenchOptions& opt) {
   std::vector<std::string> names = opt.case_name == "all" ? mpc_case_names() : std::vector<std::string>{opt.case_name};
   nlohmann::json report = {{"cases", nlohmann::json::array()}};
-  std::printf("%-8s %3s %5s %5s %6s %5s | %24s | %24s | %24s\n", "case", "k", "vars", "rows", "active", "iter",
-              "build us (med/p90/p99)", "solve us (med/p90/p99)", "total us (med/p90/p99)");
+  std::printf("%-8s %3s %5s %5s %6s %5s | %24s | %24s | %24s | %16s\n", "case", "k", "vars", "rows", "active", "iter",
+              "build us (med/p90/p99)", "solve us (med/p90/p99)", "total us (med/p90/p99)", "machine (med/p99)");
   for (const std::string& name : names) {
     MpcCase c;
     try {
@@ -49,9 +90,7 @@ int run_bench(const BenchOptions& opt) {
     }
     MpcParams params = c.params;
     params.warm_start = !opt.cold;
-    if (opt.solver == "least_distance") params.solver = QpSolverKind::kLeastDistance;
-    else if (opt.solver == "active_set") params.solver = QpSolverKind::kDualActiveSet;
-    else if (opt.solver == "ipm") params.solver = QpSolverKind::kInteriorPoint;
+    if (!opt.solver.empty()) parse_qp_solver_name(opt.solver, &params.solver);  // checked by CLI11
     ConvexMpc mpc(params);
     std::vector<double> build, solve, total;
     MpcSolveInfo info;
@@ -71,16 +110,17 @@ int run_bench(const BenchOptions& opt) {
       total.push_back(info.total_us);
     }
     const Percentiles b = percentiles(build), s = percentiles(solve), t = percentiles(total);
-    std::printf("%-8s %3d %5d %5d %6d %5d | %7.1f %7.1f %8.1f | %7.1f %7.1f %8.1f | %7.1f %7.1f %8.1f\n", name.c_str(),
-                params.horizon, info.variables, info.constraints, info.active_constraints, info.iterations, b.median,
-                b.p90, b.p99, s.median, s.p90, s.p99, t.median, t.p90, t.p99);
+    const Percentiles floor = machine_floor(t.median, opt.repeat);
+    std::printf("%-8s %3d %5d %5d %6d %5d | %7.1f %7.1f %8.1f | %7.1f %7.1f %8.1f | %7.1f %7.1f %8.1f | %7.1f %8.1f\n",
+                name.c_str(), params.horizon, info.variables, info.constraints, info.active_constraints, info.iterations,
+                b.median, b.p90, b.p99, s.median, s.p90, s.p99, t.median, t.p90, t.p99, floor.median, floor.p99);
     report["cases"].push_back({{"name", name}, {"horizon", params.horizon}, {"variables", info.variables},
                                {"constraints", info.constraints}, {"active", info.active_constraints},
                                {"iterations", info.iterations}, {"warm_start", !opt.cold},
-                               {"solver", params.solver == QpSolverKind::kLeastDistance ? "least_distance"
-                                          : params.solver == QpSolverKind::kDualActiveSet ? "active_set" : "ipm"},
+                               {"solver", qp_solver_name(params.solver)},
                                {"build_us", to_json(b)},
-                               {"solve_us", to_json(s)}, {"total_us", to_json(t)}});
+                               {"solve_us", to_json(s)}, {"total_us", to_json(t)},
+                               {"machine_floor_us", to_json(floor)}});
   }
   if (!opt.json_path.empty()) {
     std::ofstream f(opt.json_path);

@@ -1,4 +1,4 @@
-// `cmpc qp solve IN [--out OUT] [--solver active-set|ipm] [--max-iterations N]`
+// `cmpc qp solve IN [--out OUT] [--solver least_distance|active_set|ipm] [--max-iterations N]`
 // (DESIGN.md "cmpc qp solve"): reads a QP dump, solves it with one of the project's solvers,
 // prints status, objective, iterations, active constraints, solve time and KKT residuals, and
 // writes OUT (same format, U set to the solution) when the solve is optimal.
@@ -10,7 +10,9 @@
 
 #include "app/command_registry.hpp"
 #include "cmpc/qp/dual_active_set.hpp"
+#include "cmpc/mpc/mpc_params.hpp"
 #include "cmpc/qp/interior_point.hpp"
+#include "cmpc/qp/least_distance.hpp"
 #include "cmpc/qp/qp_io.hpp"
 
 namespace cmpc::app {
@@ -19,7 +21,7 @@ namespace {
 struct QpSolveOptions {
   std::string in_path;
   std::string out_path;
-  std::string solver = "active-set";
+  std::string solver = "least_distance";  // the MPC's default (config mpc.solver)
   int max_iterations = 0;  // 0: the solver's default
 };
 
@@ -28,19 +30,29 @@ QpInfo solve_problem(const QpSolveOptions& options, const QpProblem& qp, Eigen::
   QpSettings settings;
   if (options.max_iterations > 0) settings.max_iterations = settings.ipm_max_iterations = options.max_iterations;
   U->resize(qp.n());
-  QpInfo info;
-  if (options.solver == "ipm") {
-    InteriorPointSolver solver(qp.n(), qp.m(), settings);
+  QpSolverKind kind = QpSolverKind::kLeastDistance;
+  parse_qp_solver_name(options.solver, &kind);  // checked by CLI11
+  const auto timed = [](auto&& solve) {
     const auto t0 = std::chrono::steady_clock::now();
-    info = solver.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, *U);
+    QpInfo info = solve();
     info.solve_time_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-  } else {
-    DualActiveSetSolver solver(qp.n(), qp.m(), settings);
-    const auto t0 = std::chrono::steady_clock::now();
-    info = solver.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, *U);
-    info.solve_time_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    return info;
+  };
+  switch (kind) {
+    case QpSolverKind::kInteriorPoint: {
+      InteriorPointSolver solver(qp.n(), qp.m(), settings);
+      return timed([&] { return solver.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, *U); });
+    }
+    case QpSolverKind::kDualActiveSet: {
+      DualActiveSetSolver solver(qp.n(), qp.m(), settings);
+      return timed([&] { return solver.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, *U); });
+    }
+    case QpSolverKind::kLeastDistance:
+      break;
   }
-  return info;
+  LeastDistanceSolver solver(qp.n(), qp.m(), settings);
+  Eigen::VectorXd lambda(qp.m());
+  return timed([&] { return solver.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, *U, lambda); });
 }
 
 void print_info(const QpSolveOptions& options, const QpProblem& qp, const QpInfo& info) {
@@ -95,8 +107,11 @@ void add_qp_solve_command(CLI::App& app, int* exit_code) {
       "solve", "Solve a QP dump file; exit 0 optimal, 1 infeasible or not solved, 2 malformed file");
   cmd->add_option("IN", options->in_path, "QP dump file (DESIGN.md format; its U block is ignored)")->required();
   cmd->add_option("--out", options->out_path, "write the QP with U set to the solution (only when optimal)");
-  cmd->add_option("--solver", options->solver, "active-set (dual Goldfarb-Idnani, default) or ipm (interior point)")
-      ->check(CLI::IsMember({"active-set", "ipm"}));
+  cmd->add_option("--solver", options->solver,
+                  "least_distance (dual active set in least-distance form, the MPC's default), active_set "
+                  "(Goldfarb-Idnani) or ipm (interior point)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"least_distance", "active_set", "ipm"}));
   cmd->add_option("--max-iterations", options->max_iterations, "iteration cap (default: the solver's)")
       ->check(CLI::PositiveNumber);
   cmd->callback([options, exit_code] { *exit_code = run_qp_solve(*options); });

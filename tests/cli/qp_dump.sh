@@ -17,7 +17,7 @@ for case in stand trot bound gallop stand16; do
   n=$(awk '$1 == "n" { print $2; exit }' "$TMP/$case.qp")
   m=$(awk '$1 == "m" { print $2; exit }' "$TMP/$case.qp")
   [ "$n" -gt 0 ] && [ "$m" -eq $((5 * n / 3)) ] || fail "$case: n=$n m=$m (5 rows per stance foot expected)"
-  for solver in active-set ipm; do
+  for solver in least_distance active_set ipm; do
     "$CMPC" qp solve "$TMP/$case.qp" --solver "$solver" --out "$TMP/$case.$solver.qp" > "$TMP/$case.$solver.log" 2>&1 \
       || { fail "solve $case with $solver: exit $?"; cat "$TMP/$case.$solver.log"; continue; }
     paste <(u_line "$TMP/$case.qp" | tr ' ' '\n') <(u_line "$TMP/$case.$solver.qp" | tr ' ' '\n') |

@@ -51,7 +51,7 @@ check_number() {
       END { exit ok ? 0 : 1 }' "$TMP/$1.log" || { fail "$1: $2 is not $3"; sed 's/^/    /' "$TMP/$1.log"; }
 }
 
-for solver in active-set ipm; do
+for solver in least_distance active_set ipm; do
   tol=1e-9
   [ "$solver" = ipm ] && tol=1e-6
   run "optimal_$solver" 0 qp solve "$DATA/optimal_small.txt" --out "$TMP/optimal_$solver.txt" --solver "$solver"
@@ -77,6 +77,9 @@ for solver in active-set ipm; do
   run "bounds_$solver" 1 qp solve "$DATA/infeasible_bounds.txt" --solver "$solver"
   expect_text "bounds_$solver" "status: infeasible"
 done
+
+run default 0 qp solve "$DATA/optimal_small.txt"
+expect_text default "solver: least_distance"
 
 run cap 1 qp solve "$DATA/optimal_small.txt" --max-iterations 1
 expect_text cap "status: iteration_limit"

@@ -125,6 +125,9 @@ TEST(QpIo, EveryMalformedInputNamesLineAndExpectation) {
       {v + "X\n", "qp.txt:17: expected 'U' followed by 1 line of 2 numbers, or the end of the file, got 'X'"},
       {v + "U\n1 2\n3\n", "qp.txt:19: unexpected content after the U block"},
       {"", "qp.txt:1: unexpected end of file, expected 'n N'"},
+      // The fuzzer's find: a header alone must not allocate gigabytes before any data is read.
+      {replace(v, "n 2", "n 20330"), "qp.txt:2: n = 20330 is too large (max 4000)"},
+      {replace(replace(v, "n 2", "n 3000"), "m 3", "m 3000"), "qp.txt:3: n = 3000, m = 3000 needs 18000000 matrix entries"},
   };
   for (const Malformed& c : cases) {
     const std::string message = error_of(c.text);

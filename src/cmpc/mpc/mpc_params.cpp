@@ -11,6 +11,26 @@
 
 namespace cmpc {
 
+const char* qp_solver_name(QpSolverKind kind) {
+  switch (kind) {
+    case QpSolverKind::kLeastDistance: return "least_distance";
+    case QpSolverKind::kDualActiveSet: return "active_set";
+    case QpSolverKind::kInteriorPoint: return "ipm";
+  }
+  return "unknown";
+}
+
+bool parse_qp_solver_name(std::string_view name, QpSolverKind* kind) {
+  for (QpSolverKind k : {QpSolverKind::kLeastDistance, QpSolverKind::kDualActiveSet, QpSolverKind::kInteriorPoint}) {
+    if (name == qp_solver_name(k)) {
+      *kind = k;
+      return true;
+    }
+  }
+  return false;
+}
+
+
 namespace {
 
 void require(bool ok, const std::string& what) {
@@ -97,10 +117,8 @@ MpcParams mpc_params_from_yaml(const YAML::Node& node, const std::string& source
   }
   if (node["solver"]) {
     const std::string s = node["solver"].as<std::string>();
-    if (s == "least_distance") p.solver = QpSolverKind::kLeastDistance;
-    else if (s == "active_set") p.solver = QpSolverKind::kDualActiveSet;
-    else if (s == "ipm") p.solver = QpSolverKind::kInteriorPoint;
-    else throw std::invalid_argument(at + "solver: expected least_distance, active_set or ipm, got '" + s + "'");
+    if (!parse_qp_solver_name(s, &p.solver))
+      throw std::invalid_argument(at + "solver: expected " + kQpSolverNames + ", got '" + s + "'");
   }
   if (node["warm_start"]) {
     try {

@@ -1,6 +1,7 @@
 #pragma once
 // Immutable parameters of the convex MPC (Table I of the paper), validated once at construction.
 #include <string>
+#include <string_view>
 
 #include "cmpc/mpc/srbd_model.hpp"
 
@@ -17,6 +18,12 @@ enum class QpSolverKind {
   kDualActiveSet,  ///< DualActiveSetSolver: Goldfarb-Idnani with an explicit L^-T (the previous default)
   kInteriorPoint,  ///< InteriorPointSolver: Mehrotra primal-dual
 };
+
+/// The solver's config / command-line name: least_distance, active_set or ipm.
+const char* qp_solver_name(QpSolverKind kind);
+/// Inverse of qp_solver_name; false (kind unchanged) for any other string.
+bool parse_qp_solver_name(std::string_view name, QpSolverKind* kind);
+inline constexpr const char* kQpSolverNames = "least_distance, active_set or ipm";
 
 inline constexpr int kMaxHorizon = 32;  ///< capacity of every per-step array
 

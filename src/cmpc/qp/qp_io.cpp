@@ -13,7 +13,10 @@ namespace cmpc {
 
 namespace {
 
-constexpr long kMaxDimension = 100000;  // refuse absurd sizes before allocating
+// Sizes are checked before anything is allocated: a one-line header must not be able to ask for
+// gigabytes. The largest MPC problem we build (4 feet, k=16) is 192 variables by 320 rows.
+constexpr long kMaxDimension = 4000;          // n and m each
+constexpr long kMaxDenseEntries = 8'000'000;  // n*n + m*n doubles (64 MB)
 constexpr double kSymmetryTolerance = 1e-10;  // |H_ij - H_ji| / max(1, max |H|)
 
 // Non-blank, non-comment lines of a stream, split into tokens, with their line numbers.
@@ -150,6 +153,9 @@ QpProblem parse_qp(std::istream& in, const std::string& name) {
   QpProblem qp;
   const long n = parse_size_line(reader, "n", 1, "number of variables");
   const long m = parse_size_line(reader, "m", 0, "number of constraint rows");
+  if (n * n + m * n > kMaxDenseEntries)
+    reader.fail("n = " + std::to_string(n) + ", m = " + std::to_string(m) + " needs " + std::to_string(n * n + m * n) +
+                " matrix entries (H and C), more than the " + std::to_string(kMaxDenseEntries) + " this reader accepts");
   qp.H.resize(n, n);
   qp.g.resize(n);
   qp.C.resize(m, n);
