@@ -100,38 +100,6 @@ TEST(LeastDistance, CompressedRowsGiveTheDenseResult) {
   EXPECT_FALSE(small.assign(qp.C));
 }
 
-TEST(LeastDistance, WarmStartsGiveTheColdSolution) {
-  std::mt19937 rng(31);
-  int right_iterations = 0, cold_iterations = 0;
-  for (int trial = 0; trial < 40; ++trial) {
-    const int n = 20 + 4 * trial, m = 2 * n;
-    const TestQp qp = test::random_feasible_qp(n, m, rng);
-    LeastDistanceSolver solver(n, m);
-    Eigen::VectorXd U_cold(n);
-    const QpInfo c = solver.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, U_cold);
-    ASSERT_EQ(c.status, QpStatus::kOptimal);
-    cold_iterations += c.iterations;
-    const std::vector<std::int8_t> ws(solver.working_set().begin(), solver.working_set().end());
-    auto warm_solve = [&](const std::vector<std::int8_t>& warm, const char* what) {
-      Eigen::VectorXd U(n);
-      const QpInfo info = solver.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, U, warm);
-      EXPECT_EQ(info.status, QpStatus::kOptimal) << what << " trial " << trial;
-      EXPECT_LT(relative_difference(U, U_cold), 1e-9) << what << " trial " << trial;
-      return info.iterations;
-    };
-    right_iterations += warm_solve(ws, "right");
-    std::vector<std::int8_t> shifted(m, 0);
-    for (int i = 0; i + 3 < m; ++i) shifted[i] = ws[i + 3];
-    warm_solve(shifted, "shifted");
-    std::vector<std::int8_t> wrong(m);
-    std::uniform_int_distribution<int> side(-1, 1);
-    for (auto& w : wrong) w = static_cast<std::int8_t>(side(rng));
-    warm_solve(wrong, "wrong");
-    warm_solve(std::vector<std::int8_t>(m, kRowAtUpper), "all upper");
-  }
-  EXPECT_LT(right_iterations * 20, cold_iterations) << "right " << right_iterations << " cold " << cold_iterations;
-}
-
 // The MPC's own QPs: `cmpc qp dump` writes each bench case's condensed QP with the MPC's solution
 // (now from the least-distance solver); the previous solver must find the same U.
 TEST(LeastDistance, BenchCaseQpsMatchThePreviousSolver) {

@@ -1,4 +1,4 @@
-// Warm starts of the dual active set, factorisation reuse, and the no-allocation guarantee of
+// Warm starts of the dual active-set solvers, factorisation reuse, and the no-allocation guarantee of
 // both solvers (global operator new/delete counted only while a thread_local flag is set, so
 // the override is harmless to every other test of the binary).
 #include <gtest/gtest.h>
@@ -86,42 +86,36 @@ TEST(QpAllocation, SolvesDoNotAllocate) {
   }
 }
 
-struct ColdSolution {
-  Eigen::VectorXd U;
-  std::vector<std::int8_t> working_set;
-  int iterations;
-};
+// Warm starts give the cold solution, whatever the given set, on both dual active-set solvers.
+template <class Solver>
+class DualWarmStart : public ::testing::Test {};
+using DualSolvers = ::testing::Types<DualActiveSetSolver, LeastDistanceSolver>;
+TYPED_TEST_SUITE(DualWarmStart, DualSolvers);
 
-ColdSolution cold(DualActiveSetSolver& solver, const TestQp& qp) {
-  ColdSolution c{Eigen::VectorXd(qp.n()), {}, 0};
-  const QpInfo info = solver.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, c.U);
-  EXPECT_EQ(info.status, QpStatus::kOptimal);
-  c.working_set.assign(solver.working_set().begin(), solver.working_set().end());
-  c.iterations = info.iterations;
-  return c;
-}
-
-TEST(DualActiveSetWarmStart, RightShiftedAndWrongSetsGiveColdSolution) {
+TYPED_TEST(DualWarmStart, RightShiftedAndWrongSetsGiveColdSolution) {
   std::mt19937 rng(31);
   int right_iterations = 0, cold_iterations = 0;
   for (int trial = 0; trial < 40; ++trial) {
     const int n = 20 + 4 * trial, m = 2 * n;
     const TestQp qp = test::random_feasible_qp(n, m, rng);
-    DualActiveSetSolver solver(n, m);
-    const ColdSolution c = cold(solver, qp);
-    cold_iterations += c.iterations;
+    TypeParam solver(n, m);
+    Eigen::VectorXd U_cold(n);
+    const QpInfo cold = solver.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, U_cold);
+    ASSERT_EQ(cold.status, QpStatus::kOptimal);
+    cold_iterations += cold.iterations;
+    const std::vector<std::int8_t> cold_set(solver.working_set().begin(), solver.working_set().end());
     auto warm_solve = [&](const std::vector<std::int8_t>& ws, const char* what) {
       Eigen::VectorXd U(n);
       const QpInfo info = solver.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, U, ws);
       EXPECT_EQ(info.status, QpStatus::kOptimal) << what << " trial " << trial;
-      EXPECT_LT((U - c.U).lpNorm<Eigen::Infinity>(), 1e-9 * std::max(1.0, c.U.lpNorm<Eigen::Infinity>()))
+      EXPECT_LT((U - U_cold).lpNorm<Eigen::Infinity>(), 1e-9 * std::max(1.0, U_cold.lpNorm<Eigen::Infinity>()))
           << what << " trial " << trial;
       return info.iterations;
     };
-    right_iterations += warm_solve(c.working_set, "right");
+    right_iterations += warm_solve(cold_set, "right");
     // shifted by a few rows (an MPC shifted by one stage is partly right)
     std::vector<std::int8_t> shifted(m, 0);
-    for (int i = 0; i + 3 < m; ++i) shifted[i] = c.working_set[i + 3];
+    for (int i = 0; i + 3 < m; ++i) shifted[i] = cold_set[i + 3];
     warm_solve(shifted, "shifted");
     // wrong: random sides on random rows, including rows whose side has an infinite bound
     std::vector<std::int8_t> wrong(m);

@@ -5,11 +5,12 @@
 #include <cmath>
 #include <limits>
 
+#include "cmpc/qp/dual_steps.hpp"
+
 namespace cmpc {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 // H is refused when min_i L_ii^2 < kPdTolerance * max_i H_ii (as DualActiveSetSolver).
 constexpr double kPdTolerance = 1e-14;
 // Dual-direction entries below this (relative to max |r|) count as zero in the ratio test.
@@ -401,27 +402,9 @@ void LeastDistanceSolver::apply_warm_start(const Eigen::Ref<const Eigen::VectorX
 }
 
 int LeastDistanceSolver::most_violated_row(const Eigen::Ref<const Eigen::VectorXd>& lb,
-                                           const Eigen::Ref<const Eigen::VectorXd>& ub, std::int8_t* side) const {
-  int best = -1;
-  double best_violation = 0.0;
-  const double tol = settings_.primal_tolerance;
-  for (int i = 0; i < m_; ++i) {
-    if (working_set_[i] != kRowInactive || ignored_row_[i]) continue;
-    const double cx = cx_[i];
-    const double below = lb[i] - cx, above = cx - ub[i];
-    if (!(below > 0.0 || above > 0.0)) continue;
-    const double inv_norm = 1.0 / row_norm_[i];
-    const double v = std::max(below, above) * inv_norm;
-    if (!(v > best_violation)) continue;
-    // relative test in the row-normalised metric
-    double scale = std::max(1.0, std::abs(cx) * inv_norm);
-    scale = std::max(scale, std::abs(below > above ? lb[i] : ub[i]) * inv_norm);
-    if (v <= tol * scale) continue;
-    best_violation = v;
-    best = i;
-    *side = below > above ? kRowAtLower : kRowAtUpper;
-  }
-  return best;
+                                              const Eigen::Ref<const Eigen::VectorXd>& ub, std::int8_t* side) const {
+  return dual_steps::most_violated_row(m_, cx_.data(), row_norm_.data(), lb.data(), ub.data(), working_set_.data(),
+                                       ignored_row_.data(), settings_.primal_tolerance, side);
 }
 
 LeastDistanceSolver::StepKind LeastDistanceSolver::add_candidate(int* iterations) {
@@ -432,17 +415,10 @@ LeastDistanceSolver::StepKind LeastDistanceSolver::add_candidate(int* iterations
   while (*iterations < settings_.max_iterations) {
     compute_directions();
     const int q = q_;
-    const double r_scale = kRatioTolerance * std::max(1.0, r_.head(q).lpNorm<Eigen::Infinity>());
-    double t1 = kInf;
-    int block = -1;
-    for (int j = 0; j < q; ++j) {
-      if (equality_row_[active_row_[j]] || !(r_[j] > r_scale)) continue;
-      const double t = lam_[j] / r_[j];
-      if (t < t1) {
-        t1 = t;
-        block = j;
-      }
-    }
+    const dual_steps::BlockingRow blocking =
+        dual_steps::dual_ratio_test(q, lam_.data(), r_.data(), active_row_.data(), equality_row_.data(), kRatioTolerance);
+    const double t1 = blocking.step;
+    const int block = blocking.position;
     ++*iterations;
     if (candidate_is_dependent()) {
       if (block < 0) return StepKind::kInfeasible;
