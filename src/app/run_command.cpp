@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -121,7 +122,41 @@ void add_run(CLI::App& app, int* exit_code) {
 
 std::string pad(const std::string& s, std::size_t n) { return s.size() >= n ? s : s + std::string(n - s.size(), ' '); }
 
-int run_suite(const std::string& dir) {
+// One markdown row of the results table from a run's summary.json: the figures a locomotion
+// paper reports (peak and window-mean speeds, worst roll and pitch, MPC solve time, estimator
+// errors). "-" where the run has no such figure (no window, ground-truth estimator).
+std::string markdown_row(const std::string& stem, const char* result, const nlohmann::ordered_json& s) {
+  const auto num = [](const nlohmann::ordered_json& j, const char* key, const char* format) -> std::string {
+    if (!j.is_object() || !j.contains(key) || !j[key].is_number()) return "-";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, format, j[key].get<double>());
+    return buf;
+  };
+  const nlohmann::ordered_json none = nlohmann::ordered_json::object();
+  const nlohmann::ordered_json& peak = s.contains("peak") ? s["peak"] : none;
+  const nlohmann::ordered_json& window =
+      s.contains("windows") && s["windows"].is_array() && !s["windows"].empty() ? s["windows"].back() : none;
+  const nlohmann::ordered_json& solve = s.contains("mpc") && s["mpc"].contains("solve_us") ? s["mpc"]["solve_us"] : none;
+  const nlohmann::ordered_json& est =
+      s.contains("estimator") && s["estimator"].value("kind", "") == "kalman" ? s["estimator"] : none;
+  std::string window_span = "-";
+  if (window.contains("from_s")) window_span = num(window, "from_s", "%.0f") + "-" + num(window, "to_s", "%.0f") + " s";
+  std::ostringstream row;
+  row << "| " << stem << " | " << result << " | " << num(peak, "vx_mps", "%.2f") << " | " << num(peak, "vy_mps", "%.2f")
+      << " | " << num(peak, "yaw_rate_dps", "%.0f") << " | " << window_span << ": " << num(window, "vx_mps", "%.2f") << " / "
+      << num(window, "vy_mps", "%.2f") << " / " << num(window, "yaw_rate_dps", "%.0f") << " | "
+      << num(s, "max_abs_roll_deg", "%.1f") << " | " << num(s, "max_abs_pitch_deg", "%.1f") << " | "
+      << num(solve, "median", "%.0f") << " / " << num(solve, "p99", "%.0f") << " | "
+      << num(est, "velocity_rms_error_mps", "%.3f") << " | " << num(est, "height_rms_error_m", "%.3f") << " |\n";
+  return row.str();
+}
+
+constexpr const char* kMarkdownHeader =
+    "| scenario | result | peak vx m/s | peak vy m/s | peak yaw rate deg/s | window: mean vx / vy m/s / yaw rate deg/s "
+    "| max abs roll deg | max abs pitch deg | MPC solve us median / p99 | est. velocity RMS m/s | est. height RMS m |\n"
+    "|---|---|---|---|---|---|---|---|---|---|---|\n";
+
+int run_suite(const std::string& dir, const std::string& markdown_path) {
   namespace fs = std::filesystem;
   if (!fs::is_directory(dir)) {
     std::cerr << "cmpc: bad input: " << dir << ": no such folder\n";
@@ -135,7 +170,8 @@ int run_suite(const std::string& dir) {
     std::cerr << "cmpc: bad input: " << dir << ": no *.yaml scenario files\n";
     return kExitBadInput;
   }
-  std::ostringstream table;
+  std::ostringstream table, markdown;
+  markdown << kMarkdownHeader;
   table << pad("scenario", 28) << pad("result", 10) << pad("fell", 6) << pad("sim s", 8) << pad("wall s", 8)
         << pad("RTF", 7) << "failed checks\n";
   int failures = 0;
@@ -161,6 +197,15 @@ int run_suite(const std::string& dir) {
     std::snprintf(nums, sizeof nums, "%-8.2f%-8.2f%-7.1f", r.sim_time_s, r.wall_time_s, r.realtime_factor);
     table << pad(stem, 28) << pad(result, 10) << pad(rc == kExitBadInput ? "-" : (r.fell ? "yes" : "no"), 6) << nums
           << failed << "\n";
+    markdown << markdown_row(stem, result, r.summary);
+  }
+  if (!markdown_path.empty()) {
+    std::ofstream f(markdown_path);
+    f << markdown.str();
+    if (!f) {
+      std::cerr << "cmpc: cannot write " << markdown_path << "\n";
+      return kExitFailed;
+    }
   }
   std::cout << "\n" << table.str() << "\n"
             << files.size() - failures << " of " << files.size() << " scenarios passed\n";
@@ -169,10 +214,14 @@ int run_suite(const std::string& dir) {
 
 void add_suite(CLI::App& app, int* exit_code) {
   auto dir = std::make_shared<std::string>("scenarios");
+  auto markdown = std::make_shared<std::string>();
   CLI::App* suite = app.add_subcommand("suite", "Run every scenario file of a folder and print a table");
   suite->add_option("dir", *dir, "folder of scenario files (default scenarios/)");
+  suite->add_option("--markdown", *markdown,
+                    "also write a markdown table of the results (peak and mean speeds, max roll and pitch, MPC "
+                    "solve median / p99, estimator errors)");
   suite->footer("Outputs go to out/<name>/. Exit status: 0 all passed, 1 any failed, 2 no such folder.");
-  suite->callback([dir, exit_code] { *exit_code = run_suite(*dir); });
+  suite->callback([dir, markdown, exit_code] { *exit_code = run_suite(*dir, *markdown); });
 }
 
 void add_run_commands(CLI::App& app, int* exit_code) {

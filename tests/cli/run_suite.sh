@@ -12,11 +12,16 @@ sed -e 's/^name: stand_up/name: suite_ok/' -e 's/^duration_s: 5/duration_s: 2.2/
 rc=$?
 [ "$rc" -eq 0 ] || { echo "FAIL: passing suite exit $rc"; cat "$dir/one.txt"; fail=1; }
 sed -e 's/^name: suite_ok/name: suite_fail/' -e 's/^  min_z_m: 0.43/  min_z_m: 0.9/' "$dir/a_ok.yaml" > "$dir/b_fail.yaml"
-"$cmpc" suite "$dir" > "$dir/two.txt"
+"$cmpc" suite "$dir" --markdown "$dir/results.md" > "$dir/two.txt"
 rc=$?
 [ "$rc" -eq 1 ] || { echo "FAIL: failing suite exit $rc"; fail=1; }
 grep -q '^\[1/2\] a_ok' "$dir/two.txt" || { echo "FAIL: no progress line"; fail=1; }
 grep -Eq '^b_fail +FAILED.*min_z_m' "$dir/two.txt" || { echo "FAIL: table lacks the failed row"; cat "$dir/two.txt"; fail=1; }
 grep -q '1 of 2 scenarios passed' "$dir/two.txt" || { echo "FAIL: no total"; fail=1; }
+# the markdown table: a header, a separator and one row per scenario with its figures
+[ "$(grep -c '^|' "$dir/results.md")" -eq 4 ] || { echo "FAIL: markdown table rows"; cat "$dir/results.md"; fail=1; }
+grep -Eq '^\| a_ok \| passed \| -?[0-9]+\.[0-9]{2} \|' "$dir/results.md" || { echo "FAIL: markdown row of a_ok"; cat "$dir/results.md"; fail=1; }
+grep -Eq '^\| b_fail \| FAILED \|' "$dir/results.md" || { echo "FAIL: markdown row of b_fail"; fail=1; }
+grep -q 'MPC solve us median / p99' "$dir/results.md" || { echo "FAIL: markdown header"; fail=1; }
 [ "$fail" -eq 0 ] && echo "suite table and exit codes right"
 exit "$fail"
