@@ -44,17 +44,25 @@ double elapsed_us(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Percentiles of `samples` timings of an arithmetic loop whose median lasts about target_us.
-Percentiles machine_floor(double target_us, int samples) {
-  constexpr long kCalibration = 2'000'000;
-  double best_us = 1e300;  // the fastest of a few runs: the loop's own speed, without interference
+constexpr long kCalibrationSteps = 2'000'000;
+
+// Microseconds per step of the multiply-add chain: the fastest of a few runs, i.e. the core's
+// own speed without interference. A VM's cores run faster or slower with the host's load (turbo,
+// a busy hyperthread sibling); runs are comparable only at similar figures.
+double chain_us_per_step() {
+  double best_us = 1e300;
   for (int i = 0; i < 5; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
-    volatile double sink = arithmetic_chain(kCalibration);
+    volatile double sink = arithmetic_chain(kCalibrationSteps);
     (void)sink;
     best_us = std::min(best_us, elapsed_us(t0));
   }
-  const long iterations = std::max(1L, static_cast<long>(target_us / best_us * kCalibration));
+  return best_us / kCalibrationSteps;
+}
+
+// Percentiles of `samples` timings of an arithmetic loop whose median lasts about target_us.
+Percentiles machine_floor(double target_us, double us_per_step, int samples) {
+  const long iterations = std::max(1L, static_cast<long>(target_us / us_per_step));
   std::vector<double> t;
   t.reserve(samples);
   for (int i = 0; i < samples; ++i) {
@@ -78,6 +86,10 @@ struct BenchOptions {
 int run_bench(const BenchOptions& opt) {
   std::vector<std::string> names = opt.case_name == "all" ? mpc_case_names() : std::vector<std::string>{opt.case_name};
   nlohmann::json report = {{"cases", nlohmann::json::array()}};
+  const double us_per_step = chain_us_per_step();
+  std::printf("machine speed: %.3f ns per step of a dependent multiply-add chain (compare runs at similar figures)\n",
+              1e3 * us_per_step);
+  report["machine_ns_per_chain_step"] = 1e3 * us_per_step;
   std::printf("%-8s %3s %5s %5s %6s %5s | %24s | %24s | %24s | %16s\n", "case", "k", "vars", "rows", "active", "iter",
               "build us (med/p90/p99)", "solve us (med/p90/p99)", "total us (med/p90/p99)", "machine (med/p99)");
   for (const std::string& name : names) {
@@ -110,7 +122,7 @@ int run_bench(const BenchOptions& opt) {
       total.push_back(info.total_us);
     }
     const Percentiles b = percentiles(build), s = percentiles(solve), t = percentiles(total);
-    const Percentiles floor = machine_floor(t.median, opt.repeat);
+    const Percentiles floor = machine_floor(t.median, us_per_step, opt.repeat);
     std::printf("%-8s %3d %5d %5d %6d %5d | %7.1f %7.1f %8.1f | %7.1f %7.1f %8.1f | %7.1f %7.1f %8.1f | %7.1f %8.1f\n",
                 name.c_str(), params.horizon, info.variables, info.constraints, info.active_constraints, info.iterations,
                 b.median, b.p90, b.p99, s.median, s.p90, s.p99, t.median, t.p90, t.p99, floor.median, floor.p99);

@@ -15,6 +15,7 @@ for solver in least_distance active_set ipm; do
   "$CMPC" bench --repeat 30 --solver "$solver" --json "$TMP/$solver.json" > "$TMP/$solver.txt" 2>&1 \
     || { fail "bench --solver $solver: exit $?"; cat "$TMP/$solver.txt"; continue; }
   grep -q "machine (med/p99)" "$TMP/$solver.txt" || fail "$solver: no machine-floor column in the table"
+  grep -Eq "^machine speed: [0-9.]+ ns per step" "$TMP/$solver.txt" || fail "$solver: no machine speed line"
   python3 - "$TMP/$solver.json" "$solver" <<'PY' || failures=$((failures + 1))
 import json, sys
 report = json.load(open(sys.argv[1]))
@@ -22,6 +23,8 @@ solver = sys.argv[2]
 names = sorted(c["name"] for c in report["cases"])
 expected = ["bound", "gallop", "stand", "stand16", "trot"]
 bad = []
+if not report.get("machine_ns_per_chain_step", 0) > 0:
+    bad.append("no machine_ns_per_chain_step")
 if names != expected:
     bad.append(f"cases {names}, expected {expected}")
 sizes = {"stand": (120, 200, 10), "stand16": (192, 320, 16), "trot": (60, 100, 10)}
