@@ -110,7 +110,8 @@ def main():
             lines.append(f"| {gait} | none | - | - | - | - | {failed} | {', '.join(loose) or '-'} |")
         else:
             b = best_result
-            lines.append(f"| {gait} | {best:g} | {b['mean']:.2f} | {b['peak']:.2f} | {b['roll']:.1f} | {b['pitch']:.1f} | {failed} | {', '.join(loose) or '-'} |")
+            f = ".0f" if args.axis == "yaw" else ".2f"
+            lines.append(f"| {gait} | {best:g} | {b['mean']:{f}} | {b['peak']:{f}} | {b['roll']:.1f} | {b['pitch']:.1f} | {failed} | {', '.join(loose) or '-'} |")
     table = "\n".join(lines) + "\n"
     print("\n" + table)
     if args.markdown:
