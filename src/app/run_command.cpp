@@ -140,7 +140,7 @@ std::string markdown_row(const std::string& stem, const char* result, const nloh
   const nlohmann::ordered_json& est =
       s.contains("estimator") && s["estimator"].value("kind", "") == "kalman" ? s["estimator"] : none;
   std::string window_span = "-";
-  if (window.contains("from_s")) window_span = num(window, "from_s", "%.0f") + "-" + num(window, "to_s", "%.0f") + " s";
+  if (window.contains("from_s")) window_span = num(window, "from_s", "%g") + "-" + num(window, "to_s", "%g") + " s";
   std::ostringstream row;
   row << "| " << stem << " | " << result << " | " << num(peak, "vx_mps", "%.2f") << " | " << num(peak, "vy_mps", "%.2f")
       << " | " << num(peak, "yaw_rate_dps", "%.0f") << " | " << window_span << ": " << num(window, "vx_mps", "%.2f") << " / "
