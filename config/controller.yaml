@@ -76,8 +76,9 @@ estimator:
     touchdown_ramp_s: 0.02                   # trust ramps in after touch-down (impact, bounce)
     vertical_settle_s: 0.10                  # z trust ramps in slower: the foot sinks ~1 cm into the soft ground at impact and rises back over ~100 ms
     liftoff_ramp_s: 0.02                     # and out before lift-off (the foot unloads, may slide)
-    foothold_height_noise_m: 0.01            # prior, per sample: a settled foot is as high as its previous foothold (stops the ~1 cm/step settling drift)
-    foothold_step_gate_m: 0.04               # ... unless it landed this far off it (a stair, debris): larger than the settling, smaller than a step
+    foothold_height_noise_m: 0.01            # prior, per sample: a settled foot is where the ground is predicted (level with its previous foothold, or on the plane of the footholds; state_estimator.hpp): stops the ~1 cm/step settling drift
+    foothold_step_gate_m: 0.03               # ... unless it landed this far off the prediction (a stair, debris): larger than the settling, smaller than a step (0.02 lets gallop drift, 0.04 mistakes the first step onto a ramp for level)
+    foothold_plane_tolerance_m: 0.005        # the footholds are on a plane (a ramp) when all four are within this of their best-fit plane; the plane is used where it is this far off level
     slip_velocity_mps: 0.3                   # a stance leg implying a velocity this far off the estimate is slipping or airborne: ignored that tick
     initial_position_sigma_m: 0.01
     initial_velocity_sigma_mps: 0.1

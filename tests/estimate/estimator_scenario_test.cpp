@@ -41,5 +41,19 @@ TEST(EstimatorScenario, TrotMeetsTheTargetsWithoutNoise) {
   expect_targets(run_trot({"estimator=kalman", "robot_overrides.sensor_noise_scale=0"}, 1, "trot_clean"));
 }
 
+// Up and down the 15 deg ramps of slope_trot: the ground prior must follow a ramp whose steps
+// rise less than its gate (a level-only prior kept the estimate flat: 0.42 m RMS).
+TEST(EstimatorScenario, SlopeHeightFollowsTheRamp) {
+  const Scenario s = load_scenario(std::string(CMPC_SOURCE_DIR) + "/scenarios/slope_trot.yaml", {"estimator=kalman"});
+  RunOptions o;
+  o.seed = 1;
+  o.out_dir = (std::filesystem::temp_directory_path() / "cmpc_estimator_slope").string();
+  const RunResult r = run_scenario(s, o);
+  EXPECT_TRUE(r.passed);
+  const auto& e = r.summary["estimator"];
+  EXPECT_LT(e["height_rms_error_m"].get<double>(), 0.05);
+  EXPECT_LT(e["velocity_rms_error_mps"].get<double>(), 0.05);
+}
+
 }  // namespace
 }  // namespace cmpc::scenario

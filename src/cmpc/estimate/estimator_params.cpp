@@ -61,6 +61,7 @@ EstimatorParams estimator_params_from_yaml(const YAML::Node& node, const std::st
                 {"liftoff_ramp_s", &k.liftoff_ramp_s},
                 {"foothold_height_noise_m", &k.foothold_height_noise_m},
                 {"foothold_step_gate_m", &k.foothold_step_gate_m},
+                {"foothold_plane_tolerance_m", &k.foothold_plane_tolerance_m},
                 {"slip_velocity_mps", &k.slip_velocity_mps},
                 {"initial_position_sigma_m", &k.initial_position_sigma_m},
                 {"initial_velocity_sigma_mps", &k.initial_velocity_sigma_mps},

@@ -32,7 +32,8 @@ struct KalmanFilterParams {
   double vertical_settle_s = 0.10;              ///< z trust: over this (the foot settles into the ground)
   double liftoff_ramp_s = 0.02;                 ///< and falls to 0 over this before scheduled lift-off
   double foothold_height_noise_m = 0.01;        ///< ground prior (per sample): a settled foot is as high as its last foothold
-  double foothold_step_gate_m = 0.04;           ///< no prior for a stance this far off the last foothold (a step)
+  double foothold_step_gate_m = 0.04;           ///< no prior for a stance this far off the predicted height (a step)
+  double foothold_plane_tolerance_m = 0.01;     ///< footholds within this of their best-fit plane lie on a plane (a ramp)
   double slip_velocity_mps = 0.3;               ///< a stance leg whose velocity disagrees by more is slipping
   double initial_position_sigma_m = 0.01;       ///< initial standard deviations
   double initial_velocity_sigma_mps = 0.1;

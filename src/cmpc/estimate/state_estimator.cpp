@@ -1,6 +1,7 @@
 #include "cmpc/estimate/state_estimator.hpp"
 
 #include <algorithm>
+#include <Eigen/LU>
 #include <cmath>
 
 #include "cmpc/math/rotation.hpp"
@@ -22,8 +23,9 @@ void StateEstimator::reset() {
   was_contact_.fill(true);
   trust_.fill(Vec3::Zero());
   slipping_.fill(false);
-  foothold_z_world_m_.fill(0.0);
+  foothold_world_m_.fill(Vec3::Zero());
   prior_state_.fill(0);
+  prior_z_world_m_.fill(0.0);
   state_ = BodyState{};
 }
 
@@ -36,7 +38,7 @@ void StateEstimator::leg_measurements(const SensorReadings& s, const EstimatorCo
     const LegContactInfo& c = contacts[leg];
     // trust from the contact state and the schedule
     t_since_touchdown_s_[leg] = (c.contact && !was_contact_[leg]) ? 0.0 : t_since_touchdown_s_[leg] + dt;
-    if (!c.contact && was_contact_[leg] && kf_.initialised()) foothold_z_world_m_[leg] = kf_.p_foot_world_m(leg).z();
+    if (!c.contact && was_contact_[leg] && kf_.initialised()) foothold_world_m_[leg] = kf_.p_foot_world_m(leg);
     if (!c.contact) prior_state_[leg] = 0;
     was_contact_[leg] = c.contact;
     Vec3 trust = Vec3::Zero();
@@ -101,7 +103,37 @@ void StateEstimator::initialise_kalman() {
   }
   if (n == 0) return;  // no kinematics yet
   kf_.initialise(Vec3(0.0, 0.0, z / n), Vec3::Zero(), rel);
-  for (int leg = 0; leg < kNumLegs; ++leg) foothold_z_world_m_[leg] = kf_.p_foot_world_m(leg).z();
+  for (int leg = 0; leg < kNumLegs; ++leg) foothold_world_m_[leg] = kf_.p_foot_world_m(leg);
+}
+
+double StateEstimator::predicted_foothold_z(int leg) const {
+  const Vec3 foot = kf_.p_foot_world_m(leg);
+  const double level = foothold_world_m_[leg].z();
+  // the four points: this foot's previous foothold, the others' current (settled) or last ones
+  std::array<Vec3, kNumLegs> pts;
+  Vec3 centre = Vec3::Zero();
+  for (int j = 0; j < kNumLegs; ++j) {
+    pts[j] = (j != leg && prior_state_[j] != 0) ? kf_.p_foot_world_m(j) : foothold_world_m_[j];
+    centre += pts[j] / kNumLegs;
+  }
+  // least squares z - zc = b (x - xc) + c (y - yc)
+  Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d r = Eigen::Vector2d::Zero();
+  for (const Vec3& q : pts) {
+    const Eigen::Vector2d d = (q - centre).head<2>();
+    A += d * d.transpose();
+    r += d * (q.z() - centre.z());
+  }
+  // the footholds must span the plane (about 0.1 m in both directions): det(A) >= (4 * 0.01)^2
+  if (!(A.determinant() > 1.6e-3)) return level;
+  const Eigen::Vector2d grad = A.inverse() * r;
+  for (const Vec3& q : pts)
+    if (std::abs(q.z() - centre.z() - grad.dot((q - centre).head<2>())) > params_.kalman.foothold_plane_tolerance_m)
+      return level;
+  const double plane = centre.z() + grad.dot((foot - centre).head<2>());
+  // the plane only where it differs from the level guess (else the choice would follow the noise)
+  const bool distinct = std::abs(plane - level) > params_.kalman.foothold_plane_tolerance_m;
+  return distinct && std::abs(plane - foot.z()) < std::abs(level - foot.z()) ? plane : level;
 }
 
 const BodyState& StateEstimator::update(const SensorReadings& s, const EstimatorContacts& contacts, double dt) {
@@ -119,14 +151,15 @@ const BodyState& StateEstimator::update(const SensorReadings& s, const Estimator
   detect_slips();
   for (int leg = 0; leg < kNumLegs; ++leg)
     if (meas_ok_[leg] && !kf_.update_leg(leg, meas_[leg])) ++rejected_legs_;
-  // ground prior: a foot that has settled (z fully trusted) rests as high as its last foothold
-  // (decided once per stance: a foot landing more than the gate away from it is on a new step)
+  // ground prior (see the header): decided once per stance, when the foot has settled
   const KalmanFilterParams& k = params_.kalman;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     if (!meas_ok_[leg] || meas_[leg].trust.z() < 1.0) continue;
-    if (prior_state_[leg] == 0)
-      prior_state_[leg] = std::abs(kf_.p_foot_world_m(leg).z() - foothold_z_world_m_[leg]) < k.foothold_step_gate_m ? 1 : -1;
-    if (prior_state_[leg] == 1) kf_.update_foot_height(leg, foothold_z_world_m_[leg], k.foothold_height_noise_m);
+    if (prior_state_[leg] == 0) {
+      prior_z_world_m_[leg] = predicted_foothold_z(leg);
+      prior_state_[leg] = std::abs(kf_.p_foot_world_m(leg).z() - prior_z_world_m_[leg]) < k.foothold_step_gate_m ? 1 : -1;
+    }
+    if (prior_state_[leg] == 1) kf_.update_foot_height(leg, prior_z_world_m_[leg], k.foothold_height_noise_m);
   }
   state_.p_world_m = kf_.p_world_m();
   state_.v_world_mps = kf_.v_world_mps();

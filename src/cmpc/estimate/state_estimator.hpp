@@ -11,6 +11,17 @@
 //           = min(1, t_since_touchdown / touchdown_ramp_s)
 //             * min(1, t_to_liftoff / liftoff_ramp_s)               in contact
 // (t_to_liftoff only while the schedule says stance; an early touch-down has no scheduled end).
+// Ground-height prior: once a foot has settled (z trust 1) its height is pinned (a scalar
+// pseudo-measurement, foothold_height_noise_m per tick) to the height the ground is predicted to
+// have there, which removes the ~1 cm per step drift of the foot sinking into the soft ground
+// and springing back. The prediction is one of two hypotheses about the surface the footholds
+// lie on, whichever is closer to where the leg kinematics put the foot:
+//   level: as high as this foot's previous foothold (flat ground, the same stair tread);
+//   plane: on the least-squares plane z = a + b x + c y through this foot's previous foothold
+//          and the other three feet's latest footholds (their settled stance positions), used
+//          only when those four points lie within foothold_plane_tolerance_m of it (a ramp);
+// and no prior at all for this stance when neither is within foothold_step_gate_m (a new stair
+// step, debris). The choice is made once per stance, when the foot settles.
 // Output: BodyState (p, v, R, rpy, w world). World frame: origin on the ground under the trunk
 // at the first sample (the ground under the feet is z = 0 then), z up, yaw as the IMU's.
 // No allocation, exceptions or I/O in update().
@@ -68,7 +79,9 @@ class StateEstimator {
   std::array<bool, kNumLegs> was_contact_{};
   std::array<Vec3, kNumLegs> trust_{};
   std::array<bool, kNumLegs> slipping_{};
-  std::array<double, kNumLegs> foothold_z_world_m_{};  ///< settled height of each foot's last stance
+  double predicted_foothold_z(int leg) const;
+  std::array<Vec3, kNumLegs> foothold_world_m_{};      ///< settled position of each foot's last stance
+  std::array<double, kNumLegs> prior_z_world_m_{};     ///< the height this stance's prior pins the foot to
   std::array<int, kNumLegs> prior_state_{};            ///< this stance: 0 undecided, 1 prior on, -1 off (a step)
   long rejected_imu_ = 0;
   long rejected_legs_ = 0;
