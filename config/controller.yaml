@@ -30,6 +30,9 @@ leg_control:
   late_contact_reach_speed_mps: 0.6 # a foot not down at its touch-down time keeps reaching down
   max_late_reach_m: 0.15            # a late foot is declared down after reaching this far
   touchdown_depth_m: 0.02           # swing feet aim this far below the believed ground (firm touch-down)
+  swing_apex_phase: 0.5             # fraction of the swing at which the foot reaches its apex (0.5: symmetric arc)
+  swing_xy_start_phase: 0.0         # the foot's x-y motion runs from this fraction of the swing ...
+  swing_xy_end_phase: 1.0           # ... to this one (0, 1: the whole swing)
 
 # Footholds (eq. 33 and the documented extra terms in src/cmpc/plan/footholds.hpp).
 footholds:

@@ -82,7 +82,8 @@ ControllerConfig load_controller_config(const std::string& config_dir,
   const std::string leg = path + ": leg_control";
   const YAML::Node l = root["leg_control"];
   only_keys(l, {"swing_natural_frequency_hz", "swing_damping_ratio", "stance_damping_Ns_per_m",
-                "default_swing_height_m", "late_contact_reach_speed_mps", "max_late_reach_m", "touchdown_depth_m"}, leg);
+                "default_swing_height_m", "late_contact_reach_speed_mps", "max_late_reach_m", "touchdown_depth_m",
+                "swing_apex_phase", "swing_xy_start_phase", "swing_xy_end_phase"}, leg);
   c.leg.swing_natural_frequency_hz = number(l, "swing_natural_frequency_hz", leg, 0.1, 100);
   c.leg.swing_damping_ratio = number(l, "swing_damping_ratio", leg, 0.0, 5);
   c.leg.stance_damping_Ns_per_m = number(l, "stance_damping_Ns_per_m", leg, 0.0, 1e4);
@@ -90,6 +91,11 @@ ControllerConfig load_controller_config(const std::string& config_dir,
   c.leg.late_contact_reach_speed_mps = number(l, "late_contact_reach_speed_mps", leg, 0.0, 5);
   c.leg.touchdown_depth_m = number(l, "touchdown_depth_m", leg, 0.0, 0.1);
   c.leg.max_late_reach_m = number(l, "max_late_reach_m", leg, 0.0, 0.5);
+  c.leg.swing_apex_phase = number(l, "swing_apex_phase", leg, 0.1, 0.9);
+  c.leg.swing_xy_start_phase = number(l, "swing_xy_start_phase", leg, 0.0, 0.5);
+  c.leg.swing_xy_end_phase = number(l, "swing_xy_end_phase", leg, 0.5, 1.0);
+  if (c.leg.swing_xy_end_phase - c.leg.swing_xy_start_phase < 0.2)
+    throw std::invalid_argument(leg + ".swing_xy_end_phase: must be at least 0.2 after swing_xy_start_phase");
 
   const std::string fh = path + ": footholds";
   const YAML::Node f = root["footholds"];

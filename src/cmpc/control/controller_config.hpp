@@ -4,6 +4,7 @@
 #include <map>
 #include <string>
 
+#include "cmpc/control/swing_trajectory.hpp"
 #include "cmpc/estimate/estimator_params.hpp"
 #include "cmpc/gait/gait_schedule.hpp"
 #include "cmpc/mpc/mpc_params.hpp"
@@ -19,6 +20,9 @@ struct LegControlParams {
   double late_contact_reach_speed_mps = 0.6;
   double max_late_reach_m = 0.15;
   double touchdown_depth_m = 0.0;  ///< swing feet aim this far below the believed ground
+  double swing_apex_phase = 0.5;       ///< fraction of the swing at the apex (swing_trajectory.hpp)
+  double swing_xy_start_phase = 0.0;   ///< the x-y motion of a swing starts at this fraction ...
+  double swing_xy_end_phase = 1.0;     ///< ... and ends at this one
 };
 
 struct ContactDetectorParams {

@@ -256,8 +256,10 @@ void LocomotionController::leg_torques(const BodyState& state, JointTorques& tor
         ref.p_world_m = l.foothold_world_m - Vec3(0.0, 0.0, l.late_reach_m);
         ref.v_world_mps = Vec3(0.0, 0.0, -config_.leg.late_contact_reach_speed_mps);
       } else {
+        const SwingShape shape{config_.leg.swing_apex_phase, config_.leg.swing_xy_start_phase,
+                               config_.leg.swing_xy_end_phase};
         ref = swing_reference(l.p_liftoff_world_m, l.foothold_world_m, command_.swing_height_m, lp.phase,
-                              gait.swing_duration_s(leg));
+                              gait.swing_duration_s(leg), shape);
       }
       const Vec3 rel = ref.p_world_m - state.p_world_m;
       const Vec3 p_ref_body = R.transpose() * rel;

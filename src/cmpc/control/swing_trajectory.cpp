@@ -12,26 +12,46 @@ void min_jerk(double u, double& s, double& ds, double& dds) {
   dds = 60.0 * u * (1.0 - u) * (1.0 - 2.0 * u);
 }
 
-SwingPoint swing_reference(const Vec3& p0, const Vec3& p1, double height, double phase, double T) {
+namespace {
+
+/// A quintic from 0 to 1 over the phase window [from, to] of a swing lasting T: s and its time
+/// derivatives (zero outside the window).
+void window_blend(double phase, double from, double to, double T, double& s, double& ds_dt, double& dds_dt2) {
+  const double width_s = std::max(to - from, 1e-6) * T;
+  double ds, dds;
+  min_jerk((phase - from) / std::max(to - from, 1e-6), s, ds, dds);
+  const bool inside = phase > from && phase < to;
+  ds_dt = inside ? ds / width_s : 0.0;
+  dds_dt2 = inside ? dds / (width_s * width_s) : 0.0;
+}
+
+}  // namespace
+
+SwingPoint swing_reference(const Vec3& p0, const Vec3& p1, double height, double phase, double T,
+                           const SwingShape& shape) {
   SwingPoint out;
   phase = std::clamp(phase, 0.0, 1.0);
   T = std::max(T, 1e-3);
+  const double apex_phase = std::clamp(shape.apex_phase, 0.05, 0.95);
+  const double xy0 = std::clamp(shape.xy_start_phase, 0.0, 0.9);
+  const double xy1 = std::clamp(shape.xy_end_phase, xy0 + 0.1, 1.0);
   double s, ds, dds;
-  min_jerk(phase, s, ds, dds);
+  window_blend(phase, xy0, xy1, T, s, ds, dds);
   for (int i = 0; i < 2; ++i) {
     out.p_world_m[i] = p0[i] + (p1[i] - p0[i]) * s;
-    out.v_world_mps[i] = (p1[i] - p0[i]) * ds / T;
-    out.a_world_mps2[i] = (p1[i] - p0[i]) * dds / (T * T);
+    out.v_world_mps[i] = (p1[i] - p0[i]) * ds;
+    out.a_world_mps2[i] = (p1[i] - p0[i]) * dds;
   }
   const double apex = std::max(p0.z(), p1.z()) + height;
-  const double half = 0.5 * T;
-  const bool rising = phase < 0.5;
-  const double u = rising ? phase * 2.0 : (phase - 0.5) * 2.0;
+  const bool rising = phase < apex_phase;
   const double z_from = rising ? p0.z() : apex, z_to = rising ? apex : p1.z();
-  min_jerk(u, s, ds, dds);
+  if (rising)
+    window_blend(phase, 0.0, apex_phase, T, s, ds, dds);
+  else
+    window_blend(phase, apex_phase, 1.0, T, s, ds, dds);
   out.p_world_m.z() = z_from + (z_to - z_from) * s;
-  out.v_world_mps.z() = (z_to - z_from) * ds / half;
-  out.a_world_mps2.z() = (z_to - z_from) * dds / (half * half);
+  out.v_world_mps.z() = (z_to - z_from) * ds;
+  out.a_world_mps2.z() = (z_to - z_from) * dds;
   return out;
 }
 
