@@ -75,9 +75,13 @@ void StateEstimator::leg_measurements(const SensorReadings& s, const EstimatorCo
 void StateEstimator::detect_slips() {
   // A trusted foot whose leg implies a trunk velocity more than slip_velocity_mps off the
   // prediction is slipping (or not really down), provided another trusted foot agrees with the
-  // prediction; when none does, the prediction is what is wrong (e.g. after an IMU outage).
+  // prediction or the prediction itself is sure to well within the limit (its standard deviation
+  // below a third of it: after a short flight, or a lone foot that touched an edge in the air);
+  // otherwise the prediction is what is wrong (e.g. after a long IMU outage).
   const double limit = params_.kalman.slip_velocity_mps;
   const Vec3 v = kf_.v_world_mps();
+  const double sigma_v = std::sqrt(kf_.P().diagonal().segment<3>(kKfVel).maxCoeff());
+  const bool prediction_sure = sigma_v < limit / 3.0;
   bool any_agrees = false;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     LegMeasurement& m = meas_[leg];
@@ -85,7 +89,9 @@ void StateEstimator::detect_slips() {
     any_agrees |= meas_ok_[leg] && m.trust.x() > 0.0 && !m.slipping;
   }
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    if (!any_agrees) meas_[leg].slipping = false;
+    // a lone foot against a sure prediction: only a gross disagreement (a foot not on the ground)
+    if (!any_agrees && (!prediction_sure || (meas_[leg].v_trunk_world_mps - v).norm() < 3.0 * limit))
+      meas_[leg].slipping = false;
     slipping_[leg] = meas_[leg].slipping;
   }
 }
