@@ -236,12 +236,22 @@ std::string Terrain::profile_xml() const {
       ys.push_back({-0.5 * (inner + hw), 0.5 * (hw - inner)});
     }
     for (const auto& [yc, hy] : ys)
-      for (const Segment& g : segs) {
-        const double hx = 0.5 * (g.x1 - g.x0), cx = 0.5 * (g.x0 + g.x1);
+      for (std::size_t i = 0; i < segs.size(); ++i) {
+        const Segment& g = segs[i];
+        const double cx = 0.5 * (g.x0 + g.x1);
         const double low = std::min(g.h0, g.h1);
+        // The support box of a segment reaches along x as far as the terrain stays at least as
+        // high (a stair tread's box runs under the steps above it), so neighbouring boxes
+        // overlap instead of abutting: a foot pressed into the corner at the foot of a riser
+        // finds the tread's top face below it, not the seam of two boxes, whose inner faces
+        // MuJoCo would take for the nearest surface and let the foot sink between them.
+        double x0 = g.x0, x1 = g.x1;
+        for (std::size_t j = i; j-- > 0 && std::min(segs[j].h0, segs[j].h1) >= low - 1e-12;) x0 = segs[j].x0;
+        for (std::size_t j = i + 1; j < segs.size() && std::min(segs[j].h0, segs[j].h1) >= low - 1e-12; ++j)
+          x1 = segs[j].x1;
         if (low - floor_z_m_ > 1e-9)
-          s << box_xml("terrain_box" + std::to_string(n++), cx, yc, 0.5 * (low + floor_z_m_), hx, hy,
-                       0.5 * (low - floor_z_m_), 0.0);
+          s << box_xml("terrain_box" + std::to_string(n++), 0.5 * (x0 + x1), yc, 0.5 * (low + floor_z_m_),
+                       0.5 * (x1 - x0), hy, 0.5 * (low - floor_z_m_), 0.0);
         if (std::abs(g.h1 - g.h0) > 1e-12) {  // ramp: an inclined plate whose top is the slope line
           const double theta = std::atan2(g.h1 - g.h0, g.x1 - g.x0);
           const double half_len = 0.5 * std::hypot(g.x1 - g.x0, g.h1 - g.h0);
