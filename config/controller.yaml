@@ -30,9 +30,11 @@ leg_control:
   late_contact_reach_speed_mps: 0.6 # a foot not down at its touch-down time keeps reaching down
   max_late_reach_m: 0.15            # a late foot is declared down after reaching this far
   touchdown_depth_m: 0.02           # swing feet aim this far below the believed ground (firm touch-down)
-  swing_apex_phase: 0.5             # fraction of the swing at which the foot reaches its apex (0.5: symmetric arc)
-  swing_xy_start_phase: 0.0         # the foot's x-y motion runs from this fraction of the swing ...
-  swing_xy_end_phase: 1.0           # ... to this one (0, 1: the whole swing)
+  swing_apex_phase: 0.4             # fraction of the swing at which the foot reaches its apex (0.5: the symmetric arc; earlier lifts a foot clear of a riser before it moves on)
+  swing_xy_start_phase: 0.1         # the foot's x-y motion runs from this fraction of the swing ...
+  swing_xy_end_phase: 0.9           # ... to this one: it lifts first and comes down from above its foothold
+  swing_shape_max_xy_speed_mps: 4.0 # a long fast step blends back to the plain arc to keep the foot's mean x-y speed under this (joint speed limits)
+  swing_shape_full_height_m: 0.20   # the shape (above) is for stepping over things: none at default_swing_height_m, all of it from this commanded swing height
 
 # Footholds (eq. 33 and the documented extra terms in src/cmpc/plan/footholds.hpp).
 footholds:
@@ -46,6 +48,9 @@ contact:
   observer_gain_per_s: 80.0         # generalized-momentum observer bandwidth
   force_threshold_N: 60.0           # estimated vertical ground force that means contact
   min_swing_phase: 0.5              # no early touch-down before this fraction of the swing
+  lost_contact_force_ratio: 0.25    # a stance foot whose estimated ground force stays below this fraction of the commanded one ...
+  lost_contact_min_force_N: 100.0   # ... while at least this much is commanded ...
+  lost_contact_time_s: 0.01         # ... for this long pushes on nothing: it is not on the ground (back to swing / reaching down)
 
 # Locomotion loop.
 locomotion:
@@ -56,7 +61,7 @@ locomotion:
   min_replan_interval_s: 0.005       # re-plan at once on a touch-down or lift-off, at most this often
   pitch_follows_slope: 1.0          # 0: level body (paper); 1: pitch with the ground the feet feel
   footholds_follow_slope: 1.0       # 0: footholds at the ground height under the COM; 1: on the felt plane
-  max_pitch_reference_deg: 25.0     # clamp of the slope-following pitch reference
+  max_pitch_reference_deg: 15.0     # clamp of the slope-following pitch reference (stairs feel like 30 deg: 25 let the trunk overshoot to ~40 deg)
 
 # Proprioceptive state estimator (`estimator: kalman`; src/cmpc/estimate/*.hpp give the
 # equations). Sensor figures are robots/cheetah3.yaml's `sensors:` section; the rest was tuned on

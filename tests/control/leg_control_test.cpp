@@ -107,6 +107,30 @@ TEST(ContactState, LateFootKeepsReachingUntilContact) {
   EXPECT_TRUE(s.touchdown_detected);
 }
 
+TEST(ContactState, StanceFootPushingOnNothingIsNotDown) {
+  ContactStateParams p;
+  LegContactState s;  // in contact, early touch-down in the air
+  s.touchdown_detected = true;
+  ContactObservation o;
+  o.scheduled_stance = false;
+  o.phase = 0.7;
+  o.ground_force_missing = true;
+  EXPECT_EQ(update_contact_state(p, o, 0.001, s), ContactEvent::kLostContact);
+  EXPECT_FALSE(s.contact);
+  EXPECT_FALSE(s.touchdown_detected);
+  o.ground_force_missing = false;
+  o.force_contact = true;  // lands for real later in the swing
+  o.phase = 0.8;
+  EXPECT_EQ(update_contact_state(p, o, 0.001, s), ContactEvent::kEarlyTouchdown);
+  o.scheduled_stance = true;  // slides off an edge in stance: reaches down again
+  o.force_contact = false;
+  o.ground_force_missing = true;
+  EXPECT_EQ(update_contact_state(p, o, 0.001, s), ContactEvent::kLostContact);
+  o.ground_force_missing = false;
+  EXPECT_EQ(update_contact_state(p, o, 0.001, s), ContactEvent::kNone);
+  EXPECT_GT(s.late_reach_m, 0.0);
+}
+
 TEST(ContactState, HeldUpLegNeverLands) {
   ContactStateParams p;
   LegContactState s;

@@ -4,6 +4,12 @@ namespace cmpc {
 
 ContactEvent update_contact_state(const ContactStateParams& p, const ContactObservation& obs, double dt,
                                   LegContactState& s) {
+  if (s.contact && obs.ground_force_missing) {
+    s.contact = false;
+    s.touchdown_detected = false;
+    s.late_reach_m = 0.0;
+    return ContactEvent::kLostContact;
+  }
   if (!obs.scheduled_stance) {
     // An early touch-down of this swing keeps the foot down; otherwise the schedule lifts it.
     const bool early_down_this_swing = s.touchdown_detected && obs.phase >= p.min_swing_phase;

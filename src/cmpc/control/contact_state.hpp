@@ -3,7 +3,10 @@
 // touch-down, contact detection moves them. A swing foot that touches down early (after
 // min_swing_phase of its swing) switches to stance at once; a foot not down at its scheduled
 // touch-down keeps reaching down (late_reach_m grows) until contact is detected, it is within
-// reach of the believed ground, or it has reached max_late_reach_m.
+// reach of the believed ground, or it has reached max_late_reach_m. A foot in stance whose
+// ground force has gone missing (the leg pushes on nothing: it was declared down in the air, or
+// slid off an edge) is not on the ground: it goes back to swing, or to reaching down if the
+// schedule says stance.
 namespace cmpc {
 
 struct ContactStateParams {
@@ -25,9 +28,10 @@ struct ContactObservation {
   bool leg_can_land = true;      ///< false for a leg the gait holds up (stance fraction 0)
   bool force_contact = false;    ///< the momentum observer's ground force is above threshold
   bool near_ground = false;      ///< the foot is within the touch-down band of the believed ground
+  bool ground_force_missing = false;  ///< in stance: the ground has not pushed back for a while
 };
 
-enum class ContactEvent { kNone, kLiftOff, kEarlyTouchdown, kLateTouchdown };
+enum class ContactEvent { kNone, kLiftOff, kEarlyTouchdown, kLateTouchdown, kLostContact };
 
 /// One tick of the state machine; returns what changed.
 ContactEvent update_contact_state(const ContactStateParams& params, const ContactObservation& obs, double dt_s,

@@ -83,7 +83,8 @@ ControllerConfig load_controller_config(const std::string& config_dir,
   const YAML::Node l = root["leg_control"];
   only_keys(l, {"swing_natural_frequency_hz", "swing_damping_ratio", "stance_damping_Ns_per_m",
                 "default_swing_height_m", "late_contact_reach_speed_mps", "max_late_reach_m", "touchdown_depth_m",
-                "swing_apex_phase", "swing_xy_start_phase", "swing_xy_end_phase"}, leg);
+                "swing_apex_phase", "swing_xy_start_phase", "swing_xy_end_phase", "swing_shape_max_xy_speed_mps",
+                "swing_shape_full_height_m"}, leg);
   c.leg.swing_natural_frequency_hz = number(l, "swing_natural_frequency_hz", leg, 0.1, 100);
   c.leg.swing_damping_ratio = number(l, "swing_damping_ratio", leg, 0.0, 5);
   c.leg.stance_damping_Ns_per_m = number(l, "stance_damping_Ns_per_m", leg, 0.0, 1e4);
@@ -94,6 +95,10 @@ ControllerConfig load_controller_config(const std::string& config_dir,
   c.leg.swing_apex_phase = number(l, "swing_apex_phase", leg, 0.1, 0.9);
   c.leg.swing_xy_start_phase = number(l, "swing_xy_start_phase", leg, 0.0, 0.5);
   c.leg.swing_xy_end_phase = number(l, "swing_xy_end_phase", leg, 0.5, 1.0);
+  c.leg.swing_shape_max_xy_speed_mps = number(l, "swing_shape_max_xy_speed_mps", leg, 0.1, 100.0);
+  c.leg.swing_shape_full_height_m = number(l, "swing_shape_full_height_m", leg, 0.0, 0.5);
+  if (c.leg.swing_shape_full_height_m <= c.leg.default_swing_height_m)
+    throw std::invalid_argument(leg + ".swing_shape_full_height_m: must be above default_swing_height_m");
   if (c.leg.swing_xy_end_phase - c.leg.swing_xy_start_phase < 0.2)
     throw std::invalid_argument(leg + ".swing_xy_end_phase: must be at least 0.2 after swing_xy_start_phase");
 
@@ -107,10 +112,14 @@ ControllerConfig load_controller_config(const std::string& config_dir,
 
   const std::string ct = path + ": contact";
   const YAML::Node k = root["contact"];
-  only_keys(k, {"observer_gain_per_s", "force_threshold_N", "min_swing_phase"}, ct);
+  only_keys(k, {"observer_gain_per_s", "force_threshold_N", "min_swing_phase", "lost_contact_force_ratio",
+                "lost_contact_min_force_N", "lost_contact_time_s"}, ct);
   c.contact.observer_gain_per_s = number(k, "observer_gain_per_s", ct, 1.0, 1000.0);
   c.contact.force_threshold_N = number(k, "force_threshold_N", ct, 1.0, 1000.0);
   c.contact.min_swing_phase = number(k, "min_swing_phase", ct, 0.0, 1.0);
+  c.contact.lost_contact_force_ratio = number(k, "lost_contact_force_ratio", ct, 0.0, 1.0);
+  c.contact.lost_contact_min_force_N = number(k, "lost_contact_min_force_N", ct, 0.0, 1000.0);
+  c.contact.lost_contact_time_s = number(k, "lost_contact_time_s", ct, 0.001, 0.1);
 
   const std::string lo = path + ": locomotion";
   const YAML::Node m = root["locomotion"];

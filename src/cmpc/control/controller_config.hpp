@@ -23,12 +23,17 @@ struct LegControlParams {
   double swing_apex_phase = 0.5;       ///< fraction of the swing at the apex (swing_trajectory.hpp)
   double swing_xy_start_phase = 0.0;   ///< the x-y motion of a swing starts at this fraction ...
   double swing_xy_end_phase = 1.0;     ///< ... and ends at this one
+  double swing_shape_max_xy_speed_mps = 1e9;  ///< the shape gives way to the plain arc above this mean foot speed
+  double swing_shape_full_height_m = 0.0;     ///< the shape applies fully from this commanded swing height (none at the default)
 };
 
 struct ContactDetectorParams {
   double observer_gain_per_s = 80.0;
   double force_threshold_N = 60.0;
   double min_swing_phase = 0.5;
+  double lost_contact_force_ratio = 0.0;  ///< stance: ground force below this fraction of the command ...
+  double lost_contact_min_force_N = 100.0;  ///< ... while the command is above this ...
+  double lost_contact_time_s = 0.01;      ///< ... for this long: the foot is not on the ground (0 ratio: off)
 };
 
 struct LocomotionParams {

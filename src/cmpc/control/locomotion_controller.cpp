@@ -109,9 +109,21 @@ void LocomotionController::update_contacts(double dt) {
     obs.leg_can_land = gait.stance_fractions[leg] > 0.0;
     obs.force_contact = l.observer.in_contact();
     obs.near_ground = l.p_foot_world_m.z() < ground_z_m_ + robot_.foot_radius_m + kTouchdownBandM;
+    // in stance the observer's force is the ground's reaction to what the leg is commanded
+    const ContactDetectorParams& cp = config_.contact;
+    const double f_cmd_z = f_cmd_world_N_[leg].z();
+    const bool pushing_on_nothing = l.contact && f_cmd_z > cp.lost_contact_min_force_N &&
+                                    l.observer.force_world_N().z() < cp.lost_contact_force_ratio * f_cmd_z;
+    l.force_missing_s = pushing_on_nothing ? l.force_missing_s + dt : 0.0;
+    obs.ground_force_missing = l.force_missing_s >= cp.lost_contact_time_s - 1e-9;
     LegContactState state{l.contact, l.touchdown_detected, l.late_reach_m};
-    if (update_contact_state(params, obs, dt, state) == ContactEvent::kLiftOff) {
+    const ContactEvent event = update_contact_state(params, obs, dt, state);
+    if (event == ContactEvent::kLiftOff) {
       l.p_liftoff_world_m = l.p_foot_world_m;
+      l.observer.reset(l.dyn, l.dq_radps);
+    }
+    if (event == ContactEvent::kLostContact) {
+      l.force_missing_s = 0.0;
       l.observer.reset(l.dyn, l.dq_radps);
     }
     l.contact = state.contact;
@@ -256,8 +268,12 @@ void LocomotionController::leg_torques(const BodyState& state, JointTorques& tor
         ref.p_world_m = l.foothold_world_m - Vec3(0.0, 0.0, l.late_reach_m);
         ref.v_world_mps = Vec3(0.0, 0.0, -config_.leg.late_contact_reach_speed_mps);
       } else {
+        // the shape for stepping over things comes in as the commanded swing height rises above
+        // the default (none at the default, all of it from swing_shape_full_height_m)
+        const double h0 = config_.leg.default_swing_height_m, h1 = config_.leg.swing_shape_full_height_m;
         const SwingShape shape{config_.leg.swing_apex_phase, config_.leg.swing_xy_start_phase,
-                               config_.leg.swing_xy_end_phase};
+                               config_.leg.swing_xy_end_phase, config_.leg.swing_shape_max_xy_speed_mps,
+                               std::clamp((command_.swing_height_m - h0) / (h1 - h0), 0.0, 1.0)};
         ref = swing_reference(l.p_liftoff_world_m, l.foothold_world_m, command_.swing_height_m, lp.phase,
                               gait.swing_duration_s(leg), shape);
       }

@@ -29,6 +29,7 @@ struct LegState {
   Vec3 p_liftoff_world_m = Vec3::Zero();
   Vec3 foothold_world_m = Vec3::Zero();
   double late_reach_m = 0.0;      ///< how far below the foothold a late foot is reaching
+  double force_missing_s = 0.0;   ///< how long the ground has not pushed back on this stance foot
   Vec3 tau_prev_Nm = Vec3::Zero();
   Vec3 dq_radps = Vec3::Zero();
   ContactObserver observer;

@@ -32,9 +32,20 @@ SwingPoint swing_reference(const Vec3& p0, const Vec3& p1, double height, double
   SwingPoint out;
   phase = std::clamp(phase, 0.0, 1.0);
   T = std::max(T, 1e-3);
-  const double apex_phase = std::clamp(shape.apex_phase, 0.05, 0.95);
-  const double xy0 = std::clamp(shape.xy_start_phase, 0.0, 0.9);
-  const double xy1 = std::clamp(shape.xy_end_phase, xy0 + 0.1, 1.0);
+  double apex_phase = std::clamp(shape.apex_phase, 0.05, 0.95);
+  double xy0 = std::clamp(shape.xy_start_phase, 0.0, 0.9);
+  double xy1 = std::clamp(shape.xy_end_phase, xy0 + 0.1, 1.0);
+  // blend toward the plain arc (apex 0.5, x-y over the whole swing) where the shaped window
+  // would need a mean x-y speed above the limit: window width w >= distance / (limit T)
+  const double w_shape = xy1 - xy0;
+  if (w_shape < 1.0 && shape.max_mean_xy_speed_mps > 0.0) {
+    const double w_needed = (p1 - p0).head<2>().norm() / (shape.max_mean_xy_speed_mps * T);
+    const double keep = std::clamp((1.0 - w_needed) / (1.0 - w_shape), 0.0, 1.0) *  // 1: the full shape
+                        std::clamp(shape.weight, 0.0, 1.0);
+    apex_phase = 0.5 + (apex_phase - 0.5) * keep;
+    xy0 *= keep;
+    xy1 = 1.0 - (1.0 - xy1) * keep;
+  }
   double s, ds, dds;
   window_blend(phase, xy0, xy1, T, s, ds, dds);
   for (int i = 0; i < 2; ++i) {
