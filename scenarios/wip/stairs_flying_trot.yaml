@@ -1,9 +1,13 @@
+# wip: not robust yet. On branch stairs (debris seeds 1-20, `--set terrain.features[1].seed=N`):
+# kalman passes 13/20 (fails 9, 11, 13, 19, 20: a fall on the last steps down, 11.2-11.7 s;
+# 16: a fall on the first steps, 6.8 s; 2: max pitch 35.1 deg); ground truth passes 18/20
+# (19, 20 fall on the way down). The committed seed 3 passes with both.
 name: stairs_flying_trot
 description: "Flying trot up 4 full-size steps (0.17 m rise, 0.30 m run) and down again, 15 pieces of debris, blind"
 robot: cheetah3
 duration_s: 16
 seed: 1
-estimator: ground_truth
+estimator: kalman
 initial: lying
 terrain:
   friction: 0.8
