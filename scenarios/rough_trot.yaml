@@ -1,9 +1,11 @@
+# Blind trot over rough ground (heights to 3 cm). Passes with the Kalman estimator on terrain seeds
+# 1-10 and sensor-noise seeds 1-6.
 name: rough_trot
 description: "Trot at 0.5 m/s over 3 cm rough ground"
 robot: cheetah3
 duration_s: 10
 seed: 1
-estimator: ground_truth
+estimator: kalman
 initial: lying
 terrain:
   features:
@@ -17,3 +19,5 @@ expect:
   max_abs_roll_deg: 10
   max_abs_pitch_deg: 10
   min_x_m: 3.0
+  windows:
+    - {from_s: 6.0, to_s: 10.0, vx_mps: [0.4, 0.6], vy_mps: [-0.15, 0.15]}
