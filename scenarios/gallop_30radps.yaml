@@ -1,5 +1,5 @@
 name: gallop_30radps
-description: "Top gallop with 30 rad/s legs (the paper reached 6 m/s in its simulation)"
+description: "Top gallop with 30 rad/s legs: 4.0 m/s commanded, the fastest held (4.5 m/s is tracked at 4.2 but rolls 44 deg; 5 m/s falls). The paper reached 6 m/s in its simulation"
 robot: cheetah3
 duration_s: 14
 seed: 1
@@ -10,10 +10,10 @@ robot_overrides:
 commands:
   - {t_s: 0.0, gait: stand}
   - {t_s: 2.0, gait: gallop}
-  - {t_s: 2.5, vx_mps: 3.5, ramp_s: 6.0}
+  - {t_s: 2.5, vx_mps: 4.0, ramp_s: 6.0}
 expect:
   no_fall: true
   max_abs_roll_deg: 25
   max_abs_pitch_deg: 25
   windows:
-    - {from_s: 12.0, to_s: 14.0, vx_mps: [3.15, 3.85]}
+    - {from_s: 12.0, to_s: 14.0, vx_mps: [3.6, 4.4]}
