@@ -312,10 +312,11 @@ void LocomotionController::fill_telemetry(const BodyState& state, ControllerTele
 
 void LocomotionController::tick(const SensorReadings& sensors, const BodyState* ground_truth,
                                 const OperatorCommand& command, JointTorques& torques, ControllerTelemetry& telemetry) {
-  // estimate
+  // estimate: a stance foot the ground is not pushing back on (the lost-contact test of the last
+  // tick, update_contacts) is not used as a kinematic anchor
   EstimatorContacts contacts;
   for (int leg = 0; leg < kNumLegs; ++leg)
-    contacts[leg] = {legs_[leg].contact, scheduler_.leg(leg).stance, scheduler_.leg(leg).time_left_s};
+    contacts[leg] = {legs_[leg].contact && legs_[leg].force_missing_s <= 0.0, scheduler_.leg(leg).stance, scheduler_.leg(leg).time_left_s};
   state_ = ground_truth ? *ground_truth : estimator_.update(sensors, contacts, kTickS);
   update_leg_models(sensors, state_);
   if (!locomotion_) {
