@@ -291,6 +291,9 @@ void LeastDistanceSolver::compute_directions() {
 }
 
 bool LeastDistanceSolver::candidate_is_dependent() const {
+  // n active rows span R^n: any further row depends on them, whatever rounding left in z (the
+  // fuzzer found badly scaled rows whose z stayed above the tolerance, and M_ has n columns).
+  if (q_ >= n_) return true;
   return std::sqrt(z_norm2_) <= settings_.dependence_tolerance * cand_norm_;
 }
 
