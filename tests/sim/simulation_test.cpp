@@ -2,6 +2,8 @@
 // geometry against the terrain height query, divergence detection.
 #include "cmpc/sim/simulation.hpp"
 
+#include "cmpc/sim/mujoco_model.hpp"
+
 #include <gtest/gtest.h>
 
 #include "cmpc/control/standup.hpp"
@@ -134,6 +136,37 @@ TEST(Simulation, HugeForceIsReportedAsDivergence) {
   TickStatus status = TickStatus::kOk;
   for (int k = 0; k < 10 && status == TickStatus::kOk; ++k) status = sim.tick();
   EXPECT_EQ(status, TickStatus::kDiverged);
+  // MuJoCo's own warning text reaches the run's warnings (summary.json), not stderr or stdin
+  ASSERT_FALSE(sim.warnings().empty());
+  EXPECT_NE(sim.warnings().front().find("QACC"), std::string::npos) << sim.warnings().front();
+}
+
+// MuJoCo's default handlers print and exit(1) on an error and print warnings: ours turn an error
+// into an exception with MuJoCo's message and keep warnings for the run's summary.
+TEST(MujocoHandlers, AnErrorThrowsWithItsMessageAndAWarningIsRecorded) {
+  install_mujoco_handlers();
+  take_mujoco_warnings();
+  try {
+    mju_error("broken model");
+    FAIL() << "mju_error returned";
+  } catch (const MujocoError& e) {
+    EXPECT_NE(std::string(e.what()).find("MuJoCo error: broken model"), std::string::npos) << e.what();
+  }
+  mju_warning("odd contact");
+  const std::vector<std::string> w = take_mujoco_warnings();
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0], "odd contact");
+  EXPECT_TRUE(take_mujoco_warnings().empty());  // taken once
+}
+
+TEST(MujocoHandlers, AnInvalidModelIsAnErrorNamingTheProblem) {
+  try {
+    load_model_from_xml("<mujoco><worldbody><body><geom type='sphere'/></body></worldbody></mujoco>");
+    FAIL() << "a sphere without a size compiled";
+  } catch (const MujocoError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot compile the MJCF model"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(load_model_from_xml("<mujoco><worldbody>"), MujocoError);
 }
 
 /// Terrain query vs a ray cast into the MuJoCo geometry at many points.

@@ -310,8 +310,10 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   bool armed = !sc.initial_lying;
   const auto wall_start = std::chrono::steady_clock::now();
   long tick = 0;
+  double last_good_t_s = 0.0;  // a diverging step resets MuJoCo's state: report the last good one
   for (; tick < ticks; ++tick) {
     const double t = sim.time_s();
+    last_good_t_s = t;
     sim.read_sensors(sensors);
     sim.true_state(truth);
     const OperatorCommand command = schedule.at(t);
@@ -346,10 +348,13 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     }
   }
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  r.sim_time_s = sim.time_s();
+  r.sim_time_s = r.diverged ? last_good_t_s : sim.time_s();
   r.completed = !r.diverged && tick >= ticks;
   r.realtime_factor = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
-  sim.true_state(m.final_state);
+  if (r.diverged)
+    m.final_state = truth;  // read before the step that diverged
+  else
+    sim.true_state(m.final_state);
   r.checks = evaluate(sc, m, r);
   r.passed = !r.diverged && (r.completed || r.fell) &&
              std::all_of(r.checks.begin(), r.checks.end(), [](const CheckResult& c) { return c.passed; });
