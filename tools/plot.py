@@ -9,7 +9,7 @@ Writes OUTDIR (default DIR/plots) with one PNG per figure of the paper it mirror
   forces.png           MPC forces per foot, scheduled stance shaded        (Fig. 9)
   joints.png           joint angles, speeds and torques against limits     (Fig. 8)
   yaw_rate.png         commanded and actual yaw rate, heading              (Fig. 5)
-  mpc_solve_times.png  histogram of MPC solve times                        (Fig. 4)
+  mpc_solve_times.png  histogram of MPC solve times (DIR/mpc_times.csv)    (Fig. 4)
   path.png             the trunk's path seen from above
 Joint limits: --torque-limit/--speed-limit, else summary.json "limits", else robots/cheetah3.yaml.
 Exit status: 0 written, 2 missing or malformed log, 1 anything else (e.g. no matplotlib).
@@ -246,11 +246,23 @@ def fig_yaw_rate(plt, log, name):
     return fig
 
 
-def fig_solve_times(plt, log, summary, name):
+def load_mpc_times(path):
+    """Wall-clock MPC update times [us] from DIR/mpc_times.csv (t_s,mpc_solve_us), or None."""
+    import numpy as np
+    try:
+        data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    except (OSError, ValueError):
+        return None
+    return data[:, 1] if data.size else np.zeros(0)
+
+
+def fig_solve_times(plt, log, summary, name, times_us=None):
     import numpy as np
     fig, ax = new_figure(plt, 1, 1, f"{name}: MPC update time, build + solve (cf. paper Fig. 4)", sharex=False)
     a = ax[0][0]
-    us = log["mpc_solve_us"][log["mpc_solve_us"] > 0]
+    # mpc_times.csv has every update; older runs (and --timing-in-log) have them in log.csv
+    us = times_us if times_us is not None and times_us.size else log["mpc_solve_us"]
+    us = us[us > 0]
     if us.size:
         # log-spaced bins: the bulk and the rare slow updates (preemption) both stay visible
         lo, hi = max(float(us.min()), 0.1), float(us.max())
@@ -265,7 +277,7 @@ def fig_solve_times(plt, log, summary, name):
             a.axvline(value, color=color, ls="--", label=f"{key} {value:.0f} us")
         a.legend(loc="upper right", fontsize=10)
     else:
-        a.text(0.5, 0.5, "no MPC timings in log.csv\n(run without --deterministic)", ha="center", va="center",
+        a.text(0.5, 0.5, "no MPC timings (mpc_times.csv missing or empty)", ha="center", va="center",
                transform=a.transAxes, fontsize=14)
     a.set_xlabel("MPC update time [us] (log scale)")
     a.set_ylabel("count")
@@ -328,7 +340,8 @@ def main(argv):
         "forces": lambda: fig_forces(plt, log, name),
         "joints": lambda: fig_joints(plt, log, name, torque, speed),
         "yaw_rate": lambda: fig_yaw_rate(plt, log, name),
-        "mpc_solve_times": lambda: fig_solve_times(plt, log, summary, name),
+        "mpc_solve_times": lambda: fig_solve_times(plt, log, summary, name,
+                                                   load_mpc_times(os.path.join(a.dir, "mpc_times.csv"))),
         "path": lambda: fig_path(plt, log, name),
     }
     for fig_name in FIGURES:

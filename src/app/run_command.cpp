@@ -28,7 +28,8 @@ struct RunArgs {
   long long seed = -1;
   std::vector<std::string> sets;
   double log_hz = 1000.0;
-  bool deterministic = false;
+  bool timing_in_log = false;
+  bool deterministic = false;     ///< accepted for old scripts: log.csv is deterministic anyway
   bool plots = false;             ///< --plots: DIR/plots/*.png after the run
   std::string video;              ///< --video FILE.mp4
   int video_width = 640, video_height = 480;
@@ -50,7 +51,7 @@ int run_one(const RunArgs& a, bool print, scenario::RunResult* result_out = null
     opt.out_dir = a.out_dir;
     if (a.seed >= 0) opt.seed = static_cast<std::uint64_t>(a.seed);
     opt.log_hz = a.log_hz;
-    opt.deterministic_log = a.deterministic;
+    opt.timing_in_log = a.timing_in_log;
     std::unique_ptr<scenario::VideoRecorder> video;
     if (!a.video.empty()) {
       video = std::make_unique<scenario::VideoRecorder>(
@@ -100,8 +101,10 @@ void add_run(CLI::App& app, int* exit_code) {
                                        "commands[1].vx_mps=0.5); repeatable")->allow_extra_args(false);
   run->add_option("--log-hz", args->log_hz, "log.csv rows per second (default 1000: every tick)")
       ->check(CLI::Range(0.001, 1000.0));
-  run->add_flag("--deterministic", args->deterministic,
-                "write 0 in the timing column (mpc_solve_us) so log.csv is byte-identical across runs");
+  run->add_flag("--timing-in-log", args->timing_in_log,
+                "also write the wall-clock MPC update times into log.csv's mpc_solve_us column (log.csv then "
+                "differs between runs; by default that column is 0 and the times are in DIR/mpc_times.csv)");
+  run->add_flag("--deterministic", args->deterministic, "(the default; accepted for old scripts)")->group("");
   run->add_flag("--plots", args->plots, "write PNG figures of the run to DIR/plots/ (as `cmpc plot DIR`)");
   run->add_option("--video", args->video, "render a video (30 fps, camera following the trunk) to FILE.mp4; "
                                           "off-screen (EGL or OSMesa), needs ffmpeg");

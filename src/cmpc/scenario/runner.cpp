@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -39,6 +40,7 @@ struct Metrics {
   double peak_vx = 0, peak_vy = 0, peak_yaw_rate_dps = 0;
   std::vector<WindowStats> windows;
   std::vector<double> mpc_solve_us;
+  std::vector<double> mpc_solve_t_s;  ///< when each update ran (sim time)
   int mpc_failures = 0;
   int mpc_qp_failures = 0, mpc_overruns = 0;  ///< the controller's counters (telemetry)
   SafetyCounters safety;                      ///< the safety guard's counters (telemetry)
@@ -82,7 +84,10 @@ void accumulate(const Scenario& sc, double t, const BodyState& truth, double hei
     s.max_abs_pitch_deg = std::max(s.max_abs_pitch_deg, std::abs(pitch));
   }
   if (tel.mpc_solved_this_tick) {
-    if (m.mpc_solve_us.size() < m.mpc_solve_us.capacity()) m.mpc_solve_us.push_back(tel.mpc_solve_us);
+    if (m.mpc_solve_us.size() < m.mpc_solve_us.capacity()) {
+      m.mpc_solve_us.push_back(tel.mpc_solve_us);
+      m.mpc_solve_t_s.push_back(t);
+    }
     if (tel.mpc_status != 0) ++m.mpc_failures;
   }
   m.mpc_qp_failures = tel.mpc_qp_failures;
@@ -174,6 +179,19 @@ std::vector<CheckResult> evaluate(const Scenario& sc, const Metrics& m, const Ru
     out.push_back({"max_mpc_failures", m.mpc_failures <= *e.max_mpc_failures, m.mpc_failures,
                    "<= " + std::to_string(*e.max_mpc_failures)});
   return out;
+}
+
+/// The wall-clock time of every MPC update (build + solve), apart from log.csv so that the log
+/// stays byte-identical from run to run.
+void write_mpc_times(const std::string& path, const Metrics& m) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  out << "t_s,mpc_solve_us\n";
+  char line[64];
+  for (std::size_t i = 0; i < m.mpc_solve_us.size(); ++i) {
+    std::snprintf(line, sizeof line, "%.3f,%.2f\n", m.mpc_solve_t_s[i], m.mpc_solve_us[i]);
+    out << line;
+  }
 }
 
 nlohmann::json percentile_stats(std::vector<double> v) {
@@ -297,10 +315,11 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   const CommandSchedule schedule(sc.commands, initial_command(robot));
   const long ticks = std::lround(sc.duration_s / sim::kTickPeriod_s);
   const long log_every = std::max(1L, std::lround(1.0 / (std::min(opt.log_hz, 1000.0) * sim::kTickPeriod_s)));
-  LogBuffer log(static_cast<std::size_t>(ticks / log_every + 2), opt.deterministic_log);
+  LogBuffer log(static_cast<std::size_t>(ticks / log_every + 2), !opt.timing_in_log);
   Metrics m;
   m.windows.resize(sc.expect.windows.size());
   m.mpc_solve_us.reserve(static_cast<std::size_t>(ticks + 1));
+  m.mpc_solve_t_s.reserve(static_cast<std::size_t>(ticks + 1));
 
   RunResult r;
   SensorReadings sensors;
@@ -367,6 +386,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   std::filesystem::create_directories(r.out_dir, ec);
   if (ec) throw std::runtime_error("cannot create the output folder " + r.out_dir + ": " + ec.message());
   log.write_csv(r.out_dir + "/log.csv");
+  write_mpc_times(r.out_dir + "/mpc_times.csv", m);
   std::ofstream(r.out_dir + "/summary.json") << r.summary.dump(2) << "\n";
   return r;
 }
@@ -388,7 +408,7 @@ std::string format_human_summary(const Scenario& sc, const RunResult& r) {
     s << "  " << (c.passed ? "ok    " : "FAILED") << " " << c.name << " = " << c.value.dump() << " (expected "
       << c.expected << ")\n";
   if (!r.summary["warnings"].empty()) s << "  MuJoCo warnings: " << r.summary["warnings"].size() << " (summary.json)\n";
-  s << "  outputs: " << r.out_dir << "/log.csv, " << r.out_dir << "/summary.json\n";
+  s << "  outputs: " << r.out_dir << "/log.csv, " << r.out_dir << "/summary.json, " << r.out_dir << "/mpc_times.csv\n";
   return s.str();
 }
 

@@ -38,7 +38,7 @@ struct RunOptions {
   std::string out_dir;                ///< empty: out/<name>
   std::optional<std::uint64_t> seed;  ///< overrides the scenario's
   double log_hz = 1000.0;             ///< log rows per second (<= 1000)
-  bool deterministic_log = false;     ///< timing columns (mpc_solve_us) written as 0
+  bool timing_in_log = false;         ///< also write wall-clock MPC times in log.csv (then it differs run to run)
   TickHook on_tick;                   ///< optional; called every tick before the simulation step
 };
 

@@ -327,7 +327,6 @@ RunRecord run_variant(const Scenario& base, const Variant& v, const SweepOptions
   const Scenario sc = apply_variant(base, v);
   RunOptions ro;
   ro.log_hz = opt.log_hz;
-  ro.deterministic_log = true;
   ro.out_dir = opt.out_dir.empty() ? std::string() : opt.out_dir + "/runs/" + std::to_string(v.index);
   try {
     if (opt.out_dir.empty()) ro.out_dir = (std::filesystem::temp_directory_path() / ("cmpc-sweep-" +
