@@ -16,3 +16,8 @@ expect:
   max_abs_pitch_deg: 20
   windows:
     - {from_s: 6.0, to_s: 9.0, yaw_rate_dps: [162, 198]}
+  # in place: the body ends within 0.25 m of where it started
+  min_x_m: -0.25
+  max_x_m: 0.25
+  min_y_m: -0.25
+  max_y_m: 0.25

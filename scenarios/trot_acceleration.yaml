@@ -16,5 +16,7 @@ expect:
   max_abs_pitch_deg: 10
   windows:
     - {from_s: 4.5, to_s: 6.0, vx_mps: [-1.1, -0.9]}
-    - {from_s: 6.9, to_s: 7.1, vx_mps: [-0.3, 0.3]}
+    - {from_s: 6.4, to_s: 6.6, vx_mps: [-0.75, -0.25]}   # along the ramp: the command is -0.5 m/s here
+    - {from_s: 6.9, to_s: 7.1, vx_mps: [-0.3, 0.3]}      # ... 0 m/s
+    - {from_s: 7.4, to_s: 7.6, vx_mps: [0.25, 0.75]}     # ... +0.5 m/s
     - {from_s: 8.5, to_s: 11.0, vx_mps: [0.9, 1.1]}
