@@ -1,10 +1,14 @@
 // The leg model (src/cmpc/robot/leg_model.hpp) against MuJoCo's own numbers on the generated MJCF
 // with the trunk welded to the world: foot position, Jacobian, mass matrix (armature included),
-// bias forces; IK round trips; Jdot qdot against finite differences.
+// bias forces, Jdot qdot (the foot's acceleration at qacc = 0), Lambda and IK; IK round trips;
+// Jdot qdot against finite differences.
 #include "cmpc/robot/leg_model.hpp"
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+
+#include <array>
 #include <random>
 
 #include "cmpc/sim/mjcf_builder.hpp"
@@ -97,6 +101,76 @@ TEST_F(LegModelVsMujoco, GravityAndCoriolisSplit) {
     EXPECT_LT((dyn.g_Nm - g_mj).norm(), 1e-6);
     EXPECT_GT(dyn.c_Nm.norm(), 1e-3);  // nonzero velocity gives Coriolis torques
   }
+}
+
+// Jdot qdot, Lambda and IK against MuJoCo: the foot site's acceleration with qacc = 0 and no
+// gravity is Jdot qdot; Lambda^-1 = J M^-1 J^T with MuJoCo's J and its M solve; an IK solution
+// put into MuJoCo's qpos puts MuJoCo's foot site on the target.
+TEST_F(LegModelVsMujoco, JdotQdotLambdaAndIkMatch) {
+  model->opt.disableflags |= mjDSBL_GRAVITY;
+  std::mt19937 rng(13);
+  std::vector<mjtNum> jac(3 * model->nv), minv_jt(3 * model->nv), jt(3 * model->nv);
+  int ik_checked = 0, lambda_checked = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    randomize(rng);
+    for (int i = 0; i < model->nv; ++i) data->qacc[i] = 0.0;
+    mj_rnePostConstraint(model.get(), data.get());
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const Vec3 ql = q.segment<3>(3 * leg), dql = dq.segment<3>(3 * leg);
+      LegDynamics dyn;
+      compute_leg_dynamics(robot, leg, ql, dql, Vec3::Zero(), dyn);
+      const int site = sim::require_id(model.get(), mjOBJ_SITE, std::string(sim::kLegPrefix[leg]) + "_foot");
+      mjtNum acc[6];
+      mj_objectAcceleration(model.get(), data.get(), mjOBJ_SITE, site, acc, 0);  // world frame
+      const Vec3 a_world(acc[3], acc[4], acc[5]);
+      EXPECT_LT((dyn.Jdot_qdot - R.transpose() * a_world).norm(), 1e-6 * (1.0 + a_world.norm()))
+          << "leg " << leg << ": " << dyn.Jdot_qdot.transpose() << " vs " << (R.transpose() * a_world).transpose();
+      // Lambda: A = J M^-1 J^T from MuJoCo (world), ours in the body frame: A_body = R^T A R
+      mj_jacSite(model.get(), data.get(), jac.data(), nullptr, site);
+      Mat3 A_world;
+      for (int r = 0; r < 3; ++r) {
+        for (int i = 0; i < model->nv; ++i) jt[i] = jac[r * model->nv + i];
+        mj_solveM(model.get(), data.get(), minv_jt.data(), jt.data(), 1);
+        for (int c = 0; c < 3; ++c) {
+          double sum = 0.0;
+          for (int i = 0; i < model->nv; ++i) sum += jac[c * model->nv + i] * minv_jt[i];
+          A_world(c, r) = sum;
+        }
+      }
+      const Mat3 A_body = R.transpose() * A_world * R;
+      // near a straight leg A's small eigenvalues are clamped at 1e-3 (leg_model.cpp): skip those
+      Eigen::SelfAdjointEigenSolver<Mat3> eig(0.5 * (A_body + A_body.transpose()));
+      if (eig.eigenvalues().minCoeff() > 1.1e-3) {
+        EXPECT_LT((dyn.Lambda * A_body - Mat3::Identity()).norm(), 1e-6) << "leg " << leg;
+        ++lambda_checked;
+      }
+    }
+    // IK of MuJoCo's foot positions, then MuJoCo's kinematics at the IK solution
+    std::array<Vec3, kNumLegs> target_world;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const int site = sim::require_id(model.get(), mjOBJ_SITE, std::string(sim::kLegPrefix[leg]) + "_foot");
+      target_world[leg] = Vec3(data->site_xpos[3 * site], data->site_xpos[3 * site + 1], data->site_xpos[3 * site + 2]);
+    }
+    std::array<bool, kNumLegs> solved{};
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const Vec3 p_body = R.transpose() * (target_world[leg] - p_trunk);
+      if (p_body.z() > robot.p_abad_body_m[leg].z() - 0.05 || q[3 * leg + 2] <= 0.05) continue;  // IK's branch
+      Vec3 q_ik;
+      solved[leg] = inverse_kinematics(robot, leg, p_body, q_ik);
+      if (solved[leg])
+        for (int j = 0; j < 3; ++j) data->qpos[3 * leg + j] = q_ik[j];
+    }
+    mj_kinematics(model.get(), data.get());
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      if (!solved[leg]) continue;
+      const int site = sim::require_id(model.get(), mjOBJ_SITE, std::string(sim::kLegPrefix[leg]) + "_foot");
+      const Vec3 p(data->site_xpos[3 * site], data->site_xpos[3 * site + 1], data->site_xpos[3 * site + 2]);
+      EXPECT_LT((p - target_world[leg]).norm(), 1e-9) << "leg " << leg;
+      ++ik_checked;
+    }
+  }
+  EXPECT_GT(ik_checked, 20);
+  EXPECT_GT(lambda_checked, 40);
 }
 
 TEST(LegModel, JdotQdotMatchesFiniteDifferences) {
