@@ -169,6 +169,58 @@ TEST(MujocoHandlers, AnInvalidModelIsAnErrorNamingTheProblem) {
   EXPECT_THROW(load_model_from_xml("<mujoco><worldbody>"), MujocoError);
 }
 
+TEST(Simulation, GroundFrictionReachesTheFootContacts) {
+  // MuJoCo takes the larger friction of two touching geoms: the feet must not keep their own
+  // (higher) friction on mud
+  for (const double mu : {0.35, 0.8}) {
+    SimulationOptions o = standing();
+    o.terrain.friction = mu;
+    Simulation sim(robot(), o);
+    for (int k = 0; k < 50; ++k) sim.tick();
+    int foot_contacts = 0;
+    for (int i = 0; i < sim.data()->ncon; ++i) {
+      EXPECT_NEAR(sim.data()->contact[i].friction[0], mu, 1e-12);
+      ++foot_contacts;
+    }
+    EXPECT_GE(foot_contacts, 4);
+  }
+}
+
+TEST(Simulation, APushAwayFromTheComTurnsTheTrunk) {
+  // 400 N sideways for 50 ms, at the COM and at the nose (0.3 m ahead): only the second yaws
+  auto yaw_rate_after = [](const Vec3& point_body_m) {
+    Simulation sim(robot(), standing());
+    sim.set_push(Vec3(0.0, 400.0, 0.0), point_body_m);
+    for (int k = 0; k < 50; ++k) sim.tick();
+    BodyState s;
+    sim.true_state(s);
+    return s.omega_world_radps.z();
+  };
+  const double at_com = yaw_rate_after(Vec3::Zero());
+  const double at_nose = yaw_rate_after(Vec3(0.3, 0.0, 0.0));
+  EXPECT_LT(std::abs(at_com), 0.2);
+  EXPECT_GT(at_nose, 1.0);  // 120 N m on a ~2.3 kg m^2 trunk for 50 ms, partly resisted by the feet
+}
+
+TEST(Simulation, LooseDebrisIsFreeAndFixedDebrisIsNot) {
+  auto joints_with = [](bool loose) {
+    SimulationOptions o = standing();
+    TerrainFeature d;
+    d.type = TerrainFeatureType::kDebris;
+    d.count = 7;
+    d.region_m = {1.0, 2.0, -0.5, 0.5};
+    d.seed = 3;
+    d.loose = loose;
+    o.terrain.features.push_back(d);
+    Simulation sim(robot(), o);
+    int free_joints = 0;
+    for (int j = 0; j < sim.model()->njnt; ++j) free_joints += sim.model()->jnt_type[j] == mjJNT_FREE;
+    return free_joints;
+  };
+  EXPECT_EQ(joints_with(false), 1);     // the trunk only
+  EXPECT_EQ(joints_with(true), 1 + 7);  // and every loose box
+}
+
 /// Terrain query vs a ray cast into the MuJoCo geometry at many points.
 void expect_terrain_matches_rays(const TerrainSpec& spec, double x0, double x1, double y0, double y1, double tol) {
   SimulationOptions o = standing();
