@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "cmpc/scenario/scenario_loader.hpp"
@@ -18,6 +19,23 @@ RunResult run(const std::vector<std::string>& sets, const std::string& tag) {
   RunOptions o;
   o.out_dir = (std::filesystem::temp_directory_path() / ("cmpc_runner_" + tag)).string();
   return run_scenario(s, o);
+}
+
+TEST(Runner, FallReasons) {
+  BodyState b;
+  b.rpy_rad = Vec3(0.1, -0.2, 3.0);
+  const double nominal = 0.45;
+  EXPECT_EQ(fall_reason(b, 0.40, false, nominal), "");
+  EXPECT_EQ(fall_reason(b, 0.17, false, nominal), "trunk too low");  // below 0.4 x nominal
+  EXPECT_EQ(fall_reason(b, 0.19, false, nominal), "");
+  EXPECT_EQ(fall_reason(b, 0.40, true, nominal), "trunk touched the terrain");
+  b.rpy_rad.x() = -61.0 * M_PI / 180.0;
+  EXPECT_EQ(fall_reason(b, 0.40, false, nominal), "roll over 60 deg");
+  b.rpy_rad.x() = 0.0;
+  b.rpy_rad.y() = 61.0 * M_PI / 180.0;
+  EXPECT_EQ(fall_reason(b, 0.40, false, nominal), "pitch over 60 deg");
+  b.rpy_rad.y() = 59.0 * M_PI / 180.0;
+  EXPECT_EQ(fall_reason(b, 0.40, false, nominal), "");
 }
 
 TEST(Runner, StandsUpAndPasses) {

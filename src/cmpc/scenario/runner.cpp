@@ -110,13 +110,6 @@ void accumulate(const Scenario& sc, double t, const BodyState& truth, double hei
 }
 
 /// The fall condition of DESIGN.md; the reason, or "" when standing.
-std::string fall_reason(const BodyState& b, double height_above_terrain, bool trunk_contact, double nominal_height) {
-  if (height_above_terrain < kFallHeightFraction * nominal_height) return "trunk too low";
-  if (std::abs(b.rpy_rad.x()) * kRadToDeg > kFallAngle_deg) return "roll over 60 deg";
-  if (std::abs(b.rpy_rad.y()) * kRadToDeg > kFallAngle_deg) return "pitch over 60 deg";
-  if (trunk_contact) return "trunk touched the terrain";
-  return "";
-}
 
 nlohmann::json rounded(double x, double scale = 1e4) {
   return std::isfinite(x) ? nlohmann::json(std::round(x * scale) / scale) : nlohmann::json(nullptr);
@@ -282,6 +275,14 @@ OperatorCommand initial_command(const RobotModel& robot) {
 }
 
 }  // namespace
+
+std::string fall_reason(const BodyState& b, double height_above_terrain, bool trunk_contact, double nominal_height) {
+  if (height_above_terrain < kFallHeightFraction * nominal_height) return "trunk too low";
+  if (std::abs(b.rpy_rad.x()) * kRadToDeg > kFallAngle_deg) return "roll over 60 deg";
+  if (std::abs(b.rpy_rad.y()) * kRadToDeg > kFallAngle_deg) return "pitch over 60 deg";
+  if (trunk_contact) return "trunk touched the terrain";
+  return "";
+}
 
 RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   const std::uint64_t seed = opt.seed.value_or(sc.seed);

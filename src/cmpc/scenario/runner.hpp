@@ -66,6 +66,11 @@ struct RunResult {
 /// controller override), std::runtime_error for I/O failures.
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options);
 
+/// Why the robot counts as fallen, or "" when it has not: trunk lower than 0.4 x the nominal
+/// height above the terrain, |roll| or |pitch| over 60 deg, or the trunk touching the terrain.
+std::string fall_reason(const BodyState& body, double height_above_terrain_m, bool trunk_contact,
+                        double nominal_height_m);
+
 /// The human summary printed by `cmpc run`.
 std::string format_human_summary(const Scenario& scenario, const RunResult& result);
 
