@@ -24,7 +24,7 @@ TEST(SrbdModel, AcEntriesByHand) {
   EXPECT_DOUBLE_EQ(a(kTheta + 2, kOmega + 2), 1.0);
   for (int i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(a(kPos + i, kVel + i), 1.0);
   EXPECT_DOUBLE_EQ(a(kVel + 2, kGravity), 1.0);
-  // Exactly 3 + 2 + 2 + 3 + 1 = 11 non-zero entries (Rz^T has 5).
+  // Exactly 5 (Rz^T: cos, sin, -sin, cos, 1) + 3 (p_dot = pdot) + 1 (pddot_z = g) = 9 non-zero entries.
   EXPECT_EQ((a.array() != 0.0).count(), 9);
   EXPECT_TRUE((a * a * a).isZero(0.0));  // nilpotent: the finite ZOH series is exact
 }
