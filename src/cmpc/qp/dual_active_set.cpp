@@ -17,6 +17,8 @@ constexpr double kPdTolerance = 1e-14;
 constexpr double kRatioTolerance = 1e-14;
 // C is handled row-compressed when at most this fraction of its entries is nonzero.
 constexpr double kSparseFraction = 0.25;
+// Refinement passes on the final working set when the recomputed residuals miss the tolerances.
+constexpr int kMaxRefinementPasses = 3;
 
 }  // namespace
 
@@ -39,6 +41,8 @@ DualActiveSetSolver::DualActiveSetSolver(int max_variables, int max_constraints,
       work_n_(max_n_),
       work_n2_(max_n_),
       lambda_(max_m_),
+      x_saved_(max_n_),
+      u_saved_(max_n_),
       active_row_(max_n_),
       active_side_(max_n_),
       working_set_(max_m_),
@@ -398,12 +402,44 @@ void DualActiveSetSolver::finish(const Eigen::Ref<const Eigen::MatrixXd>& H,
                                  const Eigen::Ref<const Eigen::VectorXd>& lb,
                                  const Eigen::Ref<const Eigen::VectorXd>& ub, Eigen::Ref<Eigen::VectorXd> U,
                                  Eigen::Ref<Eigen::VectorXd> lambda, QpInfo* info) {
-  const int n = n_, m = m_;
+  const int n = n_;
   if (!x_.head(n).allFinite()) {
     x_.head(n).setZero();
     info->status = QpStatus::kNumericalFailure;
   }
+  evaluate(H, g, C, lb, ub, lambda, info);
+  // The stopping test saw the incrementally updated iterate; the residuals recomputed from the
+  // data decide. Ill-conditioned problems get a few refinement passes on the final working set,
+  // and a point that still misses the tolerances is not optimal (never a silent wrong answer).
+  if (info->status == QpStatus::kOptimal && kkt_tolerance_ratio(*info, settings_) > 1.0) {
+    double ratio = kkt_tolerance_ratio(*info, settings_);
+    for (int pass = 0; pass < kMaxRefinementPasses && ratio > 1.0; ++pass) {
+      x_saved_.head(n) = x_.head(n);
+      u_saved_.head(q_) = u_.head(q_);
+      refine_on_working_set(g, lb, ub);
+      evaluate(H, g, C, lb, ub, lambda, info);
+      const double refined = kkt_tolerance_ratio(*info, settings_);
+      if (!(refined < ratio)) {  // no progress (or NaN): keep the better point
+        x_.head(n) = x_saved_.head(n);
+        u_.head(q_) = u_saved_.head(q_);
+        evaluate(H, g, C, lb, ub, lambda, info);
+        break;
+      }
+      ratio = refined;
+    }
+    if (ratio > 1.0) info->status = QpStatus::kNumericalFailure;
+  }
   U = x_.head(n);
+  info->active_constraints = q_;
+}
+
+void DualActiveSetSolver::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& H,
+                                   const Eigen::Ref<const Eigen::VectorXd>& g,
+                                   const Eigen::Ref<const Eigen::MatrixXd>& C,
+                                   const Eigen::Ref<const Eigen::VectorXd>& lb,
+                                   const Eigen::Ref<const Eigen::VectorXd>& ub, Eigen::Ref<Eigen::VectorXd> lambda,
+                                   QpInfo* info) {
+  const int n = n_, m = m_;
   lambda.setZero();
   for (int j = 0; j < q_; ++j) lambda[active_row_[j]] = active_side_[j] * u_[j];
   work_n_.head(n).noalias() = H.selfadjointView<Eigen::Lower>() * x_.head(n);  // H U
@@ -414,7 +450,32 @@ void DualActiveSetSolver::finish(const Eigen::Ref<const Eigen::MatrixXd>& H,
   }
   info->objective = 0.5 * x_.head(n).dot(work_n_.head(n)) + g.dot(x_.head(n));
   kkt_residuals(C, g, lb, ub, x_.head(n), work_n_.head(n), cx_.head(m), d_.head(n), lambda, info);
-  info->active_constraints = q_;
+}
+
+void DualActiveSetSolver::refine_on_working_set(const Eigen::Ref<const Eigen::VectorXd>& g,
+                                                const Eigen::Ref<const Eigen::VectorXd>& lb,
+                                                const Eigen::Ref<const Eigen::VectorXd>& ub) {
+  // One step of iterative refinement on the KKT system of the working set (normals N_W held at
+  // their bounds, multipliers u): with the data's residuals r = -(H x + g + C'lambda) and
+  // e_j = b_j - n_j'x, the correction solves H dx - N_W du = r, N_W'dx = e. With H^-1 = J J' and
+  // J'N_W = [R; 0] (y = J'r): dx = J1 R^-T e + J2 y2, du = R^-1 (R^-T e - y1).
+  // Uses H x (work_n_), C'lambda (d_) and C x (cx_) as evaluate() left them.
+  const int n = n_, q = q_, nq = n - q;
+  auto J = J_.topLeftCorner(n, n);
+  auto Rq = R_.topLeftCorner(q, q);
+  normal_.head(n) = -(work_n_.head(n) + g + d_.head(n));
+  z_.head(n).noalias() = J.transpose() * normal_.head(n);  // y
+  for (int j = 0; j < q; ++j) {
+    const int row = active_row_[j];
+    r_[j] = active_side_[j] < 0 ? lb[row] - cx_[row] : cx_[row] - ub[row];
+  }
+  Rq.triangularView<Eigen::Upper>().transpose().solveInPlace(r_.head(q));  // R^-T e
+  work_n2_.head(q) = r_.head(q) - z_.head(q);
+  Rq.triangularView<Eigen::Upper>().solveInPlace(work_n2_.head(q));  // du
+  work_n_.head(n).noalias() = J.leftCols(q) * r_.head(q);
+  if (nq > 0) work_n_.head(n).noalias() += J.rightCols(nq) * z_.segment(q, nq);
+  x_.head(n) += work_n_.head(n);
+  u_.head(q) += work_n2_.head(q);
 }
 
 }  // namespace cmpc

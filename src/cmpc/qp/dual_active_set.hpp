@@ -17,6 +17,9 @@
 // without a blocking row the problem is infeasible. Every full step strictly increases the dual
 // objective, so the method cannot cycle; max_iterations bounds the work in floating point.
 //
+// Accuracy: the result's residuals are recomputed from the data; when they miss the tolerances,
+// up to three passes of iterative refinement on the final working set's KKT system (with J, R)
+// recover the accuracy, else the result is kNumericalFailure with its residuals.
 // Warm start: the rows of a given working set are added first (rows that are dependent on
 // those already added, or whose side has an infinite bound, are skipped), U is set to the
 // equality-constrained minimiser and rows with wrong-sign multipliers are dropped one at a
@@ -91,6 +94,12 @@ class DualActiveSetSolver {
               const Eigen::Ref<const Eigen::MatrixXd>& C, const Eigen::Ref<const Eigen::VectorXd>& lb,
               const Eigen::Ref<const Eigen::VectorXd>& ub, Eigen::Ref<Eigen::VectorXd> U,
               Eigen::Ref<Eigen::VectorXd> lambda, QpInfo* info);
+  // lambda, objective and residuals of x_ from the data (leaves H x, C'lambda, C x in work_n_, d_, cx_)
+  void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Ref<const Eigen::VectorXd>& g,
+                const Eigen::Ref<const Eigen::MatrixXd>& C, const Eigen::Ref<const Eigen::VectorXd>& lb,
+                const Eigen::Ref<const Eigen::VectorXd>& ub, Eigen::Ref<Eigen::VectorXd> lambda, QpInfo* info);
+  void refine_on_working_set(const Eigen::Ref<const Eigen::VectorXd>& g, const Eigen::Ref<const Eigen::VectorXd>& lb,
+                             const Eigen::Ref<const Eigen::VectorXd>& ub);
 
   QpSettings settings_;
   int max_n_, max_m_;
@@ -112,6 +121,7 @@ class DualActiveSetSolver {
   Eigen::VectorXd work_n_;     // scratch (n)
   Eigen::VectorXd work_n2_;    // scratch (n)
   Eigen::VectorXd lambda_;     // multipliers per row when the caller does not want them (m)
+  Eigen::VectorXd x_saved_, u_saved_;  // the point before a refinement pass (n, |W|)
   std::vector<int> active_row_;            // row index per working-set position
   std::vector<std::int8_t> active_side_;   // side per working-set position
   std::vector<std::int8_t> working_set_;   // per row: side if in the working set, else 0

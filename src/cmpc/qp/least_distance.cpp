@@ -20,6 +20,9 @@ constexpr double kRatioTolerance = 1e-14;
 constexpr int kCholeskyBlock = 24;
 constexpr int kCholeskyBlockSmall = 32;
 constexpr int kSmallCholesky = 64;
+// Refinement passes on the final working set when the recomputed residuals miss the tolerances
+// (each pass: two triangular solves with L, one with R, H x and C x; one pass usually suffices).
+constexpr int kMaxRefinementPasses = 3;
 
 // Unblocked left-looking Cholesky of a small diagonal block in place (lower). False when a
 // pivot is not positive (or not a number).
@@ -136,6 +139,8 @@ LeastDistanceSolver::LeastDistanceSolver(int max_variables, int max_constraints,
       work_(std::max(max_n_, max_m_)),
       work2_(max_n_),
       lambda_(max_m_),
+      x_saved_(max_n_),
+      lam_saved_(max_n_),
       active_row_(max_n_),
       active_side_(max_n_),
       active_start_(max_n_),
@@ -467,12 +472,45 @@ void LeastDistanceSolver::finish(const Eigen::Ref<const Eigen::MatrixXd>& H,
                                  const Eigen::Ref<const Eigen::VectorXd>& lb,
                                  const Eigen::Ref<const Eigen::VectorXd>& ub, Eigen::Ref<Eigen::VectorXd> U,
                                  Eigen::Ref<Eigen::VectorXd> lambda, QpInfo* info) {
-  const int n = n_, m = m_;
+  const int n = n_;
   if (!x_.head(n).allFinite()) {
     x_.head(n).setZero();
     info->status = QpStatus::kNumericalFailure;
   }
+  evaluate(H, g, lb, ub, lambda, info);
+  // The iterate x = x0 + L^-T u carries cond(H) times the rounding of x0 = -H^-1 g, and the
+  // stopping test saw C x of that iterate only: with cond(H) ~ 1e9 or rows scaled over 1e+-6 it
+  // stops with rows violated by 1e-6 and more. Refinement on the final working set recovers the
+  // accuracy; the MPC's well-conditioned QPs meet the tolerances at once and never pay for it.
+  // A point that still misses them is not optimal (never a silent wrong answer).
+  if (info->status == QpStatus::kOptimal && kkt_tolerance_ratio(*info, settings_) > 1.0) {
+    double ratio = kkt_tolerance_ratio(*info, settings_);
+    for (int pass = 0; pass < kMaxRefinementPasses && ratio > 1.0; ++pass) {
+      x_saved_.head(n) = x_.head(n);
+      lam_saved_.head(q_) = lam_.head(q_);
+      refine_on_working_set(g, lb, ub);
+      evaluate(H, g, lb, ub, lambda, info);
+      const double refined = kkt_tolerance_ratio(*info, settings_);
+      if (!(refined < ratio)) {  // no progress (or NaN): keep the better point
+        x_.head(n) = x_saved_.head(n);
+        lam_.head(q_) = lam_saved_.head(q_);
+        evaluate(H, g, lb, ub, lambda, info);
+        break;
+      }
+      ratio = refined;
+    }
+    if (ratio > 1.0) info->status = QpStatus::kNumericalFailure;
+  }
   U = x_.head(n);
+  info->active_constraints = q_;
+}
+
+void LeastDistanceSolver::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& H,
+                                   const Eigen::Ref<const Eigen::VectorXd>& g,
+                                   const Eigen::Ref<const Eigen::VectorXd>& lb,
+                                   const Eigen::Ref<const Eigen::VectorXd>& ub, Eigen::Ref<Eigen::VectorXd> lambda,
+                                   QpInfo* info) {
+  const int n = n_, m = m_;
   lambda.setZero();
   for (int j = 0; j < q_; ++j) lambda[active_row_[j]] = active_side_[j] * lam_[j];
   // residuals from the data (H, C), not from the factorisation
@@ -491,7 +529,36 @@ void LeastDistanceSolver::finish(const Eigen::Ref<const Eigen::MatrixXd>& H,
   info->objective = 0.5 * x_.head(n).dot(work_.head(n)) + g.dot(x_.head(n));
   kkt_residuals_from_row_norms(row_norm_.head(m), g, lb, ub, x_.head(n), work_.head(n), cx_.head(m), work2_.head(n),
                                lambda, info);
-  info->active_constraints = q_;
+}
+
+void LeastDistanceSolver::refine_on_working_set(const Eigen::Ref<const Eigen::VectorXd>& g,
+                                                const Eigen::Ref<const Eigen::VectorXd>& lb,
+                                                const Eigen::Ref<const Eigen::VectorXd>& ub) {
+  // One step of iterative refinement on the KKT system of the working set (rows a_j U >= b_j
+  // held at equality, multipliers lam >= 0): with the data's residuals
+  //   r = -(H x + g - A'lam) = -(H x + g + C'lambda),   e_j = b_j - a_j x,
+  // the correction solves H dx - A'dlam = r, A dx = e through the factors already at hand
+  // (H = L L', M = L^-1 A', M'M = R R'): v = L^-1 r, dlam = (R R')^-1 (e - M'v), dx = L^-T (v + M dlam).
+  // Uses H x (work_), C'lambda (work2_) and C x (cx_) as evaluate() left them.
+  const int n = n_, q = q_;
+  const auto L = L_.topLeftCorner(n, n);
+  z_.head(n) = -(work_.head(n) + g + work2_.head(n));
+  L.triangularView<Eigen::Lower>().solveInPlace(z_.head(n));
+  if (q > 0) {
+    const auto M = M_.topLeftCorner(n, q);
+    const auto R = R_.topLeftCorner(q, q);
+    for (int j = 0; j < q; ++j) {
+      const int row = active_row_[j];
+      w_[j] = active_side_[j] < 0 ? lb[row] - cx_[row] : cx_[row] - ub[row];
+    }
+    w_.head(q).noalias() -= M.transpose() * z_.head(n);
+    R.triangularView<Eigen::Lower>().solveInPlace(w_.head(q));
+    R.triangularView<Eigen::Lower>().transpose().solveInPlace(w_.head(q));
+    z_.head(n).noalias() += M * w_.head(q);
+    lam_.head(q) += w_.head(q);
+  }
+  L.triangularView<Eigen::Lower>().transpose().solveInPlace(z_.head(n));
+  x_.head(n) += z_.head(n);
 }
 
 }  // namespace cmpc

@@ -16,6 +16,11 @@
 // a violated row enters at the side it violates, equality rows are never dropped).
 // Degeneracy: a row with |z| <= dependence_tolerance |m_i| (z: the part of m_i orthogonal to
 // M_W) triggers a pure dual step that drops a blocking row; without one the QP is infeasible.
+// Accuracy: the result's residuals are recomputed from the data (H, C), not from the factors.
+// When they miss the tolerances (cond(H) ~ 1e9, rows scaled over 1e+-6: the iterate
+// x0 + L^-T u inherits the rounding of x0 = -H^-1 g), up to three passes of iterative refinement
+// on the final working set's KKT system recover the accuracy, with the factors at hand; a point
+// that still misses them is reported as kNumericalFailure, with its residuals.
 // Warm start: as DualActiveSetSolver (the given rows are added first, dependent rows skipped,
 // then rows with wrong-sign multipliers dropped), so the result equals the cold-start solution.
 //
@@ -122,6 +127,12 @@ class LeastDistanceSolver {
   void finish(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Ref<const Eigen::VectorXd>& g,
               const Eigen::Ref<const Eigen::VectorXd>& lb, const Eigen::Ref<const Eigen::VectorXd>& ub,
               Eigen::Ref<Eigen::VectorXd> U, Eigen::Ref<Eigen::VectorXd> lambda, QpInfo* info);
+  // lambda, objective and residuals of x_ from the data (leaves H x, C'lambda, C x in work_, work2_, cx_)
+  void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Ref<const Eigen::VectorXd>& g,
+                const Eigen::Ref<const Eigen::VectorXd>& lb, const Eigen::Ref<const Eigen::VectorXd>& ub,
+                Eigen::Ref<Eigen::VectorXd> lambda, QpInfo* info);
+  void refine_on_working_set(const Eigen::Ref<const Eigen::VectorXd>& g, const Eigen::Ref<const Eigen::VectorXd>& lb,
+                             const Eigen::Ref<const Eigen::VectorXd>& ub);
 
   QpSettings settings_;
   int max_n_, max_m_;
@@ -147,6 +158,7 @@ class LeastDistanceSolver {
   Eigen::VectorXd work_;  // scratch (n)
   Eigen::VectorXd work2_; // scratch (n)
   Eigen::VectorXd lambda_;  // multipliers per row when the caller does not want them (m)
+  Eigen::VectorXd x_saved_, lam_saved_;  // the point before a refinement pass (n, q)
   std::vector<int> active_row_;           // row per working-set position
   std::vector<std::int8_t> active_side_;  // side per working-set position
   std::vector<int> active_start_;         // first nonzero of m_i per working-set position

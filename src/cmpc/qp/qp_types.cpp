@@ -108,6 +108,14 @@ void kkt_residuals_from_row_norms(const Eigen::Ref<const Eigen::VectorXd>& row_i
   residuals([&](Eigen::Index i) { return row_inf_norm[i]; }, g, lb, ub, U, HU, CU, Ctl, lambda, info);
 }
 
+double kkt_tolerance_ratio(const QpInfo& info, const QpSettings& settings) {
+  const double primal = std::max(info.primal_infeasibility, info.complementarity) / settings.primal_tolerance;
+  const double dual = std::max(info.stationarity, info.dual_infeasibility) / settings.dual_tolerance;
+  // NaN residuals (a broken point) must not pass: std::max would drop them
+  if (std::isnan(primal) || std::isnan(dual)) return std::numeric_limits<double>::infinity();
+  return std::max(primal, dual);
+}
+
 QpInfo check_kkt(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Ref<const Eigen::VectorXd>& g,
                  const Eigen::Ref<const Eigen::MatrixXd>& C, const Eigen::Ref<const Eigen::VectorXd>& lb,
                  const Eigen::Ref<const Eigen::VectorXd>& ub, const Eigen::Ref<const Eigen::VectorXd>& U,

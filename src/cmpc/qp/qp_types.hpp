@@ -15,10 +15,12 @@ namespace cmpc {
 
 /// Outcome of a solve (values follow HPIPM/OSQP: outcomes, not misuse, except kInvalidInput).
 enum class QpStatus {
-  kOptimal,           ///< KKT conditions hold to the settings' tolerances.
+  kOptimal,           ///< KKT conditions hold to the settings' tolerances, as recomputed from the data.
   kInfeasible,        ///< No U satisfies lb <= C U <= ub (e.g. lb > ub, incompatible rows).
   kIterationLimit,    ///< max_iterations reached; U is the last (finite) iterate.
-  kNumericalFailure,  ///< H not (numerically) positive definite, or a breakdown of the method.
+  kNumericalFailure,  ///< H not (numerically) positive definite, a breakdown of the method, or a final
+                      ///< point whose residuals (reported in QpInfo) miss the tolerances even after
+                      ///< refinement (ill-conditioned H, badly scaled rows).
   kInvalidInput,      ///< Sizes above capacity or inconsistent, NaN/inf in the data, lb = +inf.
 };
 
@@ -45,7 +47,7 @@ inline constexpr int kDefaultIpmMaxIterations = 100;
 struct QpSettings {
   int max_iterations = kDefaultMaxIterations;             ///< active set: cap on adds + drops
   double primal_tolerance = kDefaultPrimalTolerance;      ///< row violation allowed, relative to row norm and bound
-  double dual_tolerance = kDefaultDualTolerance;          ///< multiplier sign error allowed (relative)
+  double dual_tolerance = kDefaultDualTolerance;          ///< multiplier sign error and stationarity allowed (relative)
   double dependence_tolerance = kDefaultDependenceTolerance;  ///< |new direction| / |row| below this = dependent row
   bool reuse_factorization = false;                       ///< active set: H equals the previous solve's H, skip Cholesky
   int ipm_max_iterations = kDefaultIpmMaxIterations;      ///< interior point: cap on Newton iterations
@@ -96,6 +98,12 @@ void kkt_residuals_from_row_norms(const Eigen::Ref<const Eigen::VectorXd>& row_i
                                   const Eigen::Ref<const Eigen::VectorXd>& CU,
                                   const Eigen::Ref<const Eigen::VectorXd>& Ctl,
                                   const Eigen::Ref<const Eigen::VectorXd>& lambda, QpInfo* info);
+
+/// How far the residuals of info exceed the active-set solvers' tolerances: the largest of
+/// primal infeasibility and complementarity over settings.primal_tolerance and of stationarity
+/// and dual infeasibility over settings.dual_tolerance. At most 1: the point may be reported
+/// optimal; above 1 the active-set solvers refine it, and report kNumericalFailure if it stays.
+double kkt_tolerance_ratio(const QpInfo& info, const QpSettings& settings);
 
 /// Checks sizes against each other and against capacity, and that the data are finite (lb may
 /// be -inf, ub +inf). Returns kOptimal when the problem is well-formed, else kInvalidInput.
