@@ -45,6 +45,23 @@ check_u() {
       }' || fail "$file: U differs from the known solution"
 }
 
+# check_u_like FILE REF TOL: the U blocks of FILE and REF agree to TOL relative (inf-norm, to max(1, |U_ref|))
+check_u_like() {
+  local file=$1 ref=$2 tol=$3
+  [ -f "$file" ] || { fail "$file not written"; return; }
+  local u v
+  u=$(awk 'found { print; exit } $1 == "U" { found = 1 }' "$file")
+  v=$(awk 'found { print; exit } $1 == "U" { found = 1 }' "$ref")
+  awk -v u="$u" -v v="$v" -v tol="$tol" 'BEGIN {
+        n = split(u, got, " "); k = split(v, want, " ");
+        if (n != k || n == 0) { print "    U has " n " numbers, expected " k; exit 1 }
+        scale = 1; worst = 0;
+        for (i = 1; i <= n; i++) { a = want[i] < 0 ? -want[i] : want[i]; if (a > scale) scale = a }
+        for (i = 1; i <= n; i++) { d = got[i] - want[i]; if (d < 0) d = -d; if (d > worst) worst = d }
+        if (worst > tol * scale) { print "    max |U - U_ref| = " worst ", allowed " tol * scale; exit 1 }
+      }' || fail "$file: U differs from $ref"
+}
+
 # check_number NAME KEY VALUE TOL: the line 'KEY: x' of the log has |x - VALUE| <= TOL
 check_number() {
   awk -v key="$2:" -v want="$3" -v tol="$4" '$1 == key { d = $2 - want; if (d < 0) d = -d; ok = d <= tol }
@@ -76,6 +93,45 @@ for solver in least_distance active_set ipm; do
   [ -f "$TMP/none.txt" ] && fail "infeasible_$solver: OUT written for an infeasible QP"
   run "bounds_$solver" 1 qp solve "$DATA/infeasible_bounds.txt" --solver "$solver"
   expect_text "bounds_$solver" "status: infeasible"
+done
+
+# Ill-conditioned and badly scaled QPs (H condition 1e6..1e9, rows scaled over 1e-6..1e6, near
+# dependent rows; the U block of each file is the reference answer): every solver is either
+# optimal and right (exit 0, U to 1e-6 relative), or says it is not (exit 1, a non-optimal
+# status, no OUT). Never optimal and wrong. The default solver must get them right.
+for file in ill_conditioned_hessian ill_conditioned_tridiagonal ill_conditioned_scaled_rows \
+            badly_scaled_rows near_dependent_rows; do
+  for solver in least_distance active_set ipm; do
+    name="${file}_$solver"
+    rm -f "$TMP/$name.txt"
+    "$CMPC" qp solve "$DATA/$file.txt" --out "$TMP/$name.txt" --solver "$solver" >"$TMP/$name.log" 2>&1
+    rc=$?
+    if [ "$rc" -eq 0 ]; then
+      expect_text "$name" "status: optimal"
+      check_u_like "$TMP/$name.txt" "$DATA/$file.txt" 1e-6
+      # optimal promises residuals within the solvers' tolerances (1e-9)
+      awk '/^(stationarity|primal infeasibility|dual infeasibility|complementarity):/ {
+             if ($NF + 0 > 1e-9) { print "    " $0 " above 1e-9"; bad = 1 } } END { exit bad }' \
+          "$TMP/$name.log" || fail "$name: optimal with residuals above the tolerance"
+    elif [ "$rc" -eq 1 ]; then
+      grep -qE "status: (numerical_failure|iteration_limit)" "$TMP/$name.log" ||
+        { fail "$name: exit 1 without a numerical status"; sed 's/^/    /' "$TMP/$name.log"; }
+      expect_text "$name" "primal infeasibility:"
+      [ -f "$TMP/$name.txt" ] && fail "$name: OUT written for a non-optimal result"
+      [ "$solver" = least_distance ] && fail "$name: the default solver did not recover the accuracy"
+    else
+      fail "$name: exit $rc"
+      sed 's/^/    /' "$TMP/$name.log"
+    fi
+  done
+done
+
+# a numerical failure (H not positive definite) is not optimal: exit 1, residuals printed
+for solver in least_distance active_set ipm; do
+  run "indefinite_$solver" 1 qp solve "$DATA/not_positive_definite.txt" --out "$TMP/indefinite.txt" --solver "$solver"
+  expect_text "indefinite_$solver" "status: numerical_failure"
+  expect_text "indefinite_$solver" "stationarity:"
+  [ -f "$TMP/indefinite.txt" ] && fail "indefinite_$solver: OUT written for a numerical failure"
 done
 
 run default 0 qp solve "$DATA/optimal_small.txt"
