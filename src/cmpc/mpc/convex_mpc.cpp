@@ -56,21 +56,22 @@ bool ConvexMpc::input_is_finite(const MpcInput& in) const {
   return true;
 }
 
-void ConvexMpc::build_horizon_model(const MpcInput& in) {
+void build_horizon_model(const MpcParams& params, const MpcInput& in, HorizonModel& model) {
   // Sec. IV-C: one A from the average reference yaw; B[n] from step n's reference yaw and feet,
   // B[0] from the current state. The yaw average is taken on the unwrapped reference.
-  const int k = params_.horizon;
+  const int k = params.horizon;
+  model.horizon = k;
   double yaw_sum = 0.0;
   for (int i = 0; i < k; ++i) yaw_sum += in.x_ref[i][kTheta + 2];
   const double yaw_avg = yaw_sum / k;
   const StateMat a_c = srbd_A_continuous(yaw_avg);
-  model_.A_d = discretize_state_matrix(a_c, params_.dt_s);
-  const StateMat integrator = input_integrator(a_c, params_.dt_s);
+  model.A_d = discretize_state_matrix(a_c, params.dt_s);
+  const StateMat integrator = input_integrator(a_c, params.dt_s);
   for (int n = 0; n < k; ++n) {
     const double yaw = (n == 0) ? in.x0[kTheta + 2] : in.x_ref[n - 1][kTheta + 2];
-    const InputMat b_c = srbd_B_continuous(params_.body, yaw, in.r_world_m[n]);
+    const InputMat b_c = srbd_B_continuous(params.body, yaw, in.r_world_m[n]);
     // B_c's nonzero rows are omega_dot and pddot (eq. 16): 13 x 6 times 6 x 12
-    model_.B_d[n].noalias() = integrator.middleCols<6>(kOmega).lazyProduct(b_c.middleRows<6>(kOmega));
+    model.B_d[n].noalias() = integrator.middleCols<6>(kOmega).lazyProduct(b_c.middleRows<6>(kOmega));
   }
 }
 
@@ -123,7 +124,7 @@ const MpcOutput& ConvexMpc::update(const MpcInput& in) {
     clear_output(MpcStatus::kInvalidInput);
     return out_;
   }
-  build_horizon_model(in);
+  build_horizon_model(params_, in, model_);
   condense(params_, model_, in.contacts, in.x0, in.x_ref, ws_, qp_);
   const int n = qp_.num_variables, m = qp_.num_constraints;
   out_.info.variables = n;

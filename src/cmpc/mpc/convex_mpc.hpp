@@ -65,6 +65,13 @@ struct MpcOutput {
   MpcSolveInfo info;
 };
 
+/// Sec. IV-C, the time-varying dynamics of the horizon: one A_d from the AVERAGE reference yaw
+/// (of x_ref[0..k-1]); B_d[n] from the yaw the body has at the start of step n and that step's
+/// feet r_world_m[n]: the current state's yaw for B_d[0], the reference x_ref[n-1] for n >= 1
+/// (x_ref[i] is the state after step i), each discretised with the average-yaw A_c (eq. 25).
+/// What ConvexMpc::update uses; a free function so that tests can check it. Allocation free.
+void build_horizon_model(const MpcParams& params, const MpcInput& input, HorizonModel& model);
+
 class ConvexMpc {
  public:
   /// Validates params (std::invalid_argument naming the parameter) and allocates everything.
@@ -84,7 +91,6 @@ class ConvexMpc {
 
  private:
   bool input_is_finite(const MpcInput& input) const;
-  void build_horizon_model(const MpcInput& input);
   void build_warm_start(int shift);
   void store_working_set();
   void expand_solution();
