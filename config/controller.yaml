@@ -61,7 +61,8 @@ locomotion:
   min_replan_interval_s: 0.005       # re-plan at once on a touch-down or lift-off, at most this often
   pitch_follows_slope: 1.0          # 0: level body (paper); 1: pitch with the ground the feet feel
   footholds_follow_slope: 1.0       # 0: footholds at the ground height under the COM; 1: on the felt plane
-  max_pitch_reference_deg: 15.0     # clamp of the slope-following pitch reference (stairs feel like 30 deg: 25 let the trunk overshoot to ~40 deg)
+  max_pitch_reference_deg: 20.0     # clamp of the slope-following pitch reference (stairs feel like 30 deg: 25 let the trunk overshoot to ~40 deg)
+  lower_on_descent: 1.0             # descending more steeply than that, lower the COM so the downhill hips keep the body height above the felt plane (0: off)
 
 # Proprioceptive state estimator (`estimator: kalman`; src/cmpc/estimate/*.hpp give the
 # equations). Sensor figures are robots/cheetah3.yaml's `sensors:` section; the rest was tuned on

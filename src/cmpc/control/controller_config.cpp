@@ -123,7 +123,7 @@ ControllerConfig load_controller_config(const std::string& config_dir,
 
   const std::string lo = path + ": locomotion";
   const YAML::Node m = root["locomotion"];
-  only_keys(m, {"mpc_update_period_s", "max_accel_mps2", "max_yaw_accel_radps2", "max_position_error_m", "min_replan_interval_s", "pitch_follows_slope", "footholds_follow_slope", "max_pitch_reference_deg"}, lo);
+  only_keys(m, {"mpc_update_period_s", "max_accel_mps2", "max_yaw_accel_radps2", "max_position_error_m", "min_replan_interval_s", "pitch_follows_slope", "footholds_follow_slope", "max_pitch_reference_deg", "lower_on_descent"}, lo);
   c.locomotion.mpc_update_period_s = number(m, "mpc_update_period_s", lo, 0.005, 0.05);
   c.locomotion.max_accel_mps2 = number(m, "max_accel_mps2", lo, 0.1, 100.0);
   c.locomotion.max_yaw_accel_radps2 = number(m, "max_yaw_accel_radps2", lo, 0.1, 1000.0);
@@ -132,6 +132,7 @@ ControllerConfig load_controller_config(const std::string& config_dir,
   c.locomotion.pitch_follows_slope = number(m, "pitch_follows_slope", lo, 0.0, 1.0);
   c.locomotion.footholds_follow_slope = number(m, "footholds_follow_slope", lo, 0.0, 1.0);
   c.locomotion.max_pitch_reference_deg = number(m, "max_pitch_reference_deg", lo, 0.0, 45.0);
+  c.locomotion.lower_on_descent = number(m, "lower_on_descent", lo, 0.0, 2.0);
 
   c.estimator = estimator_params_from_yaml(root["estimator"], path);
 

@@ -42,9 +42,12 @@ struct LocomotionParams {
   double max_yaw_accel_radps2 = 12.0;
   double max_position_error_m = 0.1;
   double min_replan_interval_s = 0.005;
-  double pitch_follows_slope = 1.0;
-  double footholds_follow_slope = 1.0;
-  double max_pitch_reference_deg = 30.0;  ///< clamp of the slope-following pitch reference  ///< 0: footholds at the ground under the COM; 1: on the felt plane  ///< 0: level body (the paper); 1: pitch with the felt ground
+  double pitch_follows_slope = 1.0;       ///< 0: level body (the paper); 1: pitch with the felt ground
+  double footholds_follow_slope = 1.0;    ///< 0: footholds at the ground under the COM; 1: on the felt plane
+  double max_pitch_reference_deg = 30.0;  ///< clamp of the slope-following pitch reference
+  /// On a descent steeper than the clamped pitch, lower the COM reference by this fraction of what
+  /// keeps the downhill hips at the body height above the felt plane (0: off, 1: all of it).
+  double lower_on_descent = 0.0;
 };
 
 struct ControllerConfig {

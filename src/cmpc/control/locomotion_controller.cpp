@@ -171,6 +171,17 @@ BodyMotionCommand LocomotionController::motion_command() const {
   const double max_pitch = config_.locomotion.max_pitch_reference_deg * std::numbers::pi / 180.0;
   cmd.pitch_rad = std::clamp(-std::atan(ground_slope_) * config_.locomotion.pitch_follows_slope, -max_pitch,
                              max_pitch);  // nose up when climbing
+  // Going down (the felt ground falls in the direction of travel) with the pitch clamped below the
+  // slope, the downhill hips sit higher above the plane than the body height, by hip_x times the
+  // slope the pitch does not follow: a blind foot then cannot reach the next step down (the knee
+  // straightens in the air). Lowering the COM by that keeps the downhill hips at the body height;
+  // the uphill legs bend more. Not when climbing: there the trailing feet are on steps already felt.
+  const double travel_x = command_.vx_mps;
+  if (ground_slope_ * travel_x < 0.0) {
+    const double unfollowed = std::max(0.0, std::abs(ground_slope_) - std::tan(std::abs(cmd.pitch_rad)));
+    const double hip_x_m = std::abs(robot_.p_abad_body_m[travel_x > 0.0 ? kFrontRight : kHindRight].x());
+    cmd.z_world_m -= config_.locomotion.lower_on_descent * hip_x_m * unfollowed;
+  }
   return cmd;
 }
 
