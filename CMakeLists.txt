@@ -18,6 +18,11 @@ option(CMPC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(CMPC_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; implies ASan and UBSan)" OFF)
 
 add_compile_options(-Wall -Wextra)
+# Every Eigen matrix and vector starts at zero. A default-constructed fixed-size Eigen object is
+# otherwise uninitialised, also inside `std::array<Vec3, 4> x{}` (value-initialisation calls
+# Eigen's empty constructor), and a run then depends on what the heap held before: runs of one
+# sweep differed with --jobs, and MALLOC_PERTURB_ changed a scenario's log.
+add_compile_definitions(EIGEN_INITIALIZE_MATRICES_BY_ZERO)
 # GCC 12 reports false -Wmaybe-uninitialized inside its own AVX-512 intrinsics when inlining
 # Eigen kernels; the warning is about the compiler header, not our code.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
