@@ -1,6 +1,8 @@
 // libFuzzer target: the scenario loader on arbitrary text. Bad input must end in a YamlError (a
 // message naming the file and field), never a crash, a sanitizer report or a hang. With
-// CMPC_FUZZ_STRICT=1 any other exception escaping the loader is reported as a finding too.
+// CMPC_FUZZ_STRICT=1 any other exception escaping the loader is reported as a finding too, and so
+// is a YamlError that only the loader's last-resort translation of a yaml-cpp exception produced
+// (its message has "(yaml-cpp: ": bad input, but a reader missed a check and names no field).
 #include <unistd.h>
 
 #include <cstdint>
@@ -26,8 +28,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const cmpc::scenario::Scenario s = cmpc::scenario::load_scenario(path);
     (void)s;
-  } catch (const cmpc::YamlError&) {
+  } catch (const cmpc::YamlError& e) {
     // the expected outcome for bad input
+    if (strict && std::string(e.what()).find("(yaml-cpp: ") != std::string::npos) {
+      std::fprintf(stderr, "a yaml-cpp exception reached the loader's last resort: %s\n", e.what());
+      std::abort();
+    }
   } catch (const std::exception& e) {
     if (strict) {
       std::fprintf(stderr, "the loader let a %s escape: %s\n", typeid(e).name(), e.what());

@@ -29,6 +29,9 @@ check 2 '`durationz`: unknown key' run scenarios/stand_up.yaml --out "$out/y" --
 check 2 '`commands[4].gait`' run scenarios/stand_up.yaml --out "$out/y" --set 'commands[4].gait=trot'
 check 2 '`duration_s`: expected a number' run scenarios/stand_up.yaml --out "$out/y" --set duration_s=abc
 check 2 'no such file' run no/such/scenario.yaml --out "$out/y"
+# a robot file's error names the robot file and its own line, not the scenario's
+check 2 'tests/data/robots/non_scalar_key.yaml:4: field `[1, 2]`: expected a name as the key' \
+  run scenarios/stand_up.yaml --out "$out/y" --set robot=../tests/data/robots/non_scalar_key.yaml
 check 2 'no such folder' suite no/such/folder
 check 2 '' run
 [ "$fail" -eq 0 ] && echo "all bad-input cases rejected with exit 2"

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "cmpc/robot/leg_model.hpp"
+#include "cmpc/robot/yaml_fields.hpp"
 
 namespace cmpc {
 namespace {
@@ -74,6 +75,35 @@ TEST(RobotModel, BadFilesNameTheField) {
   const std::string type = write_variant("mass_kg: 26.6", "mass_kg: heavy", "cmpc_robot_type.yaml");
   EXPECT_NE(message(type).find("`trunk.mass_kg`: expected a number, got 'heavy'"), std::string::npos)
       << message(type);
+}
+
+// A non-scalar key (`[1, 2]: 3`) is bad input in this file, at its line, with the field named: it
+// used to escape as yaml-cpp's TypedBadConversion and be reported against the scenario file.
+TEST(RobotModel, NonScalarKeyNamesTheRobotFileLineAndField) {
+  auto error = [](const std::string& path) -> std::string {
+    try {
+      load_robot_model(path);
+    } catch (const YamlError& e) {
+      return e.what();
+    } catch (const std::exception& e) {
+      return std::string("not a YamlError: ") + e.what();
+    }
+    return "no error";
+  };
+  std::ifstream in(kRobotYaml);
+  int line = 0;
+  for (std::string l; std::getline(in, l);) {
+    ++line;
+    if (l.find("mass_kg: 26.6") != std::string::npos) break;
+  }
+  const std::string nested = write_variant("mass_kg: 26.6", "mass_kg: 26.6\n  [1, 2]: 3", "cmpc_robot_key.yaml");
+  EXPECT_EQ(error(nested).rfind(nested + ":" + std::to_string(line + 1) + ": field `trunk.[1, 2]`: expected a name as the key (one of: mass_kg", 0), 0u)
+      << error(nested);
+  const std::string top = std::string(CMPC_SOURCE_DIR) + "/tests/data/robots/non_scalar_key.yaml";
+  EXPECT_EQ(error(top).rfind(top + ":4: field `[1, 2]`: expected a name as the key (one of: name, ", 0), 0u)
+      << error(top);
+  const std::string map_key = write_variant("\ntrunk:", "\n{a: 1}: 2\ntrunk:", "cmpc_robot_map_key.yaml");
+  EXPECT_NE(error(map_key).find("field `{a: 1}`: expected a name as the key"), std::string::npos) << error(map_key);
 }
 
 }  // namespace

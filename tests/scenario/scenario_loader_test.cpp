@@ -125,6 +125,48 @@ std::pair<std::string, std::string> expected_error(const std::string& path) {
   return {field, message};
 }
 
+// A non-scalar key is reported in the scenario file, at its line, with its YAML path (it used to
+// escape as yaml-cpp's TypedBadConversion: exit 1, no field).
+TEST(ScenarioLoader, NonScalarKeyNamesTheLineAndField) {
+  auto error = [](const std::string& path) -> std::string {
+    try {
+      load_scenario(path);
+    } catch (const YamlError& e) {
+      return e.what();
+    } catch (const std::exception& e) {
+      return std::string("not a YamlError: ") + e.what();
+    }
+    return "no error";
+  };
+  const std::string top = kRoot + "/tests/data/scenarios/non_scalar_key.yaml";
+  EXPECT_EQ(error(top).rfind(top + ":4: field `[1, 2]`: expected a name as the key (one of: name, ", 0), 0u) << error(top);
+  const std::string nested = kRoot + "/tests/data/scenarios/nested_non_scalar_key.yaml";
+  EXPECT_EQ(error(nested).rfind(nested + ":6: field `terrain.{a: 1}`: expected a name as the key (one of: friction", 0), 0u)
+      << error(nested);
+  const std::string overrides = kRoot + "/tests/data/scenarios/override_non_scalar_key.yaml";
+  EXPECT_EQ(error(overrides).rfind(overrides + ":5: field `controller_overrides.[1]`: expected a name", 0), 0u)
+      << error(overrides);
+  const std::string deep = write_temp("cmpc_deep_key.yaml", "name: x\nduration_s: 1\ncontroller_overrides:\n  mpc:\n    {q: 1}: 2\n");
+  EXPECT_EQ(error(deep).rfind(deep + ":5: field `controller_overrides.mpc.{q: 1}`: expected a name", 0), 0u)
+      << error(deep);
+  const std::string command = write_temp("cmpc_command_key.yaml", "name: x\nduration_s: 1\ncommands:\n  - {t_s: 0, [a]: 1}\n");
+  EXPECT_NE(error(command).find(":4: field `commands[0].[a]`: expected a name as the key (one of: t_s"), std::string::npos)
+      << error(command);
+}
+
+// A yaml-cpp exception that a reader failed to prevent still becomes bad input in the right file.
+TEST(ScenarioLoader, EscapedYamlExceptionsBecomeYamlErrors) {
+  const YAML::Node list = YAML::Load("[1, 2]");
+  try {
+    (void)list.as<std::string>();
+    FAIL() << "yaml-cpp converted a list to a string";
+  } catch (const YAML::Exception& e) {
+    const YamlError err = yaml_error_from(e, "some/file.yaml");
+    EXPECT_EQ(err.file(), "some/file.yaml");
+    EXPECT_EQ(std::string(err.what()).rfind("some/file.yaml:1: unexpected YAML content (yaml-cpp: ", 0), 0u) << err.what();
+  }
+}
+
 TEST(ScenarioLoader, EveryBadInputFileNamesItsField) {
   int files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kRoot + "/tests/data/scenarios")) {

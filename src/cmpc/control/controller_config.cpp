@@ -6,6 +6,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "cmpc/robot/yaml_fields.hpp"
+
 namespace cmpc {
 
 namespace {
@@ -63,15 +65,13 @@ double number(const YAML::Node& map, const std::string& key, const std::string& 
 
 void only_keys(const YAML::Node& map, const std::set<std::string>& keys, const std::string& where) {
   if (!map || !map.IsMap()) throw std::invalid_argument(where + ": expected a map");
-  for (const auto& kv : map)
-    if (!keys.count(kv.first.as<std::string>()))
-      throw std::invalid_argument(where + "." + kv.first.as<std::string>() + ": unknown key");
+  for (const auto& kv : map) {
+    const std::string key = yaml_key_or_invalid(kv.first, where, "a setting name");
+    if (!keys.count(key)) throw std::invalid_argument(where + "." + key + ": unknown key");
+  }
 }
 
-}  // namespace
-
-ControllerConfig load_controller_config(const std::string& config_dir,
-                                        const std::map<std::string, std::string>& overrides) {
+ControllerConfig load_checked(const std::string& config_dir, const std::map<std::string, std::string>& overrides) {
   const std::string path = config_dir + "/controller.yaml";
   YAML::Node root = load_file(path);
   for (const auto& [key, value] : overrides) apply_override(root, key, value, path);
@@ -138,6 +138,18 @@ ControllerConfig load_controller_config(const std::string& config_dir,
   const std::string gait_path = config_dir + "/gaits.yaml";
   c.gaits = gait_table_from_yaml(load_file(gait_path), gait_path);
   return c;
+}
+
+}  // namespace
+
+ControllerConfig load_controller_config(const std::string& config_dir,
+                                        const std::map<std::string, std::string>& overrides) {
+  try {
+    return load_checked(config_dir, overrides);
+  } catch (const YAML::Exception& e) {  // a reader that missed a check: still bad input
+    throw std::invalid_argument(config_dir + "/controller.yaml (with its overrides): unexpected YAML content (yaml-cpp: " +
+                                e.msg + ")");
+  }
 }
 
 }  // namespace cmpc

@@ -6,6 +6,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "cmpc/robot/yaml_fields.hpp"
+
 namespace cmpc {
 
 EstimatorParams default_estimator_params() { return EstimatorParams{}; }
@@ -16,7 +18,7 @@ void read_section(const YAML::Node& node, const std::string& where, const std::m
   if (!node) return;
   if (!node.IsMap()) throw std::invalid_argument(where + ": expected a map");
   for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = yaml_key_or_invalid(kv.first, where, "a parameter name");
     const auto it = fields.find(key);
     if (it == fields.end()) throw std::invalid_argument(where + "." + key + ": unknown key");
     double v = 0.0;
@@ -39,7 +41,7 @@ EstimatorParams estimator_params_from_yaml(const YAML::Node& node, const std::st
   const std::string at = source + ": estimator";
   if (!node.IsMap()) throw std::invalid_argument(at + ": expected a map");
   for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = yaml_key_or_invalid(kv.first, at, "orientation or kalman");
     if (key != "orientation" && key != "kalman") throw std::invalid_argument(at + "." + key + ": unknown key");
   }
   OrientationFilterParams& o = p.orientation;

@@ -6,6 +6,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "cmpc/robot/yaml_fields.hpp"
+
 namespace cmpc {
 
 namespace {
@@ -29,10 +31,12 @@ std::array<double, kNumLegs> read_four(const YAML::Node& node, const std::string
 GaitParams gait_from_yaml(const YAML::Node& node, GaitId id, const std::string& where) {
   if (!node.IsMap()) throw std::invalid_argument(where + ": expected a map");
   static const std::set<std::string> known = {"period_s", "horizon_steps", "offsets", "stance_fractions"};
-  for (const auto& kv : node)
-    if (!known.count(kv.first.as<std::string>()))
-      throw std::invalid_argument(where + "." + kv.first.as<std::string>() +
+  for (const auto& kv : node) {
+    const std::string key = yaml_key_or_invalid(kv.first, where, "period_s, horizon_steps, offsets, stance_fractions");
+    if (!known.count(key))
+      throw std::invalid_argument(where + "." + key +
                                   ": unknown key (expected period_s, horizon_steps, offsets, stance_fractions)");
+  }
   GaitParams g;
   g.id = id;
   try {
@@ -69,7 +73,7 @@ GaitTable gait_table_from_yaml(const YAML::Node& root, const std::string& source
   GaitTable table;
   std::array<bool, kNumGaits> present{};
   for (const auto& kv : gaits) {
-    const std::string name = kv.first.as<std::string>();
+    const std::string name = yaml_key_or_invalid(kv.first, source + ": gaits", "a gait name");
     const std::optional<GaitId> id = parse_gait(name);
     if (!id) throw std::invalid_argument(source + ": gaits." + name + ": unknown gait");
     table[static_cast<int>(*id)] = gait_from_yaml(kv.second, *id, source + ": gaits." + name);

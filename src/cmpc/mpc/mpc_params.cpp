@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "cmpc/robot/yaml_fields.hpp"
+
 namespace cmpc {
 
 const char* qp_solver_name(QpSolverKind kind) {
@@ -92,7 +94,7 @@ MpcParams mpc_params_from_yaml(const YAML::Node& node, const std::string& source
                                               "f_min_N", "f_max_N", "alpha", "weights", "horizon",
                                               "dt_s", "qp_max_iterations", "solver", "warm_start"};
   for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = yaml_key_or_invalid(kv.first, source + ": mpc", "an MPC parameter name");
     if (!known.count(key)) throw std::invalid_argument(at + key + ": unknown key");
   }
   MpcParams p = default_mpc_params();
@@ -116,7 +118,9 @@ MpcParams mpc_params_from_yaml(const YAML::Node& node, const std::string& source
     p.qp_max_iterations = static_cast<int>(it);
   }
   if (node["solver"]) {
-    const std::string s = node["solver"].as<std::string>();
+    if (!node["solver"].IsScalar())
+      throw std::invalid_argument(at + "solver: expected " + kQpSolverNames + ", got " + yaml_flow(node["solver"]));
+    const std::string s = node["solver"].Scalar();
     if (!parse_qp_solver_name(s, &p.solver))
       throw std::invalid_argument(at + "solver: expected " + kQpSolverNames + ", got '" + s + "'");
   }
@@ -130,7 +134,7 @@ MpcParams mpc_params_from_yaml(const YAML::Node& node, const std::string& source
   if (const YAML::Node w = node["weights"]) {
     if (!w.IsMap()) throw std::invalid_argument(at + "weights: expected a map with theta, p, omega, v");
     for (const auto& kv : w) {
-      const std::string key = kv.first.as<std::string>();
+      const std::string key = yaml_key_or_invalid(kv.first, at + "weights", "theta, p, omega or v");
       const int offset = key == "theta" ? kTheta : key == "p" ? kPos : key == "omega" ? kOmega : key == "v" ? kVel : -1;
       if (offset < 0) throw std::invalid_argument(at + "weights." + key + ": unknown key (expected theta, p, omega, v)");
       p.weights.segment<3>(offset) = read_vec<3>(kv.second, at + "weights." + key);

@@ -163,9 +163,7 @@ void read_simulation(const YamlMap& s, SimulationParams& p) {
   p.njmax = s.integer("njmax", p.njmax);
 }
 
-}  // namespace
-
-RobotModel load_robot_model(const std::string& yaml_path) {
+RobotModel load_robot_model_checked(const std::string& yaml_path) {
   const YamlMap root(load_yaml_file(yaml_path), yaml_path, "");
   root.check_keys({"name", "gravity_mps2", "trunk", "leg", "joints", "motor", "foot", "nominal_stance", "lying",
                    "sensors", "simulation"});
@@ -186,6 +184,16 @@ RobotModel load_robot_model(const std::string& yaml_path) {
   if (root.has("simulation")) read_simulation(root.map("simulation"), r.simulation);
   for (int leg = 0; leg < kNumLegs; ++leg) r.link_inertial[leg] = leg_inertials(r, leg);
   return r;
+}
+
+}  // namespace
+
+RobotModel load_robot_model(const std::string& yaml_path) {
+  try {
+    return load_robot_model_checked(yaml_path);
+  } catch (const YAML::Exception& e) {
+    throw yaml_error_from(e, yaml_path);  // a reader that missed a check: still bad input, in this file
+  }
 }
 
 }  // namespace cmpc

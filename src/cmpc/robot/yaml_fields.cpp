@@ -47,6 +47,32 @@ YAML::Node load_yaml_file(const std::string& path) {
   }
 }
 
+YamlError yaml_error_from(const YAML::Exception& e, const std::string& file) {
+  return YamlError(file, "", "unexpected YAML content (yaml-cpp: " + e.msg + ")",
+                   e.mark.line >= 0 ? e.mark.line + 1 : -1);
+}
+
+std::string yaml_flow(const YAML::Node& n) {
+  if (n.IsScalar()) return n.Scalar();
+  YAML::Emitter out;
+  out << YAML::Flow << n;
+  return out.good() ? std::string(out.c_str()) : describe(n);
+}
+
+std::string yaml_key(const YAML::Node& key, const std::string& file, const std::string& parent_path,
+                     const std::string& expected) {
+  if (key.IsScalar()) return key.Scalar();
+  const std::string text = yaml_flow(key);
+  const std::string field = parent_path.empty() ? text : parent_path + "." + text;
+  throw YamlError(file, field, "expected a name as the key (" + expected + "), got " + describe(key), yaml_line(key));
+}
+
+std::string yaml_key_or_invalid(const YAML::Node& key, const std::string& where, const std::string& expected) {
+  if (key.IsScalar()) return key.Scalar();
+  throw std::invalid_argument(where + "." + yaml_flow(key) + ": expected a name as the key (" + expected + "), got " +
+                              describe(key));
+}
+
 double yaml_number(const YAML::Node& n, const std::string& file, const std::string& field) {
   if (!n.IsScalar()) throw YamlError(file, field, "expected a number, got " + describe(n), yaml_line(n));
   const std::string& text = n.Scalar();
@@ -88,20 +114,20 @@ void YamlMap::check_keys(std::initializer_list<const char*> allowed) const {
 }
 
 void YamlMap::check_keys(const std::vector<std::string>& allowed) const {
+  std::string list;
+  for (const auto& a : allowed) {
+    if (!list.empty()) list += ", ";
+    list += a;
+  }
   std::vector<std::string> seen;
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = yaml_key(kv.first, file_, path_, "one of: " + list);
     if (std::find(seen.begin(), seen.end(), key) != seen.end())
       throw YamlError(file_, field(key), "duplicate key (only one value is allowed)", yaml_line(kv.first));
     seen.push_back(key);
     bool ok = false;
     for (const auto& a : allowed) ok = ok || (a == key);
     if (ok) continue;
-    std::string list;
-    for (const auto& a : allowed) {
-      if (!list.empty()) list += ", ";
-      list += a;
-    }
     throw YamlError(file_, field(key), "unknown key; expected one of: " + list, yaml_line(kv.first));
   }
 }

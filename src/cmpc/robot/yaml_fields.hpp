@@ -27,6 +27,21 @@ class YamlError : public std::runtime_error {
 /// Parses a YAML file; malformed YAML or a missing file become YamlError (field "" ).
 YAML::Node load_yaml_file(const std::string& path);
 
+/// A YAML exception that escaped a checked reader, as a YamlError naming the file and the line.
+/// Its message contains "(yaml-cpp: ", which the strict fuzzer (fuzz/) reports as a finding: every
+/// reader is meant to check its input and name the field before yaml-cpp has to.
+YamlError yaml_error_from(const YAML::Exception& e, const std::string& file);
+
+/// The text of a mapping key: a YamlError unless it is a plain scalar, e.g. `[1, 2]: 3`, named by
+/// its path (`parent.[1, 2]`) with what was expected ("a name", plus `expected`).
+std::string yaml_key(const YAML::Node& key, const std::string& file, const std::string& parent_path,
+                     const std::string& expected);
+/// The same check for the config/ readers, which report std::invalid_argument: the message is
+/// "<where>.<key as YAML>: expected a name as the key (<expected>), got a list".
+std::string yaml_key_or_invalid(const YAML::Node& key, const std::string& where, const std::string& expected);
+/// A node as flow-style YAML text (`[1, 2]`, `{a: 1}`), for messages.
+std::string yaml_flow(const YAML::Node& n);
+
 /// A YAML mapping at `path` inside `file`, read with checked accessors.
 class YamlMap {
  public:

@@ -217,7 +217,10 @@ RobotOverrides read_robot_overrides(const YamlMap& m) {
 void flatten(const YAML::Node& n, const std::string& prefix, const std::string& file,
              std::map<std::string, std::string>& out) {
   if (n.IsMap()) {
-    for (const auto& kv : n) flatten(kv.second, prefix + "." + kv.first.as<std::string>(), file, out);
+    for (const auto& kv : n)
+      flatten(kv.second,
+              prefix + "." + yaml_key(kv.first, file, "controller_overrides" + prefix, "a setting name, e.g. mpc.alpha"),
+              file, out);
   } else if (n.IsSequence()) {
     std::string s = "[";
     for (std::size_t i = 0; i < n.size(); ++i) {
@@ -322,9 +325,7 @@ void read_top_level(const YamlMap& root, Scenario& s) {
   s.initial_lying = initial == "lying";
 }
 
-}  // namespace
-
-Scenario load_scenario(const std::string& path, const std::vector<std::string>& assignments) {
+Scenario load_scenario_checked(const std::string& path, const std::vector<std::string>& assignments) {
   YAML::Node doc = load_yaml_file(path);
   if (!doc.IsMap()) throw YamlError(path, "", "expected a mapping of scenario fields at the top level");
   for (const std::string& a : assignments) apply_assignment(doc, path, a);
@@ -350,6 +351,16 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
     s.disturbances.push_back(read_disturbance(YamlMap(disturbances[i], path, index_path("disturbances", i))));
   if (root.has("expect")) s.expect = read_expect(root.map("expect"));
   return s;
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& assignments) {
+  try {
+    return load_scenario_checked(path, assignments);
+  } catch (const YAML::Exception& e) {
+    throw yaml_error_from(e, path);  // a reader that missed a check: still bad input, in this file
+  }
 }
 
 }  // namespace cmpc::scenario
