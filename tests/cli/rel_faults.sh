@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Forced MPC faults from the command line land in summary.json: overruns (a 1 ns time budget) and
-# QP failures (qp_max_iterations 1 with f_min_N 300: many rows active at once) are counted and, persisting, end in the safe damping mode.
+# QP failures (qp_max_iterations 1 with f_min_N 300: many rows active at once; infeasible QPs from
+# faults.infeasible_qp_*) are counted and, persisting, end in the safe damping mode; a brief run of
+# infeasible QPs is counted and does not.
 set -u
 cmpc="$1"
 out="$(mktemp -d)"
@@ -19,6 +21,14 @@ get() { "$python3" -c "import json,sys; j=json.load(open(sys.argv[1])); print(ev
   --set controller_overrides.mpc.f_min_N=300 > /dev/null
 [ "$(get "$out/qp/summary.json" "j['mpc']['qp_failures'] >= 5")" = "True" ] || { echo "FAIL: QP failures not counted"; fail=1; }
 [ "$(get "$out/qp/summary.json" "j['safety']['safe_mode']")" = "True" ] || { echo "FAIL: QP failures did not damp"; fail=1; }
+"$cmpc" run "${base[@]}" --out "$out/infeasible_brief" --set controller_overrides.faults.infeasible_qp_first_update=10 \
+  --set controller_overrides.faults.infeasible_qp_updates=3 > /dev/null
+[ "$(get "$out/infeasible_brief/summary.json" "j['mpc']['qp_failures']")" = "3" ] || { echo "FAIL: 3 infeasible QPs not counted"; fail=1; }
+[ "$(get "$out/infeasible_brief/summary.json" "j['safety']['safe_mode']")" = "False" ] || { echo "FAIL: a brief QP failure damped"; fail=1; }
+"$cmpc" run "${base[@]}" --out "$out/infeasible" --set controller_overrides.faults.infeasible_qp_first_update=10 \
+  --set controller_overrides.faults.infeasible_qp_updates=100000 > /dev/null
+[ "$(get "$out/infeasible/summary.json" "j['mpc']['qp_failures'] >= 5")" = "True" ] || { echo "FAIL: infeasible QPs not counted"; fail=1; }
+[ "$(get "$out/infeasible/summary.json" "j['safety']['safe_mode_reason']")" = "mpc_fault" ] || { echo "FAIL: infeasible QPs did not damp"; fail=1; }
 "$cmpc" run "${base[@]}" --set controller_overrides.safety.bogus=1 > "$out/bad.txt" 2>&1
 [ $? -eq 2 ] && grep -q "safety.bogus" "$out/bad.txt" || { echo "FAIL: unknown safety key"; cat "$out/bad.txt"; fail=1; }
 exit $fail

@@ -1,6 +1,6 @@
-// MPC faults: a QP that fails (iteration limit) and an update that overruns its time budget.
-// Each is forced; the controller counts it, follows the previous plan shifted in time, and the
-// safety guard falls back to damping only when the faults persist.
+// MPC faults: a QP that fails (infeasible, iteration limit) and an update that overruns its time
+// budget. Each is forced; the controller counts it, follows the previous plan shifted in time,
+// and the safety guard falls back to damping only when the faults persist.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +9,7 @@
 #include "cmpc/control/controller_factory.hpp"
 #include "cmpc/control/locomotion_controller.hpp"
 #include "cmpc/control/safety.hpp"
+#include "cmpc/qp/qp_types.hpp"
 #include "cmpc/sim/simulation.hpp"
 
 namespace cmpc {
@@ -123,11 +124,101 @@ TEST(MpcFaults, QpIterationLimitIsCountedAndPersistentFailureDamps) {
   EXPECT_GE(loop.telemetry.mpc_qp_failures, SafetyParams{}.mpc_fault_persist_updates);
 }
 
+// The forces of the stance feet are the kept plan's at the step the elapsed time has reached
+// (+-1: the tick sum rounds at step boundaries); returns that step, or -1 when none matches.
+int matched_plan_step(const LocomotionController& c, const ControllerTelemetry& t,
+                      const std::array<std::array<Vec3, kNumLegs>, kMaxHorizon>& plan, int steps, double elapsed_s,
+                      double dt) {
+  const int step = std::min(steps - 1, static_cast<int>(elapsed_s / dt + 1e-9));
+  for (int s = std::max(0, step - 1); s <= std::min(steps - 1, step + 1); ++s) {
+    bool all = true;
+    for (int leg = 0; leg < kNumLegs; ++leg)
+      if (c.leg(leg).contact) all = all && t.f_world_N[leg].isApprox(plan[s][leg], 1e-12);
+    if (all) return s;
+  }
+  return -1;
+}
+
+TEST(MpcFaults, InfeasibleQpFollowsThePreviousPlanShiftedInTime) {
+  Loop loop;
+  const ControllerConfig config = load_controller_config(kSource + "/config");
+  LocomotionController c(loop.robot, config, nullptr);
+  const GaitParams& trot = config.gaits[static_cast<int>(GaitId::kTrot)];
+  const double dt = trot.mpc_dt_s();
+  int i = 0;
+  for (; i < 1000; ++i) loop.tick(c, i);  // stand, then trot
+  while (!loop.telemetry.mpc_solved_this_tick) loop.tick(c, i++);
+  ASSERT_FALSE(loop.telemetry.mpc_fault);
+  ASSERT_EQ(loop.telemetry.mpc_qp_failures, 0);
+  const auto plan = c.last_mpc()->forces_world_N;
+  const int good_tick = i - 1;
+  // the next four updates' QPs are infeasible: the solver says so, each is counted, and the
+  // forces follow the kept plan's later steps
+  c.inject_infeasible_qps(c.mpc_updates(), 4);
+  int faulted = 0, latest_step = 0;
+  while (faulted < 4) {
+    loop.tick(c, i++);
+    if (!loop.telemetry.mpc_solved_this_tick) continue;
+    ++faulted;
+    EXPECT_TRUE(loop.telemetry.mpc_fault);
+    EXPECT_EQ(loop.telemetry.mpc_status, static_cast<int>(MpcStatus::kQpFailed));
+    EXPECT_EQ(loop.telemetry.mpc_qp_status, static_cast<int>(QpStatus::kInfeasible));
+    EXPECT_EQ(loop.telemetry.mpc_qp_failures, faulted);
+    EXPECT_EQ(loop.telemetry.mpc_consecutive_faults, faulted);
+    const int s = matched_plan_step(c, loop.telemetry, plan, trot.horizon_steps, (i - 1 - good_tick) * 0.001, dt);
+    EXPECT_GE(s, 0) << "update " << faulted << ": forces are not the kept plan's";
+    latest_step = std::max(latest_step, s);
+  }
+  EXPECT_GE(latest_step, 2) << "the faults should reach the plan's later steps";
+  // the next update is feasible again: the count stays, the streak resets, the trot goes on
+  for (int k = 0; k < 500; ++k) loop.tick(c, i++);
+  EXPECT_EQ(loop.telemetry.mpc_qp_failures, 4);
+  EXPECT_EQ(loop.telemetry.mpc_consecutive_faults, 0);
+  EXPECT_EQ(loop.telemetry.mpc_qp_status, static_cast<int>(QpStatus::kOptimal));
+  EXPECT_TRUE(loop.standing());
+}
+
+TEST(MpcFaults, BriefInfeasibleQpDoesNotDampButAPersistentOneDoes) {
+  const int persist = SafetyParams{}.mpc_fault_persist_updates;
+  {  // one update short of the guard's limit, during the trot: counted, no damping
+    Loop loop;
+    auto c = guarded(loop, {{"faults.infeasible_qp_first_update", "60"},
+                            {"faults.infeasible_qp_updates", std::to_string(persist - 1)}});
+    int max_streak = 0;
+    bool saw_infeasible = false;
+    for (int i = 0; i < 2500; ++i) {
+      loop.tick(*c, i);
+      max_streak = std::max(max_streak, loop.telemetry.mpc_consecutive_faults);
+      saw_infeasible = saw_infeasible || loop.telemetry.mpc_qp_status == static_cast<int>(QpStatus::kInfeasible);
+    }
+    EXPECT_TRUE(saw_infeasible);
+    EXPECT_EQ(max_streak, persist - 1);
+    EXPECT_EQ(loop.telemetry.mpc_qp_failures, persist - 1);
+    EXPECT_FALSE(loop.telemetry.safe_mode);
+    EXPECT_TRUE(loop.standing());
+  }
+  {  // persistent: the guard damps once `persist` updates in a row have failed
+    Loop loop;
+    auto c = guarded(loop, {{"faults.infeasible_qp_first_update", "60"}, {"faults.infeasible_qp_updates", "1000000"}});
+    int streak_at_damping = -1;
+    for (int i = 0; i < 2500; ++i) {
+      loop.tick(*c, i);
+      if (streak_at_damping < 0 && loop.telemetry.safe_mode) streak_at_damping = loop.telemetry.mpc_consecutive_faults;
+    }
+    EXPECT_TRUE(loop.telemetry.safe_mode);
+    EXPECT_EQ(loop.telemetry.safety.safe_mode_reason, static_cast<int>(SafeModeReason::kMpcFault));
+    EXPECT_EQ(streak_at_damping, persist);
+    EXPECT_EQ(loop.telemetry.mpc_qp_failures, persist);
+  }
+}
+
 TEST(MpcFaults, SafetyOverridesAreValidated) {
   Loop loop;
   EXPECT_THROW(guarded(loop, {{"safety.bogus", "1"}}), ControllerConfigError);
   EXPECT_THROW(guarded(loop, {{"safety.fault_persist_ticks", "2.5"}}), ControllerConfigError);
   EXPECT_THROW(guarded(loop, {{"safety.enabled", "maybe"}}), ControllerConfigError);
+  EXPECT_THROW(guarded(loop, {{"faults.bogus", "1"}}), ControllerConfigError);
+  EXPECT_THROW(guarded(loop, {{"faults.infeasible_qp_updates", "-1"}}), ControllerConfigError);
   EXPECT_NE(dynamic_cast<SafetyGuard*>(guarded(loop, {}).get()), nullptr);
   EXPECT_EQ(dynamic_cast<SafetyGuard*>(guarded(loop, {{"safety.enabled", "false"}}).get()), nullptr);
 }

@@ -90,6 +90,37 @@ SafetySetup safety_setup(const std::map<std::string, std::string>& overrides) {
   return s;
 }
 
+/// The `faults.*` keys: injected faults (LocomotionController::inject_infeasible_qps).
+struct FaultSetup {
+  long infeasible_qp_first_update = 0;
+  long infeasible_qp_updates = 0;
+};
+
+FaultSetup fault_setup(const std::map<std::string, std::string>& overrides) {
+  FaultSetup f;
+  auto count = [](const std::string& key, const std::string& text) {
+    std::size_t used = 0;
+    double v = -1.0;
+    try {
+      v = std::stod(text, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != text.size() || !(v >= 0.0) || v != std::floor(v) || v > 1e15)
+      throw ControllerConfigError(key, "expected an integer >= 0, got '" + text + "'");
+    return static_cast<long>(v);
+  };
+  for (const auto& [key, value] : overrides) {
+    if (key.rfind("faults.", 0) != 0) continue;
+    if (key == "faults.infeasible_qp_updates") f.infeasible_qp_updates = count(key, value);
+    else if (key == "faults.infeasible_qp_first_update") f.infeasible_qp_first_update = count(key, value);
+    else
+      throw ControllerConfigError(key, "unknown fault-injection setting; known: faults.infeasible_qp_updates, "
+                                       "faults.infeasible_qp_first_update");
+  }
+  return f;
+}
+
 }  // namespace
 
 std::unique_ptr<Controller> make_controller(const ControllerSetup& setup) {
@@ -98,8 +129,10 @@ std::unique_ptr<Controller> make_controller(const ControllerSetup& setup) {
   // Every other key overrides config/controller.yaml (dotted path, e.g. mpc.alpha).
   std::map<std::string, std::string> locomotion_overrides;
   for (const auto& [key, value] : setup.overrides)
-    if (key.rfind("standup.", 0) != 0 && key.rfind("safety.", 0) != 0) locomotion_overrides[key] = value;
+    if (key.rfind("standup.", 0) != 0 && key.rfind("safety.", 0) != 0 && key.rfind("faults.", 0) != 0)
+      locomotion_overrides[key] = value;
   const SafetySetup safety = safety_setup(setup.overrides);
+  const FaultSetup faults = fault_setup(setup.overrides);
   ControllerConfig config;
   try {
     config = load_controller_config(setup.config_dir, locomotion_overrides);
@@ -109,6 +142,8 @@ std::unique_ptr<Controller> make_controller(const ControllerSetup& setup) {
   }
   auto locomotion = std::make_unique<LocomotionController>(*setup.robot, config, std::move(standup));
   locomotion->set_mpc_time_budget_us(safety.mpc_time_budget_us);
+  if (faults.infeasible_qp_updates > 0)
+    locomotion->inject_infeasible_qps(faults.infeasible_qp_first_update, faults.infeasible_qp_updates);
   if (!safety.enabled) return locomotion;
   return std::make_unique<SafetyGuard>(*setup.robot, safety.params, std::move(locomotion));
 }

@@ -48,6 +48,9 @@ class ControllerConfigError : public std::runtime_error {
 /// standup.duration_s, standup.kp_Nm_per_rad, standup.kd_Nms_per_rad, standup.weight_feedforward,
 /// safety.* (the safety guard that wraps the controller, src/cmpc/control/safety.hpp), and any
 /// dotted key of config/controller.yaml (e.g. mpc.alpha, leg_control.swing_natural_frequency_hz).
+/// Fault injection (tests, demonstrations): faults.infeasible_qp_updates (how many MPC updates
+/// get an infeasible QP) and faults.infeasible_qp_first_update (from which update on, 0-based;
+/// default 0), see LocomotionController::inject_infeasible_qps.
 std::unique_ptr<Controller> make_controller(const ControllerSetup& setup);
 
 }  // namespace cmpc

@@ -72,6 +72,7 @@ struct ControllerTelemetry {
   double mpc_solve_us = 0.0;   ///< last MPC update time (0 on ticks without an update)
   bool mpc_solved_this_tick = false;
   int mpc_status = 0;          ///< MpcStatus of the latest update (0 ok)
+  int mpc_qp_status = 0;       ///< QpStatus of the latest update's QP (0 optimal, 1 infeasible, 2 iteration limit)
   bool mpc_fault = false;      ///< the latest update failed or overran: the previous plan, shifted, is used
   int mpc_consecutive_faults = 0;  ///< failed or overrun updates in a row (0 after a good one)
   int mpc_overruns = 0;        ///< updates slower than their time budget, since the start

@@ -212,6 +212,10 @@ void LocomotionController::run_mpc(const BodyState& state) {
   }
   build_mpc_input(gait, scheduler_.phase(), gait.horizon_steps, dt, config_.mpc.gravity_mps2, plan, mpc_input_);
   mpc_input_.warm_start_shift_steps = std::max(0, static_cast<int>(std::lround(time_since_mpc_s_ / dt)));
+  if (infeasible_first_update_ >= 0 && mpc_updates_ >= infeasible_first_update_ &&
+      mpc_updates_ - infeasible_first_update_ < infeasible_updates_)
+    mpc.make_next_qp_infeasible();
+  ++mpc_updates_;
   const MpcOutput& out = mpc.update(mpc_input_);
   mpc_gait_ = gid;
   mpc_solve_us_ = out.info.total_us;
@@ -221,6 +225,7 @@ void LocomotionController::run_mpc(const BodyState& state) {
       mpc_time_budget_us_ > 0.0 ? mpc_time_budget_us_ : config_.locomotion.mpc_update_period_s * 1e6;
   const bool overrun = out.info.total_us > budget_us;
   mpc_status_ = static_cast<int>(out.info.status);
+  mpc_qp_status_ = static_cast<int>(out.info.qp_status);
   mpc_qp_failures_ += solved ? 0 : 1;
   mpc_overruns_ += overrun ? 1 : 0;
   // Without an explicit budget an overrun is only counted: simulated time waits for the solve,
@@ -302,6 +307,7 @@ void LocomotionController::fill_telemetry(const BodyState& state, ControllerTele
   t.mpc_solved_this_tick = mpc_ran_;
   t.mpc_solve_us = mpc_ran_ ? mpc_solve_us_ : 0.0;
   t.mpc_status = mpc_status_;
+  t.mpc_qp_status = mpc_qp_status_;
   t.mpc_fault = mpc_fault_;
   t.mpc_consecutive_faults = mpc_consecutive_faults_;
   t.mpc_overruns = mpc_overruns_;

@@ -52,6 +52,15 @@ class LocomotionController final : public Controller {
   /// a failed one (the previous plan, shifted, is used). 0 (the default): overruns of the MPC
   /// update period are only counted (in simulation the clock waits for the solve).
   void set_mpc_time_budget_us(double budget_us) { mpc_time_budget_us_ = budget_us; }
+  /// Fault injection (tests, `faults.infeasible_qp_*` controller overrides): the QPs of `count`
+  /// MPC updates, from update number `first_update` on (0-based, as mpc_updates() counts), are
+  /// made infeasible (ConvexMpc::make_next_qp_infeasible), so the solver reports kInfeasible.
+  void inject_infeasible_qps(long first_update, long count) {
+    infeasible_first_update_ = first_update;
+    infeasible_updates_ = count;
+  }
+  /// MPC updates run so far.
+  long mpc_updates() const { return mpc_updates_; }
 
  private:
   void begin_locomotion(const BodyState& state);
@@ -96,7 +105,9 @@ class LocomotionController final : public Controller {
   double mpc_time_budget_us_ = 0.0;
   int mpc_status_ = 0;
   bool mpc_fault_ = false;
-  int mpc_consecutive_faults_ = 0, mpc_overruns_ = 0, mpc_qp_failures_ = 0;
+  int mpc_consecutive_faults_ = 0, mpc_overruns_ = 0, mpc_qp_failures_ = 0, mpc_qp_status_ = 0;
+  long mpc_updates_ = 0;
+  long infeasible_first_update_ = -1, infeasible_updates_ = 0;  ///< fault injection
 };
 
 }  // namespace cmpc

@@ -137,6 +137,11 @@ const MpcOutput& ConvexMpc::update(const MpcInput& in) {
     out_.info.total_us = elapsed_us(t0, Clock::now());
     return out_;
   }
+  if (make_infeasible_) {
+    qp_.lb[0] = -2.0;  // row 0 is the first stance foot's f_min <= fz <= f_max (condense.cpp)
+    qp_.ub[0] = -1.0;
+    make_infeasible_ = false;
+  }
   const bool warm = params_.warm_start && have_previous_;
   if (warm) build_warm_start(in.warm_start_shift_steps);
   const QpInfo qi = solver_.solve(qp_, U_.head(n), warm ? std::span<const std::int8_t>(warm_.data(), m)

@@ -81,6 +81,11 @@ class ConvexMpc {
   const MpcOutput& last_output() const { return out_; }
   /// Forget the previous working set (the next update starts cold).
   void reset_warm_start();
+  /// Fault injection (tests, `faults.*` controller overrides): the next update that has a QP gets
+  /// an infeasible one, so the solver's own infeasibility path runs: the first stance foot's
+  /// normal-force row is bounded to [-2, -1] N, which its friction rows (|f_xy| <= mu f_z, so
+  /// f_z >= 0) contradict. Allocation-free, like update().
+  void make_next_qp_infeasible() { make_infeasible_ = true; }
 
  private:
   bool input_is_finite(const MpcInput& input) const;
@@ -99,6 +104,7 @@ class ConvexMpc {
   std::array<std::int8_t, kMaxHorizon * kNumLegs * kRowsPerFoot> warm_{};     ///< per QP row
   std::array<std::int8_t, kMaxHorizon * kNumLegs * kRowsPerFoot> previous_{}; ///< [step][leg][row]
   bool have_previous_ = false;
+  bool make_infeasible_ = false;
   MpcOutput out_;
 };
 
