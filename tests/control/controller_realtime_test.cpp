@@ -1,8 +1,12 @@
-// Real-time safety of the 1 kHz loop: no heap allocation inside LocomotionController::tick()
-// (stand-up, stand, trot, MPC updates, gait changes), and finite torques within limits.
+// Real-time safety of the 1 kHz loop: no heap allocation (operator new or the C allocator) inside
+// a controller tick (stand-up, stand, trot, MPC updates, gait changes), with ground truth and on
+// the real sensor path (the Kalman estimator), and finite torques within limits.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "cmpc/control/controller_config.hpp"
+#include "cmpc/control/controller_factory.hpp"
 #include "cmpc/control/locomotion_controller.hpp"
 #include "cmpc/control/standup.hpp"
 #include "cmpc/mpc/convex_mpc.hpp"
@@ -14,19 +18,49 @@ namespace {
 
 const std::string kSource = CMPC_SOURCE_DIR;
 
-TEST(ControllerRealtime, NoAllocationInTenThousandTicksOfATrot) {
-  const RobotModel robot = load_robot_model(kSource + "/robots/cheetah3.yaml");
-  const ControllerConfig config = load_controller_config(kSource + "/config");
+// The counter itself: operator new and the C allocator (Eigen's dynamic matrices) are seen.
+TEST(ControllerRealtime, AllocationCounterSeesNewMallocAndEigen) {
+  test::AllocationCounter counter;
+  int* volatile p3 = new int(3);  // volatile: the new/delete pair cannot be elided
+  delete p3;
+  EXPECT_EQ(counter.count(), 1);
+  if (!test::AllocationCounter::counts_malloc())
+    GTEST_SKIP() << "AddressSanitizer owns malloc: only operator new is counted in this build";
+  const long before = counter.malloc_count();
+  {
+    Eigen::VectorXd v(100);
+    v.setOnes();
+    EXPECT_EQ(v.sum(), 100.0);
+  }
+  void* p = std::calloc(4, 8);
+  p = std::realloc(p, 64);
+  std::free(p);
+  void* q = nullptr;
+  EXPECT_EQ(posix_memalign(&q, 64, 128), 0);
+  std::free(q);
+  EXPECT_EQ(counter.malloc_count() - before, 4);
+  counter.pause();
+  std::free(std::malloc(8));
+  EXPECT_EQ(counter.malloc_count() - before, 4);
+}
+
+struct TrotCounts {
+  long news = 0, mallocs = 0;
+  int mpc_updates = 0;
+  double distance_m = 0.0;
+};
+
+/// 12,000 ticks from lying: stand-up, stand, trot at 1 m/s, a turn, a change to the flying
+/// trot; allocations are counted inside controller.tick only, over the last 10,000 ticks.
+void counted_trot(Controller& controller, const RobotModel& robot, bool pass_ground_truth, TrotCounts& out) {
   sim::SimulationOptions options;
   options.initial_lying = true;
   sim::Simulation simulation(robot, options);
-  LocomotionController controller(robot, config, std::make_unique<StandupController>(robot, StandupParams{}));
   SensorReadings sensors;
   BodyState truth;
   JointTorques torques;
   ControllerTelemetry telemetry;
   OperatorCommand command;
-  int mpc_updates = 0;
   test::AllocationCounter counter;
   counter.pause();
   for (int i = 0; i < 12000; ++i) {
@@ -38,17 +72,48 @@ TEST(ControllerRealtime, NoAllocationInTenThousandTicksOfATrot) {
     simulation.true_state(truth);
     const bool counted = i >= 2000;  // the last 10,000 ticks: stand, trot, turn, gait change
     if (counted) counter.resume();
-    controller.tick(sensors, &truth, command, torques, telemetry);
+    controller.tick(sensors, pass_ground_truth ? &truth : nullptr, command, torques, telemetry);
     if (counted) counter.pause();
-    if (counted && telemetry.mpc_solved_this_tick) ++mpc_updates;
+    if (counted && telemetry.mpc_solved_this_tick) ++out.mpc_updates;
     ASSERT_TRUE(torques.tau_Nm.allFinite()) << "t = " << t;
     ASSERT_LE(torques.tau_Nm.cwiseAbs().maxCoeff(), robot.joint_torque_limit_Nm + 1e-9);
+    ASSERT_FALSE(telemetry.safe_mode) << "t = " << t;
     simulation.set_torques(torques.tau_Nm);
     ASSERT_EQ(simulation.tick(), sim::TickStatus::kOk);
   }
-  EXPECT_EQ(counter.count(), 0);
-  EXPECT_GT(mpc_updates, 400);           // the MPC really ran inside the counted ticks
-  EXPECT_GT(truth.p_world_m.head<2>().norm(), 3.0);  // and the robot really trotted
+  out.news = counter.count();
+  out.mallocs = counter.malloc_count();
+  out.distance_m = truth.p_world_m.head<2>().norm();
+}
+
+TEST(ControllerRealtime, NoAllocationInTenThousandTicksOfATrot) {
+  const RobotModel robot = load_robot_model(kSource + "/robots/cheetah3.yaml");
+  const ControllerConfig config = load_controller_config(kSource + "/config");
+  LocomotionController controller(robot, config, std::make_unique<StandupController>(robot, StandupParams{}));
+  TrotCounts c;
+  counted_trot(controller, robot, true, c);
+  EXPECT_EQ(c.news, 0);
+  EXPECT_EQ(c.mallocs, 0);
+  EXPECT_GT(c.mpc_updates, 400);  // the MPC really ran inside the counted ticks
+  EXPECT_GT(c.distance_m, 3.0);   // and the robot really trotted
+}
+
+// The controller a scenario runs (make_controller: safety guard, locomotion, stand-up) on the
+// real sensor path (`estimator: kalman`: no ground truth, the state estimator runs every tick).
+TEST(ControllerRealtime, NoAllocationInTenThousandTicksOfATrotWithTheKalmanEstimator) {
+  const RobotModel robot = load_robot_model(kSource + "/robots/cheetah3.yaml");
+  ControllerSetup setup;
+  setup.robot = &robot;
+  setup.config_dir = kSource + "/config";
+  setup.estimator = EstimatorChoice::kKalman;
+  setup.starts_lying = true;
+  std::unique_ptr<Controller> controller = make_controller(setup);
+  TrotCounts c;
+  counted_trot(*controller, robot, false, c);
+  EXPECT_EQ(c.news, 0);
+  EXPECT_EQ(c.mallocs, 0) << (test::AllocationCounter::counts_malloc() ? "" : "(not counted under ASan)");
+  EXPECT_GT(c.mpc_updates, 400);
+  EXPECT_GT(c.distance_m, 3.0);
 }
 
 TEST(ControllerRealtime, MpcUpdateDoesNotAllocate) {
