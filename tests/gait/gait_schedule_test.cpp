@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
+#include <string>
+#include <utility>
+
 #include "cmpc/gait/gait_schedule.hpp"
 
 namespace cmpc {
@@ -68,6 +72,68 @@ TEST(GaitSchedule, ContactTablesPerGait) {
   const GaitParams& stand = g[static_cast<int>(GaitId::kStand)];
   contact_table(stand, 0.37, stand.horizon_steps, stand.mpc_dt_s(), t);
   for (int n = 0; n < 10; ++n) EXPECT_TRUE(t[n][0] && t[n][1] && t[n][2] && t[n][3]);
+}
+
+// The expected table straight from config/gaits.yaml (not through GaitParams): step n's contact
+// is the leg's state at the step's middle, phase0 + (n + 1/2) dt / period; a leg is in stance for
+// the first stance_fraction of its own cycle, which starts at its offset.
+ContactTable expected_table(const std::string& gait_name, double phase0) {
+  const YAML::Node g = YAML::LoadFile(std::string(CMPC_SOURCE_DIR) + "/config/gaits.yaml")["gaits"][gait_name];
+  const double period = g["period_s"].as<double>();
+  const int steps = g["horizon_steps"].as<int>();
+  const double dt = period / steps;
+  ContactTable t{};
+  for (int n = 0; n < steps; ++n) {
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const double local = std::fmod(phase0 + (n + 0.5) * dt / period - g["offsets"][leg].as<double>() + 2.0, 1.0);
+      t[n][leg] = local < g["stance_fractions"][leg].as<double>();
+    }
+  }
+  return t;
+}
+
+std::string row(const ContactTable& t, int leg, int steps) {
+  std::string r;
+  for (int n = 0; n < steps; ++n) r += t[n][leg] ? '1' : '0';
+  return r;
+}
+
+TEST(GaitSchedule, ContactTablesOfTheFlyingTrotAndTheGallop) {
+  const GaitTable g = load_gaits();
+  ContactTable t{};
+  // flying trot (0.3 s, 10 steps of 30 ms, offsets 0/0.5/0.5/0, stance 0.4): diagonal pairs,
+  // each in stance for 4 of 10 steps, with a flight step after each pair (steps 4 and 9)
+  const GaitParams& flying = g[static_cast<int>(GaitId::kFlyingTrot)];
+  contact_table(flying, 0.0, flying.horizon_steps, flying.mpc_dt_s(), t);
+  EXPECT_EQ(row(t, 0, 10), "1111000000");  // FR
+  EXPECT_EQ(row(t, 1, 10), "0000011110");  // FL
+  EXPECT_EQ(row(t, 2, 10), "0000011110");  // HR
+  EXPECT_EQ(row(t, 3, 10), "1111000000");  // HL
+  int flight = 0;
+  for (int n = 0; n < 10; ++n) flight += !t[n][0] && !t[n][1] && !t[n][2] && !t[n][3];
+  EXPECT_EQ(flight, 2);
+  // gallop (0.3 s, 10 steps, offsets 0/0.2/0.7/0.9, stance 0.4): the rotary sequence FR, FL, HR, HL
+  const GaitParams& gallop = g[static_cast<int>(GaitId::kGallop)];
+  contact_table(gallop, 0.0, gallop.horizon_steps, gallop.mpc_dt_s(), t);
+  EXPECT_EQ(row(t, 0, 10), "1111000000");  // FR touches down at phase 0
+  EXPECT_EQ(row(t, 1, 10), "0011110000");  // FL at 0.2
+  EXPECT_EQ(row(t, 2, 10), "1000000111");  // HR at 0.7 (its stance wraps into the next cycle)
+  EXPECT_EQ(row(t, 3, 10), "1110000001");  // HL at 0.9
+  for (int n = 0; n < 10; ++n)  // one gathered flight, after FL lifts off and before HR lands
+    EXPECT_EQ(t[n][0] + t[n][1] + t[n][2] + t[n][3] == 0, n == 6) << "step " << n;
+  // and from every start phase, both agree with the table computed from the YAML
+  for (const auto& [name, id] : {std::pair<std::string, GaitId>{"flying_trot", GaitId::kFlyingTrot},
+                                 std::pair<std::string, GaitId>{"gallop", GaitId::kGallop}}) {
+    const GaitParams& gait = g[static_cast<int>(id)];
+    for (int k = 0; k < 40; ++k) {
+      const double phase0 = k / 40.0 + 0.001;
+      contact_table(gait, phase0, gait.horizon_steps, gait.mpc_dt_s(), t);
+      const ContactTable want = expected_table(name, phase0);
+      for (int n = 0; n < gait.horizon_steps; ++n)
+        for (int leg = 0; leg < kNumLegs; ++leg)
+          EXPECT_EQ(t[n][leg], want[n][leg]) << name << " phase " << phase0 << " step " << n << " leg " << leg;
+    }
+  }
 }
 
 TEST(GaitSchedule, LegPhaseTiming) {
