@@ -61,16 +61,41 @@ TEST(ConvexMpcSolvers, UpdateDoesNotAllocate) {
       std::mt19937 rng(3);
       std::vector<MpcInput> inputs;
       for (int i = 0; i < 20; ++i) inputs.push_back(random_input(p, rng));
-      long allocations = 0;
+      long allocations = 0, mallocs = 0;
       int ok = 0;
       {
         test::AllocationCounter counter;
         for (const MpcInput& in : inputs) ok += mpc.update(in).info.status == MpcStatus::kOk;
         allocations = counter.count();
+        mallocs = counter.malloc_count();
       }
       EXPECT_EQ(allocations, 0) << "solver " << static_cast<int>(kind) << " horizon " << horizon;
+      EXPECT_EQ(mallocs, 0) << "solver " << static_cast<int>(kind) << " horizon " << horizon;
       EXPECT_GE(ok, 18);
     }
+  }
+}
+
+// The fault-injection hook makes a real infeasible QP: every backend reports kInfeasible (not an
+// iteration limit), the forces are zero, and the next update is back to normal.
+TEST(ConvexMpcSolvers, ForcedInfeasibleQpIsReportedByEverySolver) {
+  for (QpSolverKind kind : {QpSolverKind::kLeastDistance, QpSolverKind::kDualActiveSet, QpSolverKind::kInteriorPoint}) {
+    const MpcParams p = params_with(kind, 10);
+    ConvexMpc mpc(p);
+    std::mt19937 rng(5);
+    int checked = 0;
+    for (int i = 0; i < 10; ++i) {
+      const MpcInput in = random_input(p, rng);
+      if (mpc.update(in).info.status != MpcStatus::kOk) continue;  // warm: the hook meets a warm start
+      mpc.make_next_qp_infeasible();
+      const MpcSolveInfo bad = mpc.update(in).info;
+      EXPECT_EQ(bad.status, MpcStatus::kQpFailed) << qp_solver_name(kind);
+      EXPECT_EQ(bad.qp_status, QpStatus::kInfeasible) << qp_solver_name(kind);
+      for (const Vec3& f : mpc.last_output().f_world_N) EXPECT_TRUE(f.isZero());
+      EXPECT_EQ(mpc.update(in).info.status, MpcStatus::kOk) << qp_solver_name(kind) << ": the hook is one-shot";
+      ++checked;
+    }
+    EXPECT_GE(checked, 5) << qp_solver_name(kind);
   }
 }
 
