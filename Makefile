@@ -58,12 +58,15 @@ sanitize: deps
 	bash tests/cli/rel_faults.sh $(SANITIZE_DIR)/cmpc
 
 # libFuzzer (clang): FUZZ_SECONDS per target, from the seed corpus in fuzz/corpus/<target>/.
+# Strict (CMPC_FUZZ_STRICT=1): an exception other than YamlError escaping the scenario loader, or a
+# yaml-cpp exception only its last resort translated, is a finding too (FUZZ_STRICT=0 to relax).
+FUZZ_STRICT ?= 1
 fuzz: deps
 	cmake -S . -B $(FUZZ_DIR) $(DEBUG_O1) -DCMAKE_CXX_COMPILER=clang++ -DCMPC_FUZZ=ON
 	cmake --build $(FUZZ_DIR) -j $(JOBS) --target $(addprefix fuzz_,$(FUZZ_TARGETS))
 	for t in $(FUZZ_TARGETS); do \
 	  mkdir -p $(FUZZ_DIR)/corpus/$$t && \
-	  $(FUZZ_DIR)/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+	  CMPC_FUZZ_STRICT=$(FUZZ_STRICT) $(FUZZ_DIR)/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
 	    $(FUZZ_DIR)/corpus/$$t fuzz/corpus/$$t || exit 1; \
 	done
 
