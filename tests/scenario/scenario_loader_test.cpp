@@ -154,6 +154,24 @@ TEST(ScenarioLoader, NonScalarKeyNamesTheLineAndField) {
       << error(command);
 }
 
+// With several controller overrides, a bad one is named, not the first in order.
+TEST(ScenarioLoader, BadOverrideAmongSeveralIsNamed) {
+  const std::string path = write_temp("cmpc_two_overrides.yaml",
+                                      "name: x\nduration_s: 1\ncontroller_overrides:\n  footholds: {centripetal_gain: 1.0}\n"
+                                      "  mpc: {weights: \"{[1]: 2}\"}\n");
+  std::string field = "no error", message;
+  try {
+    RunOptions o;
+    o.out_dir = (std::filesystem::temp_directory_path() / "cmpc_bad_out").string();
+    run_scenario(load_scenario(path), o);
+  } catch (const YamlError& e) {
+    field = e.field();
+    message = e.what();
+  }
+  EXPECT_EQ(field, "controller_overrides.mpc.weights") << message;
+  EXPECT_NE(message.find("expected a name as the key (theta, p, omega or v)"), std::string::npos) << message;
+}
+
 // A yaml-cpp exception that a reader failed to prevent still becomes bad input in the right file.
 TEST(ScenarioLoader, EscapedYamlExceptionsBecomeYamlErrors) {
   const YAML::Node list = YAML::Load("[1, 2]");

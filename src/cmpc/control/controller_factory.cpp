@@ -137,8 +137,16 @@ std::unique_ptr<Controller> make_controller(const ControllerSetup& setup) {
   try {
     config = load_controller_config(setup.config_dir, locomotion_overrides);
   } catch (const std::invalid_argument& e) {
-    const std::string key = locomotion_overrides.empty() ? std::string("config") : locomotion_overrides.begin()->first;
-    throw ControllerConfigError(key, e.what());
+    // the override the message names (the loader's messages give the dotted path), else the first
+    std::string key = locomotion_overrides.empty() ? std::string("config") : locomotion_overrides.begin()->first;
+    const std::string what = e.what();
+    for (const auto& [k, v] : locomotion_overrides) {
+      if (what.find(k) != std::string::npos) {
+        key = k;
+        break;
+      }
+    }
+    throw ControllerConfigError(key, what);
   }
   auto locomotion = std::make_unique<LocomotionController>(*setup.robot, config, std::move(standup));
   locomotion->set_mpc_time_budget_us(safety.mpc_time_budget_us);
