@@ -1,25 +1,18 @@
-# wip: not robust yet. Debris seeds 1-20 (`--set terrain.features[1].seed=N`): kalman passes
-# 15/20 (fails 9, 14: falls on the last steps down, 11.4-11.6 s; 5: a fall at 12.6 s; 16: a fall
-# on the first steps, 7.0 s; 17: max pitch 51 deg); ground truth passes 18/20 (19, 20 fall on the
-# way down). The committed seed 3 passes with both.
-# With debris seed 3 and the sensor-noise seed varied (`--seed N`, 1-20) kalman passes 9/20
-# (seeds 21-40: 6/20) and ground truth 12/20: the descent is sensitive to small perturbations, so
-# a pass on one seed says little. (Before the estimator ignored feet pushing on nothing: kalman
-# 13/20 debris, 4/20 noise, 4/20 noise seeds 21-40.)
-# Tried without gain (kalman, both sweeps): late-contact reach speed 1.0-1.5 m/s, max late reach
-# 0.25 m, pitch_follows_slope 0.5 or 0, footholds_follow_slope 0.5 (all worse).
-# Why the reach settings do nothing: on the way down a foot aimed at the felt (upper) ground is
-# declared down in the air by the near-ground rule, loses contact 10 ms later and is declared down
-# again on the next tick (it is still near the believed ground), so it cycles 10 ms stance push /
-# 1 ms reach until it lands. That push is what gets the foot down in time: letting only a felt
-# touch-down land a foot that lost contact gives 0-1/20 (debris) even with a 1.5-3 m/s reach, 0-3/20
-# when only while descending. Also worse (debris / noise): a late foot reaching under this swing's
-# foothold instead of the next one's (0/20, 1/20); ground height from force-confirmed feet only
-# (7/20, 5/20); estimator trusting only feet whose observer force is above threshold (7/20, 10/20;
-# latched per stance 8/20, 5/20); slowing down while a foot is lost (misses min_x). A swing that
-# begins with the foot still in the air starts from a stale lift-off point (a real bug), but
-# fixing it changes no run: with the cycle above the foot is always "down" when a swing begins.
-# Pass patterns reshuffle by several seeds under small changes; 20 seeds barely resolve a change.
+# The paper's stair test (Sec. V-C): flying trot up 4 full-size steps and down again, 15 pieces
+# of debris, blind (the controller feels the steps through its feet; only the swing height is
+# raised, by command). The descent is the hard part: a front foot aimed at the last felt ground
+# must reach the next step down. Two things made it work: the pitch reference follows the felt
+# slope up to 20 deg, and on a descent steeper than that the COM is lowered so the front hips keep
+# the body height above the felt plane (locomotion.lower_on_descent; before it the front knees
+# straightened in the air one step above the ground).
+# Robustness, not only this seed (debris seed via `--set 'terrain.features[1].seed=N'`, sensor
+# noise via `--seed N`, N = 1-40 each): 69/80 runs hold every check below, 7/80 fall (most on the
+# last two steps down: a foot catches at lift-off and the trunk rolls); `cmpc sweep
+# scenarios/stairs_flying_trot.yaml --runs 100 --vary terrain_seed` (both seeds random): 93/100
+# survive (95% CI 86-97%), 90/100 hold every check. tests/cli/stairs_sweep.sh keeps a 20-run
+# sweep at 70% survival or more in `make test`. Before the two changes: 37% of the runs fell.
+# The paper's robot descended once in the two attempts that reached the top.
+# Pitch up to 40 deg is allowed: the stairs' own slope is 29.5 deg and the nose-down reference 20.
 name: stairs_flying_trot
 description: "Flying trot up 4 full-size steps (0.17 m rise, 0.30 m run) and down again, 15 pieces of debris, blind"
 robot: cheetah3
@@ -39,5 +32,5 @@ commands:
 expect:
   no_fall: true
   max_abs_roll_deg: 30
-  max_abs_pitch_deg: 35
+  max_abs_pitch_deg: 40
   min_x_m: 5.6

@@ -1,9 +1,14 @@
+# wip: a harder variant of scenarios/stairs_flying_trot.yaml (up only, larger loose debris of
+# 3-10 cm on and before the stairs, 0.6 m/s). With the Kalman estimator
+# (`--set estimator=kalman`) it passes on this seed, but `cmpc sweep scenarios/wip/stairs_debris.yaml
+# --runs 20 --vary terrain_seed --set estimator=kalman` survives 16/20; with ground truth this
+# seed falls. Kept out of make test until it is as robust as the main stairs scenario.
 name: stairs_debris
 description: "Flying trot up 4 full-size stairs (0.17 m x 0.30 m) blind, with 15 pieces of loose debris on and before them (paper Sec. V-B)"
 robot: cheetah3
 duration_s: 12
 seed: 1
-estimator: ground_truth
+estimator: kalman
 initial: lying
 terrain:
   friction: 0.8

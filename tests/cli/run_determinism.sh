@@ -29,5 +29,22 @@ solves="$(/usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]
 [ "$(head -1 "$out/a/mpc_times.csv")" = "t_s,mpc_solve_us" ] || { echo "FAIL: mpc_times.csv header"; fail=1; }
 [ "$rows" -gt 20 ] && [ "$rows" -eq "$solves" ] || { echo "FAIL: mpc_times.csv has $rows rows, summary counts $solves updates"; fail=1; }
 cmp -s "$out/a/log.csv" "$out/seed9/log.csv" && { echo "FAIL: another seed gives the same log (noise not seeded?)"; fail=1; }
+# Nothing may depend on what the heap held before (uninitialised memory): glibc's MALLOC_PERTURB_
+# fills every allocation with a given byte; the stairs (terrain, debris, the Kalman estimator)
+# must give the same log whatever the byte.
+for byte in 0 85 170; do
+  MALLOC_PERTURB_=$byte "$cmpc" run scenarios/stairs_flying_trot.yaml --out "$out/perturb$byte" --set duration_s=4 \
+    --log-hz 100 >/dev/null 2>&1
+done
+for byte in 85 170; do
+  cmp -s "$out/perturb0/log.csv" "$out/perturb$byte/log.csv" \
+    || { echo "FAIL: MALLOC_PERTURB_=$byte changes the log: uninitialised memory is read"; fail=1; }
+done
+# ... and a sweep's runs do not depend on which runs shared a worker before them
+sweep=(scenarios/stairs_flying_trot.yaml --runs 4 --vary terrain_seed --set duration_s=7)
+"$cmpc" sweep "${sweep[@]}" --jobs 1 --out "$out/sweep1" >/dev/null 2>&1
+"$cmpc" sweep "${sweep[@]}" --jobs 2 --out "$out/sweep2" >/dev/null 2>&1
+diff <(cut -d, -f1-23 "$out/sweep1/runs.csv") <(cut -d, -f1-23 "$out/sweep2/runs.csv") > /dev/null \
+  || { echo "FAIL: a sweep's runs differ between --jobs 1 and --jobs 2"; fail=1; }
 [ "$fail" -eq 0 ] && echo "logs are byte-identical across runs ($(wc -l < "$out/a/log.csv") rows, $rows MPC updates timed)"
 exit "$fail"
