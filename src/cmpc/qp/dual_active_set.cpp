@@ -17,9 +17,6 @@ constexpr double kPdTolerance = 1e-14;
 constexpr double kRatioTolerance = 1e-14;
 // C is handled row-compressed when at most this fraction of its entries is nonzero.
 constexpr double kSparseFraction = 0.25;
-// Refinement passes on the final working set when the recomputed residuals miss the tolerances.
-constexpr int kMaxRefinementPasses = 3;
-
 }  // namespace
 
 DualActiveSetSolver::DualActiveSetSolver(int max_variables, int max_constraints, const QpSettings& settings)
@@ -411,24 +408,17 @@ void DualActiveSetSolver::finish(const Eigen::Ref<const Eigen::MatrixXd>& H,
   // The stopping test saw the incrementally updated iterate; the residuals recomputed from the
   // data decide. Ill-conditioned problems get a few refinement passes on the final working set,
   // and a point that still misses the tolerances is not optimal (never a silent wrong answer).
-  if (info->status == QpStatus::kOptimal && kkt_tolerance_ratio(*info, settings_) > 1.0) {
-    double ratio = kkt_tolerance_ratio(*info, settings_);
-    for (int pass = 0; pass < kMaxRefinementPasses && ratio > 1.0; ++pass) {
-      x_saved_.head(n) = x_.head(n);
-      u_saved_.head(q_) = u_.head(q_);
-      refine_on_working_set(g, lb, ub);
-      evaluate(H, g, C, lb, ub, lambda, info);
-      const double refined = kkt_tolerance_ratio(*info, settings_);
-      if (!(refined < ratio)) {  // no progress (or NaN): keep the better point
+  dual_steps::refine_until_within_tolerance(
+      settings_, info,
+      [&] {
+        x_saved_.head(n) = x_.head(n);
+        u_saved_.head(q_) = u_.head(q_);
+      },
+      [&] {
         x_.head(n) = x_saved_.head(n);
         u_.head(q_) = u_saved_.head(q_);
-        evaluate(H, g, C, lb, ub, lambda, info);
-        break;
-      }
-      ratio = refined;
-    }
-    if (ratio > 1.0) info->status = QpStatus::kNumericalFailure;
-  }
+      },
+      [&] { refine_on_working_set(g, lb, ub); }, [&] { evaluate(H, g, C, lb, ub, lambda, info); });
   U = x_.head(n);
   info->active_constraints = q_;
 }

@@ -63,4 +63,32 @@ inline BlockingRow dual_ratio_test(int q, const double* lam, const double* r, co
   return blocking;
 }
 
+/// Refinement passes at most.
+inline constexpr int kMaxRefinementPasses = 3;
+
+/// After an optimal stop whose residuals, recomputed from the data, miss the tolerances: up to
+/// kMaxRefinementPasses refinement passes on the final working set, keeping the better point
+/// when a pass makes no progress; a point that still misses them is a numerical failure (never
+/// a silent wrong answer). `save` / `restore` keep and bring back the iterate, `refine` is one
+/// pass, `evaluate` recomputes the residuals into *info.
+template <class Save, class Restore, class Refine, class Evaluate>
+void refine_until_within_tolerance(const QpSettings& settings, QpInfo* info, Save save, Restore restore,
+                                   Refine refine, Evaluate evaluate) {
+  if (info->status != QpStatus::kOptimal) return;
+  double ratio = kkt_tolerance_ratio(*info, settings);
+  for (int pass = 0; pass < kMaxRefinementPasses && ratio > 1.0; ++pass) {
+    save();
+    refine();
+    evaluate();
+    const double refined = kkt_tolerance_ratio(*info, settings);
+    if (!(refined < ratio)) {  // no progress (or NaN): keep the better point
+      restore();
+      evaluate();
+      break;
+    }
+    ratio = refined;
+  }
+  if (ratio > 1.0) info->status = QpStatus::kNumericalFailure;
+}
+
 }  // namespace cmpc::dual_steps

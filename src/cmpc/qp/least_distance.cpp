@@ -20,10 +20,6 @@ constexpr double kRatioTolerance = 1e-14;
 constexpr int kCholeskyBlock = 24;
 constexpr int kCholeskyBlockSmall = 32;
 constexpr int kSmallCholesky = 64;
-// Refinement passes on the final working set when the recomputed residuals miss the tolerances
-// (each pass: two triangular solves with L, one with R, H x and C x; one pass usually suffices).
-constexpr int kMaxRefinementPasses = 3;
-
 // Unblocked left-looking Cholesky of a small diagonal block in place (lower). False when a
 // pivot is not positive (or not a number).
 bool cholesky_unblocked(Eigen::Ref<Eigen::MatrixXd> A) {
@@ -483,24 +479,17 @@ void LeastDistanceSolver::finish(const Eigen::Ref<const Eigen::MatrixXd>& H,
   // stops with rows violated by 1e-6 and more. Refinement on the final working set recovers the
   // accuracy; the MPC's well-conditioned QPs meet the tolerances at once and never pay for it.
   // A point that still misses them is not optimal (never a silent wrong answer).
-  if (info->status == QpStatus::kOptimal && kkt_tolerance_ratio(*info, settings_) > 1.0) {
-    double ratio = kkt_tolerance_ratio(*info, settings_);
-    for (int pass = 0; pass < kMaxRefinementPasses && ratio > 1.0; ++pass) {
-      x_saved_.head(n) = x_.head(n);
-      lam_saved_.head(q_) = lam_.head(q_);
-      refine_on_working_set(g, lb, ub);
-      evaluate(H, g, lb, ub, lambda, info);
-      const double refined = kkt_tolerance_ratio(*info, settings_);
-      if (!(refined < ratio)) {  // no progress (or NaN): keep the better point
+  dual_steps::refine_until_within_tolerance(
+      settings_, info,
+      [&] {
+        x_saved_.head(n) = x_.head(n);
+        lam_saved_.head(q_) = lam_.head(q_);
+      },
+      [&] {
         x_.head(n) = x_saved_.head(n);
         lam_.head(q_) = lam_saved_.head(q_);
-        evaluate(H, g, lb, ub, lambda, info);
-        break;
-      }
-      ratio = refined;
-    }
-    if (ratio > 1.0) info->status = QpStatus::kNumericalFailure;
-  }
+      },
+      [&] { refine_on_working_set(g, lb, ub); }, [&] { evaluate(H, g, lb, ub, lambda, info); });
   U = x_.head(n);
   info->active_constraints = q_;
 }
