@@ -2,7 +2,7 @@
 // message naming the file and field), never a crash, a sanitizer report or a hang. With
 // CMPC_FUZZ_STRICT=1 any other exception escaping the loader is reported as a finding too, and so
 // is a YamlError that only the loader's last-resort translation of a yaml-cpp exception produced
-// (its message has "(yaml-cpp: ": bad input, but a reader missed a check and names no field).
+// (YamlError::unchecked(): bad input, but a reader missed a check and names no field).
 #include <unistd.h>
 
 #include <cstdint>
@@ -30,7 +30,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)s;
   } catch (const cmpc::YamlError& e) {
     // the expected outcome for bad input
-    if (strict && std::string(e.what()).find("(yaml-cpp: ") != std::string::npos) {
+    // (flagged, not found in the text: the input's own keys are quoted in messages)
+    if (strict && e.unchecked()) {
       std::fprintf(stderr, "a yaml-cpp exception reached the loader's last resort: %s\n", e.what());
       std::abort();
     }

@@ -48,7 +48,8 @@ std::vector<std::string> mpc_case_names() {
 MpcCase load_mpc_case(const std::string& name_or_path, int horizon_override) {
   const bool is_path = name_or_path.size() > 5 && name_or_path.substr(name_or_path.size() - 5) == ".yaml";
   const std::string path = is_path ? name_or_path : kSourceDir + "/bench/cases/" + name_or_path + ".yaml";
-  if (!std::filesystem::exists(path)) throw std::invalid_argument(path + ": no such case file");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw std::invalid_argument(path + ": no such case file");
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);

@@ -55,11 +55,12 @@ std::string number(double x) {
 
 int write_plots(const std::string& dir, const PlotOptions& o) {
   namespace fs = std::filesystem;
-  if (!fs::is_directory(dir)) {
+  std::error_code ec;  // non-throwing forms: a name too long for the file system is bad input too
+  if (!fs::is_directory(dir, ec)) {
     std::cerr << "cmpc plot: bad input: " << dir << ": no such folder (a run's output folder, e.g. out/demo)\n";
     return kExitBadInput;
   }
-  if (!fs::is_regular_file(fs::path(dir) / "log.csv")) {
+  if (!fs::is_regular_file(fs::path(dir) / "log.csv", ec)) {
     std::cerr << "cmpc plot: bad input: " << (fs::path(dir) / "log.csv").string()
               << ": no such file (write it with `cmpc run SCENARIO --out " << dir << "`)\n";
     return kExitBadInput;

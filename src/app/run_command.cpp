@@ -161,13 +161,18 @@ constexpr const char* kMarkdownHeader =
 
 int run_suite(const std::string& dir, const std::string& markdown_path) {
   namespace fs = std::filesystem;
-  if (!fs::is_directory(dir)) {
+  std::error_code ec;  // non-throwing forms: an unreadable or too long name is bad input, not a crash
+  if (!fs::is_directory(dir, ec)) {
     std::cerr << "cmpc: bad input: " << dir << ": no such folder\n";
     return kExitBadInput;
   }
   std::vector<std::string> files;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path().string());
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    if (it->is_regular_file(ec) && it->path().extension() == ".yaml") files.push_back(it->path().string());
+  if (ec) {
+    std::cerr << "cmpc: bad input: " << dir << ": " << ec.message() << "\n";
+    return kExitBadInput;
+  }
   std::sort(files.begin(), files.end());
   if (files.empty()) {
     std::cerr << "cmpc: bad input: " << dir << ": no *.yaml scenario files\n";

@@ -177,7 +177,14 @@ int run_sweep_command(const SweepArgs& a) {
   sc::SweepOptions opt;
   opt.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   opt.out_dir = a.out_dir;
-  if (!opt.out_dir.empty()) std::filesystem::create_directories(opt.out_dir);
+  if (!opt.out_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(opt.out_dir, ec);
+    if (ec) {
+      std::cerr << "cmpc sweep: bad input: --out " << opt.out_dir << ": " << ec.message() << "\n";
+      return kExitBadInput;
+    }
+  }
   std::printf("cmpc sweep %s: runs %d-%d of %d (vary %s, seed %llu), %d jobs\n", base.name.c_str(), first, last - 1,
               spec.runs, sc::vary_name(spec.vary).c_str(), static_cast<unsigned long long>(spec.seed), opt.jobs);
   std::fflush(stdout);
@@ -234,7 +241,12 @@ int merge_command(const SweepArgs& a) {
   std::printf("cmpc sweep --merge: %zu slices of %s (vary %s, %d runs)\n", a.merge.size(), first->scenario_name.c_str(),
               sc::vary_name(first->spec.vary).c_str(), first->spec.runs);
   if (!a.out_dir.empty()) {
-    std::filesystem::create_directories(a.out_dir);
+    std::error_code ec;
+    std::filesystem::create_directories(a.out_dir, ec);
+    if (ec) {
+      std::cerr << "cmpc sweep --merge: bad input: --out " << a.out_dir << ": " << ec.message() << "\n";
+      return kExitBadInput;
+    }
     sc::SweepMeta meta = *first;
     meta.shard_index = 0;
     meta.shard_count = 1;

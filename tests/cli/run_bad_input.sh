@@ -33,6 +33,12 @@ check 2 'no such file' run no/such/scenario.yaml --out "$out/y"
 check 2 'tests/data/robots/non_scalar_key.yaml:4: field `[1, 2]`: expected a name as the key' \
   run scenarios/stand_up.yaml --out "$out/y" --set robot=../tests/data/robots/non_scalar_key.yaml
 check 2 'no such folder' suite no/such/folder
+# names longer than the file system allows (ENAMETOOLONG) are bad input too, not an escaping
+# std::filesystem error (found by the scenario-loader fuzzer)
+long_name="$(printf 'd%.0s' $(seq 300))"
+check 2 'no such folder' suite "$long_name"
+check 2 'no such folder' plot "$long_name"
+check 2 '--out' sweep scenarios/stand.yaml --runs 1 --out "$out/$long_name"
 check 2 '' run
 [ "$fail" -eq 0 ] && echo "all bad-input cases rejected with exit 2"
 exit "$fail"

@@ -181,6 +181,8 @@ TEST(ScenarioLoader, EscapedYamlExceptionsBecomeYamlErrors) {
   } catch (const YAML::Exception& e) {
     const YamlError err = yaml_error_from(e, "some/file.yaml");
     EXPECT_EQ(err.file(), "some/file.yaml");
+    EXPECT_TRUE(err.unchecked());  // the strict fuzzer's mark
+    EXPECT_FALSE(YamlError("f.yaml", "robot", "(yaml-cpp: quoted from the input)").unchecked());
     EXPECT_EQ(std::string(err.what()).rfind("some/file.yaml:1: unexpected YAML content (yaml-cpp: ", 0), 0u) << err.what();
   }
 }

@@ -39,7 +39,8 @@ int yaml_line(const YAML::Node& n) {
 }
 
 YAML::Node load_yaml_file(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw YamlError(path, "", "no such file");
+  std::error_code ec;  // the non-throwing form: a name too long for the file system is no such file too
+  if (!std::filesystem::is_regular_file(path, ec)) throw YamlError(path, "", "no such file");
   try {
     return YAML::LoadFile(path);
   } catch (const YAML::Exception& e) {
@@ -48,8 +49,9 @@ YAML::Node load_yaml_file(const std::string& path) {
 }
 
 YamlError yaml_error_from(const YAML::Exception& e, const std::string& file) {
-  return YamlError(file, "", "unexpected YAML content (yaml-cpp: " + e.msg + ")",
-                   e.mark.line >= 0 ? e.mark.line + 1 : -1);
+  YamlError error(file, "", "unexpected YAML content (yaml-cpp: " + e.msg + ")", e.mark.line >= 0 ? e.mark.line + 1 : -1);
+  error.unchecked_ = true;
+  return error;
 }
 
 std::string yaml_flow(const YAML::Node& n) {

@@ -19,17 +19,21 @@ class YamlError : public std::runtime_error {
   YamlError(const std::string& file, const std::string& field, const std::string& problem, int line = -1);
   const std::string& file() const { return file_; }
   const std::string& field() const { return field_; }
+  /// True for yaml_error_from's last-resort translation (no reader checked the input first).
+  bool unchecked() const { return unchecked_; }
 
  private:
+  friend YamlError yaml_error_from(const YAML::Exception& e, const std::string& file);
   std::string file_, field_;
+  bool unchecked_ = false;
 };
 
 /// Parses a YAML file; malformed YAML or a missing file become YamlError (field "" ).
 YAML::Node load_yaml_file(const std::string& path);
 
-/// A YAML exception that escaped a checked reader, as a YamlError naming the file and the line.
-/// Its message contains "(yaml-cpp: ", which the strict fuzzer (fuzz/) reports as a finding: every
-/// reader is meant to check its input and name the field before yaml-cpp has to.
+/// A YAML exception that escaped a checked reader, as a YamlError naming the file and the line,
+/// marked unchecked(): the strict fuzzer (fuzz/) reports it as a finding, since every reader is
+/// meant to check its input and name the field before yaml-cpp has to.
 YamlError yaml_error_from(const YAML::Exception& e, const std::string& file);
 
 /// The text of a mapping key: a YamlError unless it is a plain scalar, e.g. `[1, 2]: 3`, named by

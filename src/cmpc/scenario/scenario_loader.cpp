@@ -244,7 +244,8 @@ std::string resolve_robot(const YamlMap& root, const std::string& robot) {
     path = (fs::path(root.file()).parent_path() / robot).string();
   else
     path = repo_root() + "/robots/" + robot + ".yaml";
-  if (!fs::is_regular_file(path)) root.fail("robot", "no robot file " + path + " (expected robots/<name>.yaml)");
+  std::error_code ec;  // non-throwing: a name too long for the file system is no robot file either
+  if (!fs::is_regular_file(path, ec)) root.fail("robot", "no robot file " + path + " (expected robots/<name>.yaml)");
   return path;
 }
 
