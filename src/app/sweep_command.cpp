@@ -92,6 +92,15 @@ std::string describe_variant(const sc::Variant& v) {
 }
 
 /// Prints the survival rate, its interval and the worst cases; returns the exit code.
+/// Creates the --out folder (nothing to do when empty); false, with a message, when it cannot be.
+bool make_out_dir(const std::string& dir, const char* command) {
+  if (dir.empty()) return true;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) std::cerr << command << ": bad input: --out " << dir << ": " << ec.message() << "\n";
+  return !ec;
+}
+
 int report(const std::vector<sc::RunRecord>& records, int expected_runs, int worst, double min_survival) {
   int survived = 0, errors = 0, expect_passed = 0;
   double wall = 0.0;
@@ -177,14 +186,7 @@ int run_sweep_command(const SweepArgs& a) {
   sc::SweepOptions opt;
   opt.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   opt.out_dir = a.out_dir;
-  if (!opt.out_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(opt.out_dir, ec);
-    if (ec) {
-      std::cerr << "cmpc sweep: bad input: --out " << opt.out_dir << ": " << ec.message() << "\n";
-      return kExitBadInput;
-    }
-  }
+  if (!make_out_dir(opt.out_dir, "cmpc sweep")) return kExitBadInput;
   std::printf("cmpc sweep %s: runs %d-%d of %d (vary %s, seed %llu), %d jobs\n", base.name.c_str(), first, last - 1,
               spec.runs, sc::vary_name(spec.vary).c_str(), static_cast<unsigned long long>(spec.seed), opt.jobs);
   std::fflush(stdout);
@@ -241,12 +243,7 @@ int merge_command(const SweepArgs& a) {
   std::printf("cmpc sweep --merge: %zu slices of %s (vary %s, %d runs)\n", a.merge.size(), first->scenario_name.c_str(),
               sc::vary_name(first->spec.vary).c_str(), first->spec.runs);
   if (!a.out_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(a.out_dir, ec);
-    if (ec) {
-      std::cerr << "cmpc sweep --merge: bad input: --out " << a.out_dir << ": " << ec.message() << "\n";
-      return kExitBadInput;
-    }
+    if (!make_out_dir(a.out_dir, "cmpc sweep --merge")) return kExitBadInput;
     sc::SweepMeta meta = *first;
     meta.shard_index = 0;
     meta.shard_count = 1;

@@ -40,6 +40,13 @@ struct Loop {
     simulation.set_torques(torques.tau_Nm);
     ASSERT_EQ(simulation.tick(), sim::TickStatus::kOk);
   }
+  /// Stands, trots for 1 s in all, then ticks until an MPC update has run; returns the next tick.
+  int trot_to_fresh_plan(Controller& c) {
+    int i = 0;
+    for (; i < 1000; ++i) tick(c, i);  // stand, then trot
+    while (!telemetry.mpc_solved_this_tick) tick(c, i++);
+    return i;
+  }
   bool standing() {
     simulation.true_state(truth);
     return truth.p_world_m.z() > 0.35 && std::abs(truth.rpy_rad.x()) < 0.3 && std::abs(truth.rpy_rad.y()) < 0.3;
@@ -62,10 +69,7 @@ TEST(MpcFaults, OverrunsFollowThePreviousPlanShiftedInTime) {
   LocomotionController c(loop.robot, config, nullptr);
   const GaitParams& trot = config.gaits[static_cast<int>(GaitId::kTrot)];
   const double dt = trot.mpc_dt_s();
-  int i = 0;
-  for (; i < 1000; ++i) loop.tick(c, i);  // stand, then trot
-  // wait for a good update, and keep its plan
-  while (!loop.telemetry.mpc_solved_this_tick) loop.tick(c, i++);
+  int i = loop.trot_to_fresh_plan(c);  // a good update: keep its plan
   ASSERT_FALSE(loop.telemetry.mpc_fault);
   ASSERT_NE(c.last_mpc(), nullptr);
   const auto plan = c.last_mpc()->forces_world_N;
@@ -145,9 +149,7 @@ TEST(MpcFaults, InfeasibleQpFollowsThePreviousPlanShiftedInTime) {
   LocomotionController c(loop.robot, config, nullptr);
   const GaitParams& trot = config.gaits[static_cast<int>(GaitId::kTrot)];
   const double dt = trot.mpc_dt_s();
-  int i = 0;
-  for (; i < 1000; ++i) loop.tick(c, i);  // stand, then trot
-  while (!loop.telemetry.mpc_solved_this_tick) loop.tick(c, i++);
+  int i = loop.trot_to_fresh_plan(c);
   ASSERT_FALSE(loop.telemetry.mpc_fault);
   ASSERT_EQ(loop.telemetry.mpc_qp_failures, 0);
   const auto plan = c.last_mpc()->forces_world_N;
