@@ -6,6 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <thread>
+#include <vector>
+
 #include "cmpc/control/standup.hpp"
 #include "cmpc/robot/motor_model.hpp"
 #include "cmpc/scenario/scenario_loader.hpp"
@@ -157,6 +161,33 @@ TEST(MujocoHandlers, AnErrorThrowsWithItsMessageAndAWarningIsRecorded) {
   ASSERT_EQ(w.size(), 1u);
   EXPECT_EQ(w[0], "odd contact");
   EXPECT_TRUE(take_mujoco_warnings().empty());  // taken once
+}
+
+// Runs of `cmpc sweep --jobs N` step on threads of their own: a warning belongs to the thread (and
+// so the simulation) that raised it, never to a run on another thread.
+TEST(MujocoHandlers, AWarningStaysOnTheThreadThatRaisedIt) {
+  install_mujoco_handlers();
+  take_mujoco_warnings();
+  mju_warning("raised on the main thread");
+  std::vector<std::string> seen_by_other_thread{"not run"};
+  std::vector<std::string> other_sim_warnings{"not run"};
+  std::vector<std::string> other_threads_own;
+  std::thread other([&] {
+    seen_by_other_thread = take_mujoco_warnings();
+    Simulation sim(robot(), standing());  // a run on this thread takes its warnings on each tick
+    for (int k = 0; k < 10; ++k) sim.tick();
+    other_sim_warnings = sim.warnings();
+    mju_warning("raised on the other thread");
+    other_threads_own = take_mujoco_warnings();
+  });
+  other.join();
+  EXPECT_TRUE(seen_by_other_thread.empty());
+  EXPECT_TRUE(other_sim_warnings.empty()) << other_sim_warnings.front();
+  ASSERT_EQ(other_threads_own.size(), 1u);
+  EXPECT_EQ(other_threads_own[0], "raised on the other thread");
+  const std::vector<std::string> mine = take_mujoco_warnings();
+  ASSERT_EQ(mine.size(), 1u);
+  EXPECT_EQ(mine[0], "raised on the main thread");
 }
 
 TEST(MujocoHandlers, AnInvalidModelIsAnErrorNamingTheProblem) {

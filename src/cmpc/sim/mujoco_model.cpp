@@ -1,22 +1,20 @@
 #include "cmpc/sim/mujoco_model.hpp"
 
 #include <cstring>
-#include <mutex>
 
 namespace cmpc::sim {
 
 namespace {
 
-// MuJoCo's callbacks are process-wide by design (mju_user_*); the warning list is the one piece
-// of shared state this module keeps, guarded by a mutex.
-std::mutex g_warning_mutex;
-std::vector<std::string> g_warnings;
+// MuJoCo's callbacks are process-wide by design (mju_user_*), but MuJoCo calls them on the thread
+// that compiles or steps the model. The warning list is kept per thread, so runs stepping on their
+// own threads (`cmpc sweep --jobs N`) each take only their own warnings.
+thread_local std::vector<std::string> t_warnings;
 
 void on_error(const char* msg) { throw MujocoError(std::string("MuJoCo error: ") + msg); }
 
 void on_warning(const char* msg) {
-  std::lock_guard<std::mutex> lock(g_warning_mutex);
-  if (g_warnings.size() < 100) g_warnings.emplace_back(msg);
+  if (t_warnings.size() < 100) t_warnings.emplace_back(msg);
 }
 
 struct VfsDeleter {
@@ -34,9 +32,8 @@ void install_mujoco_handlers() {
 }
 
 std::vector<std::string> take_mujoco_warnings() {
-  std::lock_guard<std::mutex> lock(g_warning_mutex);
   std::vector<std::string> out;
-  out.swap(g_warnings);
+  out.swap(t_warnings);
   return out;
 }
 

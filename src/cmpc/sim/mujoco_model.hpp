@@ -1,7 +1,8 @@
 #pragma once
 // Loading MuJoCo models from in-memory MJCF (through a VFS) and MuJoCo's error channel:
 // mju_user_error throws cmpc::sim::MujocoError (so errors become exceptions, never exit(1) or a
-// read from stdin), mju_user_warning records the message (read with take_mujoco_warnings()).
+// read from stdin), mju_user_warning records the message for the calling thread (read with
+// take_mujoco_warnings() on that thread: a simulation steps on one thread and takes its own).
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -19,7 +20,8 @@ class MujocoError : public std::runtime_error {
 /// Installs the error and warning handlers (idempotent; called by load_model_from_xml).
 void install_mujoco_handlers();
 
-/// Warnings MuJoCo reported since the last call (and clears them).
+/// Warnings MuJoCo reported on this thread since the last call on it (and clears them). Another
+/// thread's warnings are never seen here.
 std::vector<std::string> take_mujoco_warnings();
 
 struct ModelDeleter {
