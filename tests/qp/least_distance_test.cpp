@@ -100,6 +100,27 @@ TEST(LeastDistance, CompressedRowsGiveTheDenseResult) {
   EXPECT_FALSE(small.assign(qp.C));
 }
 
+// A solver built for compressed rows only (the MPC's) reserves nothing for a dense C: it refuses
+// one, and gives the compressed rows the very result of a solver that accepts both forms.
+TEST(LeastDistance, CompressedOnlySolverRefusesADenseCAndGivesTheSameResult) {
+  std::mt19937 rng(13);
+  const TestQp qp = mpc_like_qp(20, 1e-3, rng);
+  LeastDistanceSolver both(qp.n(), qp.m()), compressed(qp.n(), qp.m(), QpSettings{}, ConstraintInput::kCompressed);
+  CompressedRows rows(qp.m(), 2 * qp.m());
+  ASSERT_TRUE(rows.assign(qp.C));
+  Eigen::VectorXd U1(qp.n()), U2(qp.n()), l1(qp.m()), l2(qp.m());
+  EXPECT_EQ(compressed.solve(qp.H, qp.g, qp.C, qp.lb, qp.ub, U2, l2).status, QpStatus::kInvalidInput);
+  ASSERT_EQ(both.solve(qp.H, qp.g, rows.view(), qp.lb, qp.ub, U1, l1).status, QpStatus::kOptimal);
+  ASSERT_EQ(compressed.solve(qp.H, qp.g, rows.view(), qp.lb, qp.ub, U2, l2).status, QpStatus::kOptimal);
+  EXPECT_EQ((U1 - U2).lpNorm<Eigen::Infinity>(), 0.0);
+  EXPECT_EQ((l1 - l2).lpNorm<Eigen::Infinity>(), 0.0);
+  // without constraint rows a dense C is nothing to store: accepted
+  Eigen::VectorXd U3(qp.n());
+  const Eigen::MatrixXd none(0, qp.n());
+  const Eigen::VectorXd empty(0);
+  EXPECT_EQ(compressed.solve(qp.H, qp.g, none, empty, empty, U3).status, QpStatus::kOptimal);
+}
+
 // The MPC's own QPs: `cmpc qp dump` writes each bench case's condensed QP with the MPC's solution
 // (now from the least-distance solver); the previous solver must find the same U.
 TEST(LeastDistance, BenchCaseQpsMatchThePreviousSolver) {

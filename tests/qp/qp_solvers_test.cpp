@@ -5,6 +5,7 @@
 
 #include <Eigen/Cholesky>
 
+#include <cmath>
 #include <random>
 #include <string>
 
@@ -298,6 +299,18 @@ TEST_P(BothSolvers, InvalidInputRejectedWithoutCrash) {
   bad = qp;
   bad.lb[1] = kInfBound;
   EXPECT_EQ(solve(10, 20, bad, 10, 20), QpStatus::kInvalidInput);
+}
+
+// The one positive-definiteness test of the three solvers, on hand-made factors.
+TEST(QpPositiveDefinite, PivotsRelativeToTheLargestDiagonal) {
+  const Eigen::Matrix2d H = Eigen::Vector2d(4.0, 1.0).asDiagonal();
+  Eigen::Matrix2d L = Eigen::Vector2d(2.0, 1.0).asDiagonal();
+  EXPECT_TRUE(cholesky_is_positive_definite(H, L));
+  L(1, 1) = 1e-7;  // pivot^2 = 1e-14 * max H_ii / 4: below the tolerance
+  EXPECT_FALSE(cholesky_is_positive_definite(H, L));
+  L(1, 1) = 3.0 * std::sqrt(kPositiveDefiniteTolerance);  // pivot^2 = 9/4 of the tolerance * max H_ii
+  EXPECT_TRUE(cholesky_is_positive_definite(H, L));
+  EXPECT_FALSE(cholesky_is_positive_definite(Eigen::Matrix2d::Zero(), L));  // max H_ii must be positive
 }
 
 TEST(QpKktCheck, DetectsWrongSolutions) {

@@ -36,6 +36,7 @@ TEST(QpAllocation, SolvesDoNotAllocate) {
   std::mt19937 rng(4);
   DualActiveSetSolver as(220, 440);
   LeastDistanceSolver ldp(220, 440);
+  LeastDistanceSolver ldp_compressed(220, 440, QpSettings{}, ConstraintInput::kCompressed);
   CompressedRows rows(440, 440 * 220);
   InteriorPointSolver ipm(220, 440);
   Eigen::VectorXd U(220), lambda(440);
@@ -73,6 +74,15 @@ TEST(QpAllocation, SolvesDoNotAllocate) {
       l3 = ldp.solve(qp.H, qp.g, rows.view(), qp.lb, qp.ub, Ub, lb, std::span<const std::int8_t>(warm.data(), 2 * n));
       ldp_count = counter.count();
     }
+    long compressed_count = 0;
+    QpInfo l4;
+    {
+      AllocationCounter counter;
+      l4 = ldp_compressed.solve(qp.H, qp.g, rows.view(), qp.lb, qp.ub, Ub, lb);
+      compressed_count = counter.count();
+    }
+    EXPECT_EQ(l4.status, QpStatus::kOptimal) << n;
+    EXPECT_EQ(compressed_count, 0) << "least distance, compressed only, n " << n;
     EXPECT_EQ(l1.status, QpStatus::kOptimal) << n;
     EXPECT_EQ(l2.status, QpStatus::kOptimal) << n;
     EXPECT_EQ(l3.status, QpStatus::kOptimal) << n;

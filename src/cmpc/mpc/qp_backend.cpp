@@ -12,7 +12,8 @@ QpBackend::QpBackend(QpSolverKind kind, int max_variables, int max_constraints, 
   QpSettings settings;
   settings.max_iterations = max_iterations;
   if (kind == QpSolverKind::kLeastDistance)
-    least_distance_ = std::make_unique<LeastDistanceSolver>(max_variables, max_constraints, settings);
+    least_distance_ = std::make_unique<LeastDistanceSolver>(max_variables, max_constraints, settings,
+                                                            ConstraintInput::kCompressed);
   else if (kind == QpSolverKind::kDualActiveSet)
     active_set_ = std::make_unique<DualActiveSetSolver>(max_variables, max_constraints, settings);
   else

@@ -11,8 +11,6 @@ namespace cmpc {
 
 namespace {
 
-// H is refused when min_i L_ii^2 < kPdTolerance * max_i H_ii (numerically not positive definite).
-constexpr double kPdTolerance = 1e-14;
 // Dual-direction entries below this (relative to max |r|) count as zero in the ratio test.
 constexpr double kRatioTolerance = 1e-14;
 // C is handled row-compressed when at most this fraction of its entries is nonzero.
@@ -45,10 +43,8 @@ DualActiveSetSolver::DualActiveSetSolver(int max_variables, int max_constraints,
       working_set_(max_m_),
       ignored_row_(max_m_),
       equality_row_(max_m_),
-      row_start_(max_m_ + 1),
-      row_fill_(max_m_),
-      col_index_(static_cast<std::size_t>(max_m_) * max_n_),
-      row_value_(static_cast<std::size_t>(max_m_) * max_n_) {}
+      // the compressed path is taken only for a C with at most kSparseFraction of its entries nonzero
+      sparse_C_(max_m_, static_cast<int>(kSparseFraction * static_cast<double>(max_m_) * max_n_)) {}
 
 QpInfo DualActiveSetSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
                                   const Eigen::Ref<const Eigen::VectorXd>& g,
@@ -130,10 +126,7 @@ bool DualActiveSetSolver::factorize(const Eigen::Ref<const Eigen::MatrixXd>& H) 
   Eigen::Ref<Eigen::MatrixXd> L(L_.topLeftCorner(n, n));
   L.triangularView<Eigen::Lower>() = H.triangularView<Eigen::Lower>();
   Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(L);  // in place, no allocation
-  if (llt.info() != Eigen::Success) return false;
-  const double max_h = H.diagonal().maxCoeff();
-  const double min_pivot = L.diagonal().minCoeff();
-  if (!(max_h > 0.0) || !(min_pivot * min_pivot >= kPdTolerance * max_h)) return false;
+  if (llt.info() != Eigen::Success || !cholesky_is_positive_definite(H, L)) return false;
   // J0 = L^-T = U^-1 with U = L' upper: column j is X(0:j-1, j) = -X(0:j-1, 0:j-1) U(0:j-1, j) / U(j, j),
   // one triangular matrix-vector product per column (faster than n triangular solves)
   auto J0 = J0_.topLeftCorner(n, n);
@@ -158,21 +151,10 @@ void DualActiveSetSolver::load_normal(const Eigen::Ref<const Eigen::MatrixXd>& C
 }
 
 void DualActiveSetSolver::build_sparse_rows(const Eigen::Ref<const Eigen::MatrixXd>& C) {
-  // compressed rows when C is sparse (friction rows of a condensed MPC touch 2-3 forces)
+  // compressed rows when C is sparse (friction rows of a condensed MPC touch 2-3 forces); a C
+  // denser than kSparseFraction of the largest one does not fit the storage and stays dense
   const int n = n_, m = m_;
-  std::fill_n(row_start_.begin(), m + 1, 0);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < m; ++i) row_start_[i + 1] += C(i, j) != 0.0;
-  for (int i = 0; i < m; ++i) row_start_[i + 1] += row_start_[i];
-  sparse_rows_ = row_start_[m] <= kSparseFraction * static_cast<double>(m) * n;
-  if (!sparse_rows_) return;
-  for (int i = 0; i < m; ++i) row_fill_[i] = row_start_[i];
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < m; ++i)
-      if (C(i, j) != 0.0) {
-        col_index_[row_fill_[i]] = j;
-        row_value_[row_fill_[i]++] = C(i, j);
-      }
+  sparse_rows_ = sparse_C_.assign(C) && sparse_C_.view().row_start[m] <= kSparseFraction * static_cast<double>(m) * n;
 }
 
 void DualActiveSetSolver::multiply_C(const Eigen::Ref<const Eigen::MatrixXd>& C) {
@@ -180,9 +162,10 @@ void DualActiveSetSolver::multiply_C(const Eigen::Ref<const Eigen::MatrixXd>& C)
     cx_.head(m_).noalias() = C * x_.head(n_);
     return;
   }
+  const CompressedRowsView rows = sparse_C_.view();
   for (int i = 0; i < m_; ++i) {
     double sum = 0.0;
-    for (int t = row_start_[i]; t < row_start_[i + 1]; ++t) sum += row_value_[t] * x_[col_index_[t]];
+    for (int t = rows.row_start[i]; t < rows.row_start[i + 1]; ++t) sum += rows.value[t] * x_[rows.col[t]];
     cx_[i] = sum;
   }
 }
@@ -193,8 +176,9 @@ void DualActiveSetSolver::compute_directions() {
   if (sparse_rows_) {  // J' n as a combination of the few rows of J the normal touches
     d_.head(n).setZero();
     const double sign = candidate_side_ > 0 ? -1.0 : 1.0;
-    for (int t = row_start_[candidate_row_]; t < row_start_[candidate_row_ + 1]; ++t)
-      d_.head(n) += (sign * row_value_[t]) * J.row(col_index_[t]).transpose();
+    const CompressedRowsView rows = sparse_C_.view();
+    for (int t = rows.row_start[candidate_row_]; t < rows.row_start[candidate_row_ + 1]; ++t)
+      d_.head(n) += (sign * rows.value[t]) * J.row(rows.col[t]).transpose();
   } else {
     d_.head(n).noalias() = J.transpose() * normal_.head(n);
   }

@@ -10,8 +10,8 @@
 // Factorisation: H = L L' (Cholesky), J = L^-T Q with J'N_W = [R; 0], R upper triangular
 // (|W| x |W|). Adding a row applies one Householder reflection to the trailing columns of J;
 // dropping one restores R with Givens rotations. Per iteration O(n^2 + m n) flops; when C is
-// sparse (<= 25% nonzeros, e.g. friction rows) it is held row-compressed, so C U and J'c_i cost
-// O(nnz) and O(nnz_i n).
+// sparse (<= 25% nonzeros, e.g. friction rows) it is held row-compressed (CompressedRows, whose
+// capacity is a quarter of max_m x max_n), so C U and J'c_i cost O(nnz) and O(nnz_i n).
 // Degeneracy: a row whose direction is numerically dependent on the working set
 // (|J2'n| <= dependence_tolerance |J'n|) triggers a pure dual step that drops a blocking row;
 // without a blocking row the problem is infeasible. Every full step strictly increases the dual
@@ -29,6 +29,7 @@
 #include <span>
 #include <vector>
 
+#include "cmpc/qp/compressed_rows.hpp"
 #include "cmpc/qp/qp_types.hpp"
 
 namespace cmpc {
@@ -130,10 +131,7 @@ class DualActiveSetSolver {
   int candidate_row_ = 0;                  // row of normal_
   std::int8_t candidate_side_ = 0;         // side of normal_
   bool sparse_rows_ = false;               // C held row-compressed below (few nonzeros)
-  std::vector<int> row_start_;             // (m + 1) offsets into col_index_/row_value_
-  std::vector<int> row_fill_;              // (m) scratch for filling
-  std::vector<int> col_index_;             // column of each nonzero (capacity m n)
-  std::vector<double> row_value_;          // value of each nonzero (capacity m n)
+  CompressedRows sparse_C_;                // C's nonzeros (capacity: kSparseFraction of max_m x max_n)
 };
 
 }  // namespace cmpc

@@ -9,7 +9,6 @@ namespace cmpc {
 
 namespace {
 
-constexpr double kPdTolerance = 1e-14;         // H refused when min L_ii^2 < tol * max H_ii
 constexpr double kStepFraction = 0.99;         // fraction of the step to the boundary taken
 constexpr double kSchurRegularisation = 1e-12;  // shift of S_E(j,j), relative to S_E(j,j)
 constexpr double kSchurFloor = 1e-100;          // shift of S_E(j,j) for zero rows
@@ -89,8 +88,7 @@ QpInfo InteriorPointSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
   {
     auto L = K_.topLeftCorner(n_, n_);  // H must be positive definite (same test as the active set)
     L.triangularView<Eigen::Lower>() = H.triangularView<Eigen::Lower>();
-    const double max_h = H.diagonal().maxCoeff();
-    if (!cholesky_in_place(L) || !(L.diagonal().minCoeff() * L.diagonal().minCoeff() >= kPdTolerance * max_h)) {
+    if (!cholesky_in_place(L) || !cholesky_is_positive_definite(H, L)) {
       info.status = QpStatus::kNumericalFailure;
       return info;
     }

@@ -11,8 +11,6 @@ namespace cmpc {
 
 namespace {
 
-// H is refused when min_i L_ii^2 < kPdTolerance * max_i H_ii (as DualActiveSetSolver).
-constexpr double kPdTolerance = 1e-14;
 // Dual-direction entries below this (relative to max |r|) count as zero in the ratio test.
 constexpr double kRatioTolerance = 1e-14;
 // Panel width of the blocked Cholesky, measured on the target machine: 24 fastest for n = 120..192,
@@ -57,66 +55,15 @@ bool cholesky_blocked(Eigen::Ref<Eigen::MatrixXd> A) {
 
 }  // namespace
 
-// --- CompressedRows ------------------------------------------------------------------------------
-
-CompressedRows::CompressedRows(int max_rows, int max_nonzeros)
-    : row_start_(static_cast<std::size_t>(std::max(0, max_rows)) + 1, 0),
-      col_(static_cast<std::size_t>(std::max(0, max_nonzeros))),
-      value_(static_cast<std::size_t>(std::max(0, max_nonzeros))) {}
-
-bool CompressedRows::assign(const Eigen::Ref<const Eigen::MatrixXd>& C) {
-  const int m = static_cast<int>(C.rows()), n = static_cast<int>(C.cols());
-  rows_ = cols_ = 0;
-  row_start_[0] = 0;
-  if (m + 1 > static_cast<int>(row_start_.size())) return false;
-  // count per row (column-major pass), then fill column by column: columns ascend within a row
-  std::fill_n(row_start_.begin(), m + 1, 0);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < m; ++i) row_start_[i + 1] += C(i, j) != 0.0;
-  for (int i = 0; i < m; ++i) row_start_[i + 1] += row_start_[i];
-  if (row_start_[m] > static_cast<int>(col_.size())) {
-    row_start_[m] = 0;
-    return false;
-  }
-  // fill column by column with row_start_[i] as row i's cursor, then shift the offsets back
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < m; ++i)
-      if (C(i, j) != 0.0) {
-        const int at = row_start_[i]++;
-        col_[at] = j;
-        value_[at] = C(i, j);
-      }
-  for (int i = m; i > 0; --i) row_start_[i] = row_start_[i - 1];
-  row_start_[0] = 0;
-  rows_ = m;
-  cols_ = n;
-  return true;
-}
-
-void CompressedRows::clear(int cols) {
-  rows_ = 0;
-  cols_ = cols;
-  row_start_[0] = 0;
-}
-
-void CompressedRows::begin_row() {
-  row_start_[rows_ + 1] = row_start_[rows_];
-  ++rows_;
-}
-
-void CompressedRows::add(int col, double value) {
-  const int at = row_start_[rows_]++;
-  col_[at] = col;
-  value_[at] = value;
-}
-
 // --- LeastDistanceSolver -------------------------------------------------------------------------
 
-LeastDistanceSolver::LeastDistanceSolver(int max_variables, int max_constraints, const QpSettings& settings)
+LeastDistanceSolver::LeastDistanceSolver(int max_variables, int max_constraints, const QpSettings& settings,
+                                         ConstraintInput input)
     : settings_(settings),
       max_n_(std::max(1, max_variables)),
       max_m_(std::max(0, max_constraints)),
-      dense_rows_(max_m_, max_m_ * max_n_),
+      dense_rows_(input == ConstraintInput::kCompressed ? 0 : max_m_,
+                  input == ConstraintInput::kCompressed ? 0 : max_m_ * max_n_),
       L_(max_n_, max_n_),
       M_(max_n_, max_n_),
       R_(max_n_, max_n_),
@@ -250,10 +197,7 @@ bool LeastDistanceSolver::factorize(const Eigen::Ref<const Eigen::MatrixXd>& H) 
   const int n = n_;
   Eigen::Ref<Eigen::MatrixXd> L(L_.topLeftCorner(n, n));
   for (int j = 0; j < n; ++j) L.col(j).tail(n - j) = H.col(j).tail(n - j);
-  if (!cholesky_blocked(L)) return false;
-  const double max_h = H.diagonal().maxCoeff();
-  const double min_pivot = L.diagonal().minCoeff();
-  return max_h > 0.0 && min_pivot * min_pivot >= kPdTolerance * max_h;
+  return cholesky_blocked(L) && cholesky_is_positive_definite(H, L);
 }
 
 void LeastDistanceSolver::load_row(int row, std::int8_t side, const Eigen::Ref<const Eigen::VectorXd>& lb,

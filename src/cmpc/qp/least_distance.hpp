@@ -32,46 +32,24 @@
 #include <span>
 #include <vector>
 
+#include "cmpc/qp/compressed_rows.hpp"
 #include "cmpc/qp/qp_types.hpp"
 
 namespace cmpc {
 
-/// A constraint matrix in compressed-row form (rows x cols). Row i's nonzeros are
-/// value[row_start[i] .. row_start[i+1]) in columns col[...], columns ascending within a row.
-struct CompressedRowsView {
-  int rows = 0;
-  int cols = 0;
-  const int* row_start = nullptr;  ///< rows + 1 offsets
-  const int* col = nullptr;        ///< column of each nonzero
-  const double* value = nullptr;   ///< value of each nonzero
-};
-
-/// Owning compressed-row storage with a fixed capacity (no allocation after construction).
-class CompressedRows {
- public:
-  CompressedRows(int max_rows, int max_nonzeros);
-  /// Keeps the nonzeros of the dense C (m x n); false (and empty) when above capacity.
-  bool assign(const Eigen::Ref<const Eigen::MatrixXd>& C);
-  /// Clears, then appends rows one at a time: begin_row(), add(col, value)..., (columns ascending).
-  void clear(int cols);
-  void begin_row();
-  void add(int col, double value);
-  CompressedRowsView view() const { return {rows_, cols_, row_start_.data(), col_.data(), value_.data()}; }
-  /// The first `rows` rows restricted to columns < cols (the caller guarantees that the rows'
-  /// nonzeros lie there, e.g. a leading block of a block-diagonal C).
-  CompressedRowsView head(int rows, int cols) const { return {rows, cols, row_start_.data(), col_.data(), value_.data()}; }
-  int rows() const { return rows_; }
-
- private:
-  int rows_ = 0, cols_ = 0;
-  std::vector<int> row_start_, col_;
-  std::vector<double> value_;
+/// The forms of C a LeastDistanceSolver accepts, and so the storage it reserves for C.
+enum class ConstraintInput {
+  kDenseOrCompressed,  ///< both solve() forms: reserves a compressed copy of the largest dense C (m n nonzeros)
+  kCompressed,         ///< the CompressedRowsView form only (the MPC's): reserves nothing for C; a
+                       ///< dense C with rows is refused (kInvalidInput)
 };
 
 class LeastDistanceSolver {
  public:
-  /// Preallocates every buffer for problems up to max_variables x max_constraints.
-  LeastDistanceSolver(int max_variables, int max_constraints, const QpSettings& settings = {});
+  /// Preallocates every buffer for problems up to max_variables x max_constraints (for a dense C
+  /// only when `input` accepts one).
+  LeastDistanceSolver(int max_variables, int max_constraints, const QpSettings& settings = {},
+                      ConstraintInput input = ConstraintInput::kDenseOrCompressed);
 
   /// Solves the QP. Allocation free; reads the lower triangle of H only.
   /// \param H n x n symmetric positive definite, g n, C m x n (m may be 0), lb/ub m.
@@ -138,7 +116,7 @@ class LeastDistanceSolver {
   int max_n_, max_m_;
   int n_ = 0, m_ = 0, q_ = 0;
   CompressedRowsView C_;       // rows of the current solve
-  CompressedRows dense_rows_;  // storage when C is given dense
+  CompressedRows dense_rows_;  // storage when C is given dense (empty for ConstraintInput::kCompressed)
 
   Eigen::MatrixXd L_;     // Cholesky factor of H (lower)
   Eigen::MatrixXd M_;     // columns m_i = L^-1 a_i of the working set (n x q)

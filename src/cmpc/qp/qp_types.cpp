@@ -17,6 +17,13 @@ const char* qp_status_name(QpStatus status) {
   return "unknown";
 }
 
+bool cholesky_is_positive_definite(const Eigen::Ref<const Eigen::MatrixXd>& H,
+                                   const Eigen::Ref<const Eigen::MatrixXd>& L) {
+  const double max_h = H.diagonal().maxCoeff();
+  const double min_pivot = L.diagonal().minCoeff();
+  return max_h > 0.0 && min_pivot * min_pivot >= kPositiveDefiniteTolerance * max_h;
+}
+
 QpStatus validate_qp(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Ref<const Eigen::VectorXd>& g,
                      const Eigen::Ref<const Eigen::MatrixXd>& C, const Eigen::Ref<const Eigen::VectorXd>& lb,
                      const Eigen::Ref<const Eigen::VectorXd>& ub, Eigen::Index U_size, Eigen::Index max_variables,

@@ -105,6 +105,17 @@ void kkt_residuals_from_row_norms(const Eigen::Ref<const Eigen::VectorXd>& row_i
 /// optimal; above 1 the active-set solvers refine it, and report kNumericalFailure if it stays.
 double kkt_tolerance_ratio(const QpInfo& info, const QpSettings& settings);
 
+/// Relative tolerance of the positive-definiteness test of cholesky_is_positive_definite.
+inline constexpr double kPositiveDefiniteTolerance = 1e-14;
+
+/// The solvers' one test that H is numerically positive definite, given L, the lower factor of a
+/// Cholesky factorisation H = L L' that completed: max_i H_ii > 0 and
+/// min_i L_ii^2 >= kPositiveDefiniteTolerance * max_i H_ii (a pivot that small means H is
+/// singular to working precision). Reads the diagonals only; allocation free.
+/// \param H n x n, L n x n (only their diagonals are read).
+bool cholesky_is_positive_definite(const Eigen::Ref<const Eigen::MatrixXd>& H,
+                                   const Eigen::Ref<const Eigen::MatrixXd>& L);
+
 /// Checks sizes against each other and against capacity, and that the data are finite (lb may
 /// be -inf, ub +inf). Returns kOptimal when the problem is well-formed, else kInvalidInput.
 /// Shared by the solvers; allocation free.
