@@ -52,7 +52,7 @@ find_package(mujoco 2.2 REQUIRED CONFIG)
 find_package(glfw3 3.3 REQUIRED)   # the viewer's window; off-screen GL (EGL, OSMesa) is opened with dlopen
 
 # --- the controller library: every stage folder, no simulator -------------------------------
-set(CMPC_STAGES math qp mpc robot gait plan control estimate util)
+set(CMPC_STAGES common math qp mpc robot gait plan control estimate util)
 set(CMPC_CORE_SOURCES "")
 foreach(stage ${CMPC_STAGES})
   file(GLOB stage_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cmpc/${stage}/*.cpp)

@@ -122,7 +122,7 @@ TEST(MpcFaults, QpIterationLimitIsCountedAndPersistentFailureDamps) {
     if (first_failure_tick < 0 && loop.telemetry.mpc_qp_failures > 0) first_failure_tick = i;
   }
   EXPECT_GE(first_failure_tick, 0);
-  EXPECT_EQ(loop.telemetry.mpc_status, 2);  // MpcStatus::kQpFailed
+  EXPECT_EQ(loop.telemetry.mpc_status, MpcStatus::kQpFailed);
   EXPECT_TRUE(loop.telemetry.safe_mode);
   EXPECT_EQ(loop.telemetry.safety.safe_mode_reason, static_cast<int>(SafeModeReason::kMpcFault));
   EXPECT_GE(loop.telemetry.mpc_qp_failures, SafetyParams{}.mpc_fault_persist_updates);
@@ -163,8 +163,8 @@ TEST(MpcFaults, InfeasibleQpFollowsThePreviousPlanShiftedInTime) {
     if (!loop.telemetry.mpc_solved_this_tick) continue;
     ++faulted;
     EXPECT_TRUE(loop.telemetry.mpc_fault);
-    EXPECT_EQ(loop.telemetry.mpc_status, static_cast<int>(MpcStatus::kQpFailed));
-    EXPECT_EQ(loop.telemetry.mpc_qp_status, static_cast<int>(QpStatus::kInfeasible));
+    EXPECT_EQ(loop.telemetry.mpc_status, MpcStatus::kQpFailed);
+    EXPECT_EQ(loop.telemetry.mpc_qp_status, QpStatus::kInfeasible);
     EXPECT_EQ(loop.telemetry.mpc_qp_failures, faulted);
     EXPECT_EQ(loop.telemetry.mpc_consecutive_faults, faulted);
     const int s = matched_plan_step(c, loop.telemetry, plan, trot.horizon_steps, (i - 1 - good_tick) * 0.001, dt);
@@ -176,7 +176,7 @@ TEST(MpcFaults, InfeasibleQpFollowsThePreviousPlanShiftedInTime) {
   for (int k = 0; k < 500; ++k) loop.tick(c, i++);
   EXPECT_EQ(loop.telemetry.mpc_qp_failures, 4);
   EXPECT_EQ(loop.telemetry.mpc_consecutive_faults, 0);
-  EXPECT_EQ(loop.telemetry.mpc_qp_status, static_cast<int>(QpStatus::kOptimal));
+  EXPECT_EQ(loop.telemetry.mpc_qp_status, QpStatus::kOptimal);
   EXPECT_TRUE(loop.standing());
 }
 
@@ -191,7 +191,7 @@ TEST(MpcFaults, BriefInfeasibleQpDoesNotDampButAPersistentOneDoes) {
     for (int i = 0; i < 2500; ++i) {
       loop.tick(*c, i);
       max_streak = std::max(max_streak, loop.telemetry.mpc_consecutive_faults);
-      saw_infeasible = saw_infeasible || loop.telemetry.mpc_qp_status == static_cast<int>(QpStatus::kInfeasible);
+      saw_infeasible = saw_infeasible || loop.telemetry.mpc_qp_status == QpStatus::kInfeasible;
     }
     EXPECT_TRUE(saw_infeasible);
     EXPECT_EQ(max_streak, persist - 1);

@@ -1,6 +1,7 @@
 #pragma once
 // The gaits the controller knows by name (DESIGN.md "Gait names"); their timings are data in
-// config/gaits.yaml.
+// config/gaits.yaml. On the ground floor (src/cmpc/common): the operator's command names a gait,
+// and every stage may read it without depending on the gait scheduler.
 #include <array>
 #include <optional>
 #include <string_view>

@@ -235,8 +235,8 @@ void LocomotionController::run_mpc(const BodyState& state) {
   const double budget_us =
       mpc_time_budget_us_ > 0.0 ? mpc_time_budget_us_ : config_.locomotion.mpc_update_period_s * 1e6;
   const bool overrun = out.info.total_us > budget_us;
-  mpc_status_ = static_cast<int>(out.info.status);
-  mpc_qp_status_ = static_cast<int>(out.info.qp_status);
+  mpc_status_ = out.info.status;
+  mpc_qp_status_ = out.info.qp_status;
   mpc_qp_failures_ += solved ? 0 : 1;
   mpc_overruns_ += overrun ? 1 : 0;
   // Without an explicit budget an overrun is only counted: simulated time waits for the solve,

@@ -103,9 +103,10 @@ class LocomotionController final : public Controller {
   double plan_dt_s_ = 0.0;
   double time_since_plan_s_ = 0.0;  ///< since the last good update
   double mpc_time_budget_us_ = 0.0;
-  int mpc_status_ = 0;
+  MpcStatus mpc_status_ = MpcStatus::kOk;
+  QpStatus mpc_qp_status_ = QpStatus::kOptimal;
   bool mpc_fault_ = false;
-  int mpc_consecutive_faults_ = 0, mpc_overruns_ = 0, mpc_qp_failures_ = 0, mpc_qp_status_ = 0;
+  int mpc_consecutive_faults_ = 0, mpc_overruns_ = 0, mpc_qp_failures_ = 0;
   long mpc_updates_ = 0;
   long infeasible_first_update_ = -1, infeasible_updates_ = 0;  ///< fault injection
 };

@@ -14,7 +14,7 @@
 // A dropped sample (imu_valid false) or a non-finite quaternion/gyro is rejected: the attitude
 // is propagated with the last good bias-corrected gyro (or held, if there is none).
 // No allocation, exceptions or I/O in update().
-#include "cmpc/control/io.hpp"
+#include "cmpc/common/robot_io.hpp"
 #include "cmpc/estimate/estimator_params.hpp"
 #include "cmpc/math/types.hpp"
 

@@ -27,7 +27,7 @@
 // No allocation, exceptions or I/O in update().
 #include <array>
 
-#include "cmpc/control/io.hpp"
+#include "cmpc/common/robot_io.hpp"
 #include "cmpc/estimate/estimator_params.hpp"
 #include "cmpc/estimate/kalman_filter.hpp"
 #include "cmpc/estimate/orientation_filter.hpp"

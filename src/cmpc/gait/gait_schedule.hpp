@@ -9,9 +9,9 @@
 #include <array>
 #include <string>
 
-#include "cmpc/gait/gait_id.hpp"
+#include "cmpc/common/contact_table.hpp"
+#include "cmpc/common/gait_id.hpp"
 #include "cmpc/math/types.hpp"
-#include "cmpc/mpc/condense.hpp"
 
 namespace YAML {
 class Node;

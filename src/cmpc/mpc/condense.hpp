@@ -15,13 +15,11 @@
 #include <Eigen/Core>
 #include <array>
 
+#include "cmpc/common/contact_table.hpp"
 #include "cmpc/mpc/mpc_params.hpp"
-#include "cmpc/qp/least_distance.hpp"
+#include "cmpc/qp/compressed_rows.hpp"
 
 namespace cmpc {
-
-/// Which feet are in stance at each step of the horizon (rows beyond the horizon are unused).
-using ContactTable = std::array<std::array<bool, kNumLegs>, kMaxHorizon>;
 
 /// Discrete dynamics over the horizon (Sec. IV-C): one A_d, one B_d[n] per step (all 4 feet).
 struct HorizonModel {

@@ -14,18 +14,10 @@
 #include <cstdint>
 
 #include "cmpc/mpc/condense.hpp"
+#include "cmpc/mpc/mpc_status.hpp"
 #include "cmpc/mpc/qp_backend.hpp"
 
 namespace cmpc {
-
-/// Outcome of an MPC update.
-enum class MpcStatus : int {
-  kOk = 0,            ///< QP solved to optimality; forces valid
-  kNoStanceFeet = 1,  ///< no foot in stance at any step: nothing to optimise, forces zero
-  kQpFailed = 2,      ///< the QP solver did not return an optimum (see qp_status); forces zero
-  kInvalidInput = 3,  ///< non-finite state, reference or foot position, or bad horizon; forces zero
-};
-const char* mpc_status_name(MpcStatus status);
 
 /// One update's input. x_ref[i] is the reference for the state after step i (i = 0..k-1);
 /// r_world_m[i][leg] is foot `leg`'s position relative to the COM during step i, world frame

@@ -3,6 +3,7 @@
 #include <string>
 #include <string_view>
 
+#include "cmpc/common/contact_table.hpp"  // kMaxHorizon
 #include "cmpc/mpc/srbd_model.hpp"
 
 namespace YAML {
@@ -24,8 +25,6 @@ const char* qp_solver_name(QpSolverKind kind);
 /// Inverse of qp_solver_name; false (kind unchanged) for any other string.
 bool parse_qp_solver_name(std::string_view name, QpSolverKind* kind);
 inline constexpr const char* kQpSolverNames = "least_distance, active_set or ipm";
-
-inline constexpr int kMaxHorizon = 32;  ///< capacity of every per-step array
 
 struct MpcParams {
   SrbdBody body;                   ///< Table I: m = 43 kg, I = diag(0.41, 2.1, 2.1)

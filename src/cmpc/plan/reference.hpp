@@ -5,7 +5,7 @@
 // zero on flat ground and follows the slope the feet have felt otherwise (BodyMotionCommand).
 #include <array>
 
-#include "cmpc/control/io.hpp"
+#include "cmpc/common/robot_io.hpp"
 #include "cmpc/mpc/mpc_params.hpp"
 #include "cmpc/mpc/srbd_model.hpp"
 

@@ -6,7 +6,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "cmpc/gait/gait_id.hpp"
+#include "cmpc/common/gait_id.hpp"
 
 namespace cmpc::scenario {
 
@@ -97,7 +97,7 @@ void LogBuffer::append(const LogSample& s) {
   for (const Vec12* x : {s.q_rad, s.dq_radps, s.tau_Nm})
     for (int i = 0; i < kNumJoints; ++i) *v++ = (*x)[i];
   *v++ = deterministic_ ? 0.0 : t.mpc_solve_us;
-  *v++ = t.mpc_status;
+  *v++ = static_cast<double>(static_cast<int>(t.mpc_status));
   *v++ = t.standing_up;
   *v++ = s.terrain_z_m;
   ++rows_;

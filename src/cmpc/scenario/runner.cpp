@@ -88,7 +88,7 @@ void accumulate(const Scenario& sc, double t, const BodyState& truth, double hei
       m.mpc_solve_us.push_back(tel.mpc_solve_us);
       m.mpc_solve_t_s.push_back(t);
     }
-    if (tel.mpc_status != 0) ++m.mpc_failures;
+    if (tel.mpc_status != MpcStatus::kOk) ++m.mpc_failures;
   }
   m.mpc_qp_failures = tel.mpc_qp_failures;
   m.mpc_overruns = tel.mpc_overruns;

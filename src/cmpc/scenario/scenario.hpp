@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "cmpc/control/controller_factory.hpp"
-#include "cmpc/gait/gait_id.hpp"
+#include "cmpc/common/gait_id.hpp"
 #include "cmpc/math/types.hpp"
 #include "cmpc/sim/terrain.hpp"
 
