@@ -93,9 +93,16 @@ MpcCase load_mpc_case(const std::string& name_or_path, int horizon_override) {
     foot.z() = robot.foot_radius_m;
     plan.p_foot_world_m[leg] = foot;
   }
+  FootholdRequest request;
+  request.phase = phase;
+  request.nominal_feet_body_m = robot.p_foot_nominal_body_m;
+  request.body = plan.body;
+  request.command = plan.command;
+  request.body_height_m = body_height;
+  request.ground_z_m = robot.foot_radius_m;
+  request.gravity_mps2 = robot.gravity_mps2;
   std::array<Vec3, kNumLegs> footholds;
-  plan_footholds(gait, phase, config.footholds, robot.p_foot_nominal_body_m, plan.body, plan.command, body_height,
-                 robot.foot_radius_m, robot.gravity_mps2, footholds);
+  plan_footholds(gait, config.footholds, request, footholds);
   plan.foothold_world_m = footholds;
   build_mpc_input(gait, phase, c.params.horizon, c.params.dt_s, c.params.gravity_mps2, plan, c.input);
   return c;

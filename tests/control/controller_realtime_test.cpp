@@ -89,7 +89,8 @@ void counted_trot(Controller& controller, const RobotModel& robot, bool pass_gro
 TEST(ControllerRealtime, NoAllocationInTenThousandTicksOfATrot) {
   const RobotModel robot = load_robot_model(kSource + "/robots/cheetah3.yaml");
   const ControllerConfig config = load_controller_config(kSource + "/config");
-  LocomotionController controller(robot, config, std::make_unique<StandupController>(robot, StandupParams{}));
+  LocomotionController controller(robot, config, std::make_unique<StandupController>(robot, StandupParams{}),
+                                  sim::kTickPeriod_s);
   TrotCounts c;
   counted_trot(controller, robot, true, c);
   EXPECT_EQ(c.news, 0);

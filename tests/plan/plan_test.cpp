@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "cmpc/plan/footholds.hpp"
+#include "cmpc/plan/mpc_problem.hpp"
 #include "cmpc/plan/reference.hpp"
 
 namespace cmpc {
@@ -71,6 +72,36 @@ TEST(Footholds, VelocityErrorAndTurningTerms) {
 
 namespace cmpc {
 namespace {
+
+TEST(Footholds, PlannedFromARequestOntoTheGroundPlane) {
+  GaitParams trot;
+  trot.id = GaitId::kTrot;
+  trot.period_s = 0.33;
+  trot.horizon_steps = 12;
+  trot.offsets = {0.0, 0.5, 0.5, 0.0};
+  trot.stance_fractions = {0.5, 0.5, 0.5, 0.5};
+  FootholdRequest request;
+  request.phase = 0.25;
+  request.nominal_feet_body_m = {Vec3(0.3, -0.15, -0.45), Vec3(0.3, 0.15, -0.45), Vec3(-0.3, -0.15, -0.45),
+                                 Vec3(-0.3, 0.15, -0.45)};
+  request.body.p_world_m = Vec3(1.0, 0.0, 0.5);
+  request.ground_z_m = 0.1;
+  request.ground_slope = 0.2;
+  FootholdParams params;
+  std::array<Vec3, kNumLegs> footholds;
+  plan_footholds(trot, params, request, footholds);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    // standing still: under the hips, on z = ground_z + slope dx
+    EXPECT_NEAR(footholds[leg].x(), 1.0 + request.nominal_feet_body_m[leg].x(), 1e-12) << leg;
+    EXPECT_NEAR(footholds[leg].y(), request.nominal_feet_body_m[leg].y(), 1e-12) << leg;
+    EXPECT_NEAR(footholds[leg].z(), 0.1 + 0.2 * request.nominal_feet_body_m[leg].x(), 1e-12) << leg;
+  }
+  // moving forward: every foothold moves ahead of the hip
+  request.command.v_heading_mps = Vec3(1.0, 0.0, 0.0);
+  request.body.v_world_mps = Vec3(1.0, 0.0, 0.0);
+  plan_footholds(trot, params, request, footholds);
+  for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_GT(footholds[leg].x(), 1.0 + request.nominal_feet_body_m[leg].x()) << leg;
+}
 
 TEST(FlightReference, PronkFollowsTheSymmetricBallisticArc) {
   const GaitTable gaits = gait_table_from_yaml(YAML::LoadFile(std::string(CMPC_SOURCE_DIR) + "/config/gaits.yaml"), "gaits");

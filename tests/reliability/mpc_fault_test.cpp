@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "cmpc/control/controller_config.hpp"
 #include "cmpc/control/controller_factory.hpp"
@@ -66,16 +67,16 @@ std::unique_ptr<Controller> guarded(const Loop& loop, std::map<std::string, std:
 TEST(MpcFaults, OverrunsFollowThePreviousPlanShiftedInTime) {
   Loop loop;
   const ControllerConfig config = load_controller_config(kSource + "/config");
-  LocomotionController c(loop.robot, config, nullptr);
+  LocomotionController c(loop.robot, config, nullptr, sim::kTickPeriod_s);
   const GaitParams& trot = config.gaits[static_cast<int>(GaitId::kTrot)];
   const double dt = trot.mpc_dt_s();
   int i = loop.trot_to_fresh_plan(c);  // a good update: keep its plan
   ASSERT_FALSE(loop.telemetry.mpc_fault);
-  ASSERT_NE(c.last_mpc(), nullptr);
-  const auto plan = c.last_mpc()->forces_world_N;
+  ASSERT_NE(c.mpc_supervisor().last_good(), nullptr);
+  const auto plan = c.mpc_supervisor().last_good()->forces_world_N;
   const int good_tick = i - 1;
   // every update overruns a 1 ns budget: three updates are counted and follow the kept plan
-  c.set_mpc_time_budget_us(1e-3);
+  c.mpc_supervisor().set_time_budget_us(1e-3);
   int faulted = 0;
   while (faulted < 3) {
     loop.tick(c, i++);
@@ -96,7 +97,7 @@ TEST(MpcFaults, OverrunsFollowThePreviousPlanShiftedInTime) {
     EXPECT_TRUE(matched) << "update " << faulted << ": forces are not the kept plan's step " << step;
   }
   // back within budget: the count stays, the streak resets
-  c.set_mpc_time_budget_us(0.0);
+  c.mpc_supervisor().set_time_budget_us(0.0);
   for (int k = 0; k < 200; ++k) loop.tick(c, i++);
   EXPECT_EQ(loop.telemetry.mpc_overruns, 3);
   EXPECT_EQ(loop.telemetry.mpc_consecutive_faults, 0);
@@ -146,17 +147,17 @@ int matched_plan_step(const LocomotionController& c, const ControllerTelemetry& 
 TEST(MpcFaults, InfeasibleQpFollowsThePreviousPlanShiftedInTime) {
   Loop loop;
   const ControllerConfig config = load_controller_config(kSource + "/config");
-  LocomotionController c(loop.robot, config, nullptr);
+  LocomotionController c(loop.robot, config, nullptr, sim::kTickPeriod_s);
   const GaitParams& trot = config.gaits[static_cast<int>(GaitId::kTrot)];
   const double dt = trot.mpc_dt_s();
   int i = loop.trot_to_fresh_plan(c);
   ASSERT_FALSE(loop.telemetry.mpc_fault);
   ASSERT_EQ(loop.telemetry.mpc_qp_failures, 0);
-  const auto plan = c.last_mpc()->forces_world_N;
+  const auto plan = c.mpc_supervisor().last_good()->forces_world_N;
   const int good_tick = i - 1;
   // the next four updates' QPs are infeasible: the solver says so, each is counted, and the
   // forces follow the kept plan's later steps
-  c.inject_infeasible_qps(c.mpc_updates(), 4);
+  c.mpc_supervisor().inject_infeasible_qps(c.mpc_supervisor().updates(), 4);
   int faulted = 0, latest_step = 0;
   while (faulted < 4) {
     loop.tick(c, i++);
@@ -212,6 +213,18 @@ TEST(MpcFaults, BriefInfeasibleQpDoesNotDampButAPersistentOneDoes) {
     EXPECT_EQ(streak_at_damping, persist);
     EXPECT_EQ(loop.telemetry.mpc_qp_failures, persist);
   }
+}
+
+TEST(MpcFaults, TheControllerRunsAtAValidTickPeriodOnly) {
+  Loop loop;
+  const ControllerConfig config = load_controller_config(kSource + "/config");
+  for (double bad : {0.0, -0.001, std::nan(""), config.locomotion.mpc_update_period_s * 2})
+    EXPECT_THROW(LocomotionController(loop.robot, config, nullptr, bad), std::invalid_argument) << bad;
+  ControllerSetup setup;
+  setup.robot = &loop.robot;
+  setup.config_dir = kSource + "/config";
+  setup.tick_period_s = 0.0;
+  EXPECT_THROW(make_controller(setup), std::invalid_argument);
 }
 
 TEST(MpcFaults, SafetyOverridesAreValidated) {

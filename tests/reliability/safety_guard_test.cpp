@@ -33,7 +33,9 @@ struct GuardedLoop {
                                return o;
                              }()};
   SafetyGuard guard{robot, SafetyParams{},
-                    std::make_unique<LocomotionController>(robot, load_controller_config(kSource + "/config"), nullptr)};
+                    std::make_unique<LocomotionController>(robot, load_controller_config(kSource + "/config"), nullptr,
+                                                           sim::kTickPeriod_s),
+                    sim::kTickPeriod_s};
   SensorReadings sensors;
   BodyState truth;
   JointTorques torques;
@@ -275,7 +277,7 @@ TEST(SafetyGuard, TorquesAreAlwaysFiniteAndWithinLimits) {
   const RobotModel robot = load_robot_model(kSource + "/robots/cheetah3.yaml");
   auto inner = std::make_unique<GarbageController>();
   GarbageController* garbage = inner.get();
-  SafetyGuard guard(robot, SafetyParams{}, std::move(inner));
+  SafetyGuard guard(robot, SafetyParams{}, std::move(inner), sim::kTickPeriod_s);
   SensorReadings s;
   s.q_rad.setZero();
   JointTorques tau;
@@ -294,7 +296,7 @@ TEST(SafetyGuard, NeverRunsTheControllerBeforeAGoodReading) {
   const RobotModel robot = load_robot_model(kSource + "/robots/cheetah3.yaml");
   auto inner = std::make_unique<GarbageController>();
   GarbageController* garbage = inner.get();
-  SafetyGuard guard(robot, SafetyParams{}, std::move(inner));
+  SafetyGuard guard(robot, SafetyParams{}, std::move(inner), sim::kTickPeriod_s);
   SensorReadings s;
   s.q_rad.setConstant(kNaN);
   JointTorques tau;
@@ -309,8 +311,9 @@ TEST(SafetyGuard, RejectsInvalidParams) {
   const RobotModel robot = load_robot_model(kSource + "/robots/cheetah3.yaml");
   SafetyParams p;
   p.fault_persist_ticks = 0;
-  EXPECT_THROW(SafetyGuard(robot, p, std::make_unique<GarbageController>()), std::invalid_argument);
-  EXPECT_THROW(SafetyGuard(robot, SafetyParams{}, nullptr), std::invalid_argument);
+  EXPECT_THROW(SafetyGuard(robot, p, std::make_unique<GarbageController>(), sim::kTickPeriod_s), std::invalid_argument);
+  EXPECT_THROW(SafetyGuard(robot, SafetyParams{}, nullptr, sim::kTickPeriod_s), std::invalid_argument);
+  EXPECT_THROW(SafetyGuard(robot, SafetyParams{}, std::make_unique<GarbageController>(), 0.0), std::invalid_argument);
 }
 
 TEST(SafetyGuard, NoAllocationWhileRejectingFaults) {

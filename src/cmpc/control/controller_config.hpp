@@ -6,6 +6,7 @@
 
 #include "cmpc/control/swing_trajectory.hpp"
 #include "cmpc/estimate/estimator_params.hpp"
+#include "cmpc/estimate/ground_plane.hpp"
 #include "cmpc/gait/gait_schedule.hpp"
 #include "cmpc/mpc/mpc_params.hpp"
 #include "cmpc/plan/footholds.hpp"
@@ -34,13 +35,15 @@ struct ContactDetectorParams {
   double lost_contact_force_ratio = 0.0;  ///< stance: ground force below this fraction of the command ...
   double lost_contact_min_force_N = 100.0;  ///< ... while the command is above this ...
   double lost_contact_time_s = 0.01;      ///< ... for this long: the foot is not on the ground (0 ratio: off)
+  double touchdown_band_m = 0.03;         ///< a late foot this close above the believed ground is down
 };
 
 struct LocomotionParams {
   double mpc_update_period_s = 0.03;
-  double max_accel_mps2 = 3.0;
-  double max_yaw_accel_radps2 = 12.0;
-  double max_position_error_m = 0.1;
+  double max_accel_mps2 = 3.0;            ///< rate limit of the commanded velocity (plan/command_filter.hpp)
+  double max_yaw_accel_radps2 = 12.0;     ///< rate limit of the commanded yaw rate
+  double max_position_error_m = 0.1;      ///< the integrated x-y target stays this close to the body
+  double max_body_height_rate_mps = 0.2;  ///< rate limit of the commanded body height
   double min_replan_interval_s = 0.005;
   double pitch_follows_slope = 1.0;       ///< 0: level body (the paper); 1: pitch with the felt ground
   double footholds_follow_slope = 1.0;    ///< 0: footholds at the ground under the COM; 1: on the felt plane
@@ -57,6 +60,7 @@ struct ControllerConfig {
   ContactDetectorParams contact;
   LocomotionParams locomotion;
   EstimatorParams estimator;  ///< `estimator:` section (src/cmpc/estimate/estimator_params.hpp)
+  GroundPlaneParams ground_plane;  ///< the felt ground (src/cmpc/estimate/ground_plane.hpp)
   GaitTable gaits;
 };
 

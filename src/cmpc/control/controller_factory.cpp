@@ -90,7 +90,7 @@ SafetySetup safety_setup(const std::map<std::string, std::string>& overrides) {
   return s;
 }
 
-/// The `faults.*` keys: injected faults (LocomotionController::inject_infeasible_qps).
+/// The `faults.*` keys: injected faults (MpcSupervisor::inject_infeasible_qps).
 struct FaultSetup {
   long infeasible_qp_first_update = 0;
   long infeasible_qp_updates = 0;
@@ -148,12 +148,13 @@ std::unique_ptr<Controller> make_controller(const ControllerSetup& setup) {
     }
     throw ControllerConfigError(key, what);
   }
-  auto locomotion = std::make_unique<LocomotionController>(*setup.robot, config, std::move(standup));
-  locomotion->set_mpc_time_budget_us(safety.mpc_time_budget_us);
+  auto locomotion =
+      std::make_unique<LocomotionController>(*setup.robot, config, std::move(standup), setup.tick_period_s);
+  locomotion->mpc_supervisor().set_time_budget_us(safety.mpc_time_budget_us);
   if (faults.infeasible_qp_updates > 0)
-    locomotion->inject_infeasible_qps(faults.infeasible_qp_first_update, faults.infeasible_qp_updates);
+    locomotion->mpc_supervisor().inject_infeasible_qps(faults.infeasible_qp_first_update, faults.infeasible_qp_updates);
   if (!safety.enabled) return locomotion;
-  return std::make_unique<SafetyGuard>(*setup.robot, safety.params, std::move(locomotion));
+  return std::make_unique<SafetyGuard>(*setup.robot, safety.params, std::move(locomotion), setup.tick_period_s);
 }
 
 }  // namespace cmpc

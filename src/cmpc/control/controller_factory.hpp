@@ -50,7 +50,8 @@ class ControllerConfigError : public std::runtime_error {
 /// dotted key of config/controller.yaml (e.g. mpc.alpha, leg_control.swing_natural_frequency_hz).
 /// Fault injection (tests, demonstrations): faults.infeasible_qp_updates (how many MPC updates
 /// get an infeasible QP) and faults.infeasible_qp_first_update (from which update on, 0-based;
-/// default 0), see LocomotionController::inject_infeasible_qps.
+/// default 0), see MpcSupervisor::inject_infeasible_qps. The controllers run at
+/// setup.tick_period_s (a positive number; std::invalid_argument otherwise).
 std::unique_ptr<Controller> make_controller(const ControllerSetup& setup);
 
 }  // namespace cmpc

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 #include "cmpc/control/contact_state.hpp"
 #include "cmpc/control/leg_control.hpp"
@@ -14,12 +16,24 @@ namespace cmpc {
 
 namespace {
 
-constexpr double kTickS = 0.001;
-constexpr double kTouchdownBandM = 0.03;
-constexpr double kMaxGroundSlope = 0.7;  // |dz/dx| the ground estimate allows (35 deg)  // a late foot this close to the believed ground is down
+// Times that are sums of ticks are compared with this slack (rounding of the sums).
+constexpr double kTimeTolerance_s = 1e-9;
+// A leg the gait holds up (stance fraction 0) hovers at the apex of a swing from its foothold to
+// itself: phase 0.5 of a swing of any duration (1 s here; the apex's velocity is zero).
+constexpr double kHoverPhase = 0.5;
+constexpr double kHoverSwingDuration_s = 1.0;
 
-double approach(double value, double target, double max_step) {
-  return value + std::clamp(target - value, -max_step, max_step);
+CommandFilterParams command_filter_params(const LocomotionParams& p) {
+  return CommandFilterParams{p.max_accel_mps2, p.max_yaw_accel_radps2, p.max_body_height_rate_mps,
+                             p.max_position_error_m};
+}
+
+double valid_tick_period(double tick_period_s, const LocomotionParams& p) {
+  if (!(std::isfinite(tick_period_s) && tick_period_s > 0.0 && tick_period_s <= p.mpc_update_period_s))
+    throw std::invalid_argument("LocomotionController: the tick period must be a positive number of seconds, at "
+                                "most locomotion.mpc_update_period_s (" +
+                                std::to_string(p.mpc_update_period_s) + " s); got " + std::to_string(tick_period_s));
+  return tick_period_s;
 }
 
 Vec3 leg_vec(const Vec12& v, int leg) { return v.segment<3>(3 * leg); }
@@ -27,8 +41,14 @@ Vec3 leg_vec(const Vec12& v, int leg) { return v.segment<3>(3 * leg); }
 }  // namespace
 
 LocomotionController::LocomotionController(const RobotModel& robot, const ControllerConfig& config,
-                                           std::unique_ptr<Controller> startup)
-    : robot_(robot), config_(config), startup_(std::move(startup)), scheduler_(config.gaits, GaitId::kStand),
+                                           std::unique_ptr<Controller> startup, double tick_period_s)
+    : robot_(robot),
+      config_(config),
+      tick_s_(valid_tick_period(tick_period_s, config.locomotion)),
+      filter_params_(command_filter_params(config.locomotion)),
+      startup_(std::move(startup)),
+      scheduler_(config.gaits, GaitId::kStand),
+      supervisor_(config.locomotion.mpc_update_period_s),
       estimator_(robot, config.estimator) {
   for (int g = 0; g < kNumGaits; ++g) {
     MpcParams p = config_.mpc;
@@ -38,8 +58,8 @@ LocomotionController::LocomotionController(const RobotModel& robot, const Contro
   }
   const ContactObserverParams obs{config_.contact.observer_gain_per_s, config_.contact.force_threshold_N};
   for (LegState& l : legs_) l.observer = ContactObserver(obs);
-  command_.body_height_m = robot_.nominal_body_height_m;
-  command_.swing_height_m = config_.leg.default_swing_height_m;
+  filter_.command.body_height_m = robot_.nominal_body_height_m;
+  filter_.command.swing_height_m = config_.leg.default_swing_height_m;
   if (!startup_) locomotion_ = true;
 }
 
@@ -51,38 +71,12 @@ void LocomotionController::begin_locomotion(const BodyState& state) {
     l.touchdown_detected = false;
     l.foothold_world_m = l.p_foot_world_m;
   }
-  double z = 0.0;
-  for (const LegState& l : legs_) z += l.p_foot_world_m.z();
-  ground_z_m_ = z / kNumLegs - robot_.foot_radius_m;
-  ground_slope_ = 0.0;
-  command_.body_height_m = state.p_world_m.z() - ground_z_m_;
-  time_since_mpc_s_ = 1e9;
-  plan_steps_ = 0;
-  p_target_xy_m_ = state.p_world_m.head<2>();
+  ground_ = level_ground_under_feet(ground_feet());
+  filter_.command.body_height_m = state.p_world_m.z() - ground_.z_m;
+  time_since_mpc_s_ = kNever_s;
+  supervisor_.forget_plan();
+  filter_.p_target_xy_m = state.p_world_m.head<2>();
   for (auto& m : mpcs_) m->reset_warm_start();
-}
-
-void LocomotionController::integrate_position_target(const BodyState& state, double dt) {
-  // The commanded velocity integrated in the world: the MPC's x-y reference starts here rather
-  // than at the measured position, so slow drift (model mismatch) is corrected by the x-y
-  // position weight. The target stays within max_position_error_m of the body.
-  const Vec3 v = heading_to_world(Vec3(command_.vx_mps, command_.vy_mps, 0.0), state.rpy_rad.z());
-  p_target_xy_m_ += v.head<2>() * dt;
-  const Eigen::Vector2d err = p_target_xy_m_ - state.p_world_m.head<2>();
-  const double limit = config_.locomotion.max_position_error_m;
-  if (err.norm() > limit) p_target_xy_m_ = state.p_world_m.head<2>() + err * (limit / err.norm());
-}
-
-void LocomotionController::filter_command(const OperatorCommand& c, double dt) {
-  // Rate limits keep the MPC's reference reachable; the gait and heights pass through.
-  const double dv = config_.locomotion.max_accel_mps2 * dt;
-  command_.vx_mps = approach(command_.vx_mps, c.vx_mps, dv);
-  command_.vy_mps = approach(command_.vy_mps, c.vy_mps, dv);
-  command_.yaw_rate_radps = approach(command_.yaw_rate_radps, c.yaw_rate_radps, config_.locomotion.max_yaw_accel_radps2 * dt);
-  command_.body_height_m = approach(command_.body_height_m, c.body_height_m, 0.2 * dt);
-  command_.swing_height_m = c.swing_height_m;
-  command_.stance_width_m = c.stance_width_m;
-  command_.gait = c.gait;
 }
 
 void LocomotionController::update_leg_models(const SensorReadings& s, const BodyState& state) {
@@ -92,7 +86,7 @@ void LocomotionController::update_leg_models(const SensorReadings& s, const Body
     l.dq_radps = leg_vec(s.dq_radps, leg);
     compute_leg_dynamics(robot_, leg, leg_vec(s.q_rad, leg), l.dq_radps, g_body, l.dyn);
     l.p_foot_world_m = state.p_world_m + state.R_body_to_world * l.dyn.p_foot_body_m;
-    l.observer.update(l.dyn, leg_vec(s.dq_radps, leg), l.tau_prev_Nm, state.R_body_to_world, kTickS);
+    l.observer.update(l.dyn, leg_vec(s.dq_radps, leg), l.tau_prev_Nm, state.R_body_to_world, tick_s_);
   }
 }
 
@@ -108,14 +102,14 @@ void LocomotionController::update_contacts(double dt) {
     obs.phase = lp.phase;
     obs.leg_can_land = gait.stance_fractions[leg] > 0.0;
     obs.force_contact = l.observer.in_contact();
-    obs.near_ground = l.p_foot_world_m.z() < ground_z_m_ + robot_.foot_radius_m + kTouchdownBandM;
-    // in stance the observer's force is the ground's reaction to what the leg is commanded
     const ContactDetectorParams& cp = config_.contact;
+    obs.near_ground = l.p_foot_world_m.z() < ground_.z_m + robot_.foot_radius_m + cp.touchdown_band_m;
+    // in stance the observer's force is the ground's reaction to what the leg is commanded
     const double f_cmd_z = f_cmd_world_N_[leg].z();
     const bool pushing_on_nothing = l.contact && f_cmd_z > cp.lost_contact_min_force_N &&
                                     l.observer.force_world_N().z() < cp.lost_contact_force_ratio * f_cmd_z;
     l.force_missing_s = pushing_on_nothing ? l.force_missing_s + dt : 0.0;
-    obs.ground_force_missing = l.force_missing_s >= cp.lost_contact_time_s - 1e-9;
+    obs.ground_force_missing = l.force_missing_s >= cp.lost_contact_time_s - kTimeTolerance_s;
     LegContactState state{l.contact, l.touchdown_detected, l.late_reach_m};
     const ContactEvent event = update_contact_state(params, obs, dt, state);
     if (event == ContactEvent::kLiftOff) {
@@ -132,53 +126,36 @@ void LocomotionController::update_contacts(double dt) {
   }
 }
 
-void LocomotionController::update_ground_height(double dt) {
-  // The ground the feet have felt (blind: proprioception only): a line z = a + b dx along the
-  // heading through the stance feet (dx: forward distance from the COM), low-passed over 100 ms.
-  // a is the ground under the COM; b the slope (stairs, ramps). One foot, or feet side by side,
-  // update a with the last slope.
-  const double yaw = state_.rpy_rad.z();
-  const double c = std::cos(yaw), s = std::sin(yaw);
-  double sx = 0, sz = 0, sxx = 0, sxz = 0;
-  int n = 0;
-  for (const LegState& l : legs_) {
-    if (!l.contact) continue;
-    const Vec3 rel = l.p_foot_world_m - state_.p_world_m;
-    const double dx = c * rel.x() + s * rel.y();
-    const double z = l.p_foot_world_m.z() - robot_.foot_radius_m;
-    sx += dx;
-    sz += z;
-    sxx += dx * dx;
-    sxz += dx * z;
-    ++n;
+GroundFeet LocomotionController::ground_feet() const {
+  GroundFeet feet;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    feet.p_foot_world_m[leg] = legs_[leg].p_foot_world_m;
+    feet.contact[leg] = legs_[leg].contact;
   }
-  if (n == 0) return;
-  const double alpha = std::min(1.0, dt / 0.1);
-  const double var = sxx / n - (sx / n) * (sx / n);
-  if (n >= 2 && var > 0.01) {  // feet at least ~0.2 m apart fore-aft
-    const double slope = std::clamp((sxz / n - (sx / n) * (sz / n)) / var, -kMaxGroundSlope, kMaxGroundSlope);
-    ground_slope_ += alpha * (slope - ground_slope_);
-  }
-  const double a = sz / n - ground_slope_ * sx / n;
-  ground_z_m_ += alpha * (a - ground_z_m_);
+  feet.foot_radius_m = robot_.foot_radius_m;
+  return feet;
+}
+
+void LocomotionController::update_ground_plane(double dt) {
+  cmpc::update_ground_plane(config_.ground_plane, ground_feet(), state_.p_world_m, state_.rpy_rad.z(), dt, ground_);
 }
 
 BodyMotionCommand LocomotionController::motion_command() const {
   BodyMotionCommand cmd;
-  cmd.v_heading_mps = Vec3(command_.vx_mps, command_.vy_mps, 0.0);
-  cmd.yaw_rate_radps = command_.yaw_rate_radps;
-  cmd.z_world_m = ground_z_m_ + command_.body_height_m;
+  cmd.v_heading_mps = Vec3(filter_.command.vx_mps, filter_.command.vy_mps, 0.0);
+  cmd.yaw_rate_radps = filter_.command.yaw_rate_radps;
+  cmd.z_world_m = ground_.z_m + filter_.command.body_height_m;
   const double max_pitch = config_.locomotion.max_pitch_reference_deg * std::numbers::pi / 180.0;
-  cmd.pitch_rad = std::clamp(-std::atan(ground_slope_) * config_.locomotion.pitch_follows_slope, -max_pitch,
+  cmd.pitch_rad = std::clamp(-std::atan(ground_.slope) * config_.locomotion.pitch_follows_slope, -max_pitch,
                              max_pitch);  // nose up when climbing
   // Going down (the felt ground falls in the direction of travel) with the pitch clamped below the
   // slope, the downhill hips sit higher above the plane than the body height, by hip_x times the
   // slope the pitch does not follow: a blind foot then cannot reach the next step down (the knee
   // straightens in the air). Lowering the COM by that keeps the downhill hips at the body height;
   // the uphill legs bend more. Not when climbing: there the trailing feet are on steps already felt.
-  const double travel_x = command_.vx_mps;
-  if (ground_slope_ * travel_x < 0.0) {
-    const double unfollowed = std::max(0.0, std::abs(ground_slope_) - std::tan(std::abs(cmd.pitch_rad)));
+  const double travel_x = filter_.command.vx_mps;
+  if (ground_.slope * travel_x < 0.0) {
+    const double unfollowed = std::max(0.0, std::abs(ground_.slope) - std::tan(std::abs(cmd.pitch_rad)));
     const double hip_x_m = std::abs(robot_.p_abad_body_m[travel_x > 0.0 ? kFrontRight : kHindRight].x());
     cmd.z_world_m -= config_.locomotion.lower_on_descent * hip_x_m * unfollowed;
   }
@@ -187,20 +164,31 @@ BodyMotionCommand LocomotionController::motion_command() const {
 
 void LocomotionController::plan_footholds(const BodyState& state) {
   std::array<Vec3, kNumLegs> nominal = robot_.p_foot_nominal_body_m;
-  if (command_.stance_width_m > 0.0)
-    for (int leg = 0; leg < kNumLegs; ++leg) nominal[leg].y() = leg_side_sign(leg) * 0.5 * command_.stance_width_m;
+  if (filter_.command.stance_width_m > 0.0)
+    for (int leg = 0; leg < kNumLegs; ++leg) nominal[leg].y() = leg_side_sign(leg) * 0.5 * filter_.command.stance_width_m;
+  FootholdRequest request;
+  request.phase = scheduler_.phase();
+  request.nominal_feet_body_m = nominal;
+  request.body = state;
+  request.command = motion_command();
+  request.body_height_m = filter_.command.body_height_m;
+  request.ground_z_m = ground_.z_m + robot_.foot_radius_m - config_.leg.touchdown_depth_m;
+  request.ground_slope = ground_.slope * config_.locomotion.footholds_follow_slope;
+  request.gravity_mps2 = robot_.gravity_mps2;
   std::array<Vec3, kNumLegs> footholds;
-  cmpc::plan_footholds(scheduler_.gait(), scheduler_.phase(), config_.footholds, nominal, state, motion_command(),
-                       command_.body_height_m, ground_z_m_ + robot_.foot_radius_m - config_.leg.touchdown_depth_m, robot_.gravity_mps2, footholds,
-                       ground_slope_ * config_.locomotion.footholds_follow_slope);
+  cmpc::plan_footholds(scheduler_.gait(), config_.footholds, request, footholds);
   // Blind: no foothold is planned higher than the highest foot on the ground by more than
   // max_rise_above_feet_m (the felt plane extrapolates a staircase past its top landing).
-  double highest = -1e9;
-  for (const LegState& l : legs_)
-    if (l.contact) highest = std::max(highest, l.p_foot_world_m.z());
+  bool any_contact = false;
+  double highest = 0.0;
+  for (const LegState& l : legs_) {
+    if (!l.contact) continue;
+    highest = any_contact ? std::max(highest, l.p_foot_world_m.z()) : l.p_foot_world_m.z();
+    any_contact = true;
+  }
   for (int leg = 0; leg < kNumLegs; ++leg) {
     legs_[leg].foothold_world_m = footholds[leg];
-    if (highest > -1e8)
+    if (any_contact)
       legs_[leg].foothold_world_m.z() = std::min(footholds[leg].z(), highest + config_.footholds.max_rise_above_feet_m);
   }
 }
@@ -213,7 +201,7 @@ void LocomotionController::run_mpc(const BodyState& state) {
   if (gid != mpc_gait_) mpc.reset_warm_start();
   PlanState plan;
   plan.body = state;
-  plan.body.p_world_m.head<2>() = p_target_xy_m_;  // the reference's start; x0 keeps the measured state
+  plan.body.p_world_m.head<2>() = filter_.p_target_xy_m;  // the reference's start; x0 keeps the measured state
   plan.measured_p_world_m = state.p_world_m;
   plan.command = motion_command();
   for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -223,47 +211,12 @@ void LocomotionController::run_mpc(const BodyState& state) {
   }
   build_mpc_input(gait, scheduler_.phase(), gait.horizon_steps, dt, config_.mpc.gravity_mps2, plan, mpc_input_);
   mpc_input_.warm_start_shift_steps = std::max(0, static_cast<int>(std::lround(time_since_mpc_s_ / dt)));
-  if (infeasible_first_update_ >= 0 && mpc_updates_ >= infeasible_first_update_ &&
-      mpc_updates_ - infeasible_first_update_ < infeasible_updates_)
-    mpc.make_next_qp_infeasible();
-  ++mpc_updates_;
-  const MpcOutput& out = mpc.update(mpc_input_);
+  const MpcOutput& out = supervisor_.update(mpc, mpc_input_, gait.horizon_steps, dt, f_cmd_world_N_);
   mpc_gait_ = gid;
   mpc_solve_us_ = out.info.total_us;
   mpc_ran_ = true;
-  const bool solved = out.info.status == MpcStatus::kOk || out.info.status == MpcStatus::kNoStanceFeet;
-  const double budget_us =
-      mpc_time_budget_us_ > 0.0 ? mpc_time_budget_us_ : config_.locomotion.mpc_update_period_s * 1e6;
-  const bool overrun = out.info.total_us > budget_us;
-  mpc_status_ = out.info.status;
-  mpc_qp_status_ = out.info.qp_status;
-  mpc_qp_failures_ += solved ? 0 : 1;
-  mpc_overruns_ += overrun ? 1 : 0;
-  // Without an explicit budget an overrun is only counted: simulated time waits for the solve,
-  // and acting on wall-clock time would make runs depend on the machine's load.
-  mpc_fault_ = !solved || (overrun && mpc_time_budget_us_ > 0.0);
-  if (!mpc_fault_) {
-    last_mpc_ = &out;
-    f_cmd_world_N_ = out.f_world_N;
-    plan_forces_world_N_ = out.forces_world_N;
-    plan_steps_ = gait.horizon_steps;
-    plan_dt_s_ = dt;
-    time_since_plan_s_ = 0.0;
-    mpc_consecutive_faults_ = 0;
-  } else {
-    ++mpc_consecutive_faults_;
-    hold_previous_plan();
-  }
   time_since_mpc_s_ = 0.0;
   replan_pending_ = false;
-}
-
-void LocomotionController::hold_previous_plan() {
-  // A failed or late update: follow the last good plan at the step the time has reached (the
-  // plan shifted in time; its last step repeats). The safety guard damps if this persists.
-  if (plan_steps_ == 0) return;  // no plan yet: the previous forces stay
-  const int step = std::min(plan_steps_ - 1, static_cast<int>(time_since_plan_s_ / plan_dt_s_));
-  f_cmd_world_N_ = plan_forces_world_N_[step];
 }
 
 void LocomotionController::leg_torques(const BodyState& state, JointTorques& torques) {
@@ -279,7 +232,8 @@ void LocomotionController::leg_torques(const BodyState& state, JointTorques& tor
       const LegPhase lp = scheduler_.leg(leg);
       SwingPoint ref;
       if (gait.stance_fractions[leg] <= 0.0) {  // a leg held up: hover under the hip
-        ref = swing_reference(l.foothold_world_m, l.foothold_world_m, command_.swing_height_m, 0.5, 1.0);
+        ref = swing_reference(l.foothold_world_m, l.foothold_world_m, filter_.command.swing_height_m, kHoverPhase,
+                              kHoverSwingDuration_s);
       } else if (lp.stance) {  // late: past the touch-down time, reach down
         ref.p_world_m = l.foothold_world_m - Vec3(0.0, 0.0, l.late_reach_m);
         ref.v_world_mps = Vec3(0.0, 0.0, -config_.leg.late_contact_reach_speed_mps);
@@ -289,8 +243,8 @@ void LocomotionController::leg_torques(const BodyState& state, JointTorques& tor
         const double h0 = config_.leg.default_swing_height_m, h1 = config_.leg.swing_shape_full_height_m;
         const SwingShape shape{config_.leg.swing_apex_phase, config_.leg.swing_xy_start_phase,
                                config_.leg.swing_xy_end_phase, config_.leg.swing_shape_max_xy_speed_mps,
-                               std::clamp((command_.swing_height_m - h0) / (h1 - h0), 0.0, 1.0)};
-        ref = swing_reference(l.p_liftoff_world_m, l.foothold_world_m, command_.swing_height_m, lp.phase,
+                               std::clamp((filter_.command.swing_height_m - h0) / (h1 - h0), 0.0, 1.0)};
+        ref = swing_reference(l.p_liftoff_world_m, l.foothold_world_m, filter_.command.swing_height_m, lp.phase,
                               gait.swing_duration_s(leg), shape);
       }
       const Vec3 rel = ref.p_world_m - state.p_world_m;
@@ -317,12 +271,7 @@ void LocomotionController::fill_telemetry(const BodyState& state, ControllerTele
   t.gait = scheduler_.current();
   t.mpc_solved_this_tick = mpc_ran_;
   t.mpc_solve_us = mpc_ran_ ? mpc_solve_us_ : 0.0;
-  t.mpc_status = mpc_status_;
-  t.mpc_qp_status = mpc_qp_status_;
-  t.mpc_fault = mpc_fault_;
-  t.mpc_consecutive_faults = mpc_consecutive_faults_;
-  t.mpc_overruns = mpc_overruns_;
-  t.mpc_qp_failures = mpc_qp_failures_;
+  supervisor_.report(t);
   t.standing_up = false;
   t.safe_mode = false;
 }
@@ -334,7 +283,7 @@ void LocomotionController::tick(const SensorReadings& sensors, const BodyState* 
   EstimatorContacts contacts;
   for (int leg = 0; leg < kNumLegs; ++leg)
     contacts[leg] = {legs_[leg].contact && legs_[leg].force_missing_s <= 0.0, scheduler_.leg(leg).stance, scheduler_.leg(leg).time_left_s};
-  state_ = ground_truth ? *ground_truth : estimator_.update(sensors, contacts, kTickS);
+  state_ = ground_truth ? *ground_truth : estimator_.update(sensors, contacts, tick_s_);
   update_leg_models(sensors, state_);
   if (!locomotion_) {
     startup_->tick(sensors, ground_truth, command, torques, telemetry);
@@ -344,23 +293,22 @@ void LocomotionController::tick(const SensorReadings& sensors, const BodyState* 
     begin_locomotion(state_);
   }
   mpc_ran_ = false;
-  filter_command(command, kTickS);
-  integrate_position_target(state_, kTickS);
-  scheduler_.request(command_.gait);
-  scheduler_.advance(kTickS);
+  filter_command(filter_params_, command, state_, tick_s_, filter_);
+  scheduler_.request(filter_.command.gait);
+  scheduler_.advance(tick_s_);
   std::array<bool, kNumLegs> contact_before;
   for (int leg = 0; leg < kNumLegs; ++leg) contact_before[leg] = legs_[leg].contact;
-  update_contacts(kTickS);
+  update_contacts(tick_s_);
   // A contact change within min_replan_interval_s of the last update stays pending until then.
   for (int leg = 0; leg < kNumLegs; ++leg) replan_pending_ |= contact_before[leg] != legs_[leg].contact;
-  update_ground_height(kTickS);
+  update_ground_plane(tick_s_);
   plan_footholds(state_);
-  time_since_mpc_s_ += kTickS;
-  time_since_plan_s_ += kTickS;
+  time_since_mpc_s_ += tick_s_;
+  supervisor_.advance(tick_s_);
   // Re-plan on schedule, and at once when a foot touches down or lifts off (early/late contact
   // changes which feet can push: Sec. II-D "immediately switches to stance").
-  if (time_since_mpc_s_ >= config_.locomotion.mpc_update_period_s - 1e-9 ||
-      (replan_pending_ && time_since_mpc_s_ >= config_.locomotion.min_replan_interval_s - 1e-9))
+  if (time_since_mpc_s_ >= config_.locomotion.mpc_update_period_s - kTimeTolerance_s ||
+      (replan_pending_ && time_since_mpc_s_ >= config_.locomotion.min_replan_interval_s - kTimeTolerance_s))
     run_mpc(state_);
   leg_torques(state_, torques);
   fill_telemetry(state_, telemetry);

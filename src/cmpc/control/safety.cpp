@@ -9,7 +9,6 @@ namespace cmpc {
 
 namespace {
 
-constexpr double kTickS = 0.001;
 constexpr double kQuatNormTolerance = 0.1;  // |q| this far from 1 is not an orientation
 
 bool finite3(const Vec3& v) { return v.allFinite(); }
@@ -41,9 +40,15 @@ void validate(const SafetyParams& p) {
           "a number >= 0");
 }
 
-SafetyGuard::SafetyGuard(const RobotModel& robot, const SafetyParams& params, std::unique_ptr<Controller> inner)
-    : params_((validate(params), params)), torque_limit_Nm_(robot.joint_torque_limit_Nm), inner_(std::move(inner)) {
+SafetyGuard::SafetyGuard(const RobotModel& robot, const SafetyParams& params, std::unique_ptr<Controller> inner,
+                         double tick_period_s)
+    : params_((validate(params), params)),
+      tick_s_(tick_period_s),
+      torque_limit_Nm_(robot.joint_torque_limit_Nm),
+      inner_(std::move(inner)) {
   if (!inner_) throw std::invalid_argument("SafetyGuard: no inner controller");
+  if (!(std::isfinite(tick_s_) && tick_s_ > 0.0))
+    throw std::invalid_argument("SafetyGuard: the tick period must be a positive number of seconds");
   if (!(std::isfinite(torque_limit_Nm_) && torque_limit_Nm_ > 0))
     throw std::invalid_argument("SafetyGuard: the joint torque limit must be a positive number");
   for (int leg = 0; leg < kNumLegs; ++leg)
@@ -68,7 +73,7 @@ bool SafetyGuard::imu_reading_ok(const SensorReadings& in) const {
 
 bool SafetyGuard::screen_sensors(const SensorReadings& in) {
   bool nonfinite = !std::isfinite(in.t_s), out_of_range = false;
-  held_.t_s = std::isfinite(in.t_s) ? in.t_s : held_.t_s + kTickS;
+  held_.t_s = std::isfinite(in.t_s) ? in.t_s : held_.t_s + tick_s_;
   bool joints_ok = true;
   for (int j = 0; j < kNumJoints; ++j) {
     const double q = in.q_rad[j], dq = in.dq_radps[j];

@@ -40,8 +40,11 @@ void validate(const SafetyParams& params);
 
 class SafetyGuard final : public Controller {
  public:
-  /// `inner` must not be null. Throws std::invalid_argument on invalid params.
-  SafetyGuard(const RobotModel& robot, const SafetyParams& params, std::unique_ptr<Controller> inner);
+  /// `inner` must not be null; tick() is called every tick_period_s (a positive number: a
+  /// sample without a finite time is held at the last time plus one period). Throws
+  /// std::invalid_argument on invalid params or tick period.
+  SafetyGuard(const RobotModel& robot, const SafetyParams& params, std::unique_ptr<Controller> inner,
+              double tick_period_s);
 
   void tick(const SensorReadings& sensors, const BodyState* ground_truth, const OperatorCommand& command,
             JointTorques& torques, ControllerTelemetry& telemetry) override;
@@ -61,6 +64,7 @@ class SafetyGuard final : public Controller {
   void enter_safe_mode(SafeModeReason reason);
 
   SafetyParams params_;
+  double tick_s_;
   double torque_limit_Nm_;
   Vec12 q_min_rad_, q_max_rad_;
   std::unique_ptr<Controller> inner_;

@@ -6,16 +6,17 @@
 
 namespace cmpc {
 
-void plan_footholds(const GaitParams& gait, double phase, const FootholdParams& params,
-                    const std::array<Vec3, kNumLegs>& nominal_feet_body_m, const BodyState& body,
-                    const BodyMotionCommand& command, double body_height_m, double ground_z_m,
-                    double gravity_mps2, std::array<Vec3, kNumLegs>& footholds, double ground_slope) {
+void plan_footholds(const GaitParams& gait, const FootholdParams& params, const FootholdRequest& request,
+                    std::array<Vec3, kNumLegs>& footholds) {
+  const BodyState& body = request.body;
+  const BodyMotionCommand& command = request.command;
+  const double phase = request.phase, ground_z_m = request.ground_z_m;
   const double yaw = body.rpy_rad.z();
   const Vec3 v_cmd_world = heading_to_world(command.v_heading_mps, yaw);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const LegPhase lp = leg_phase(gait, leg, phase);
     const double t_td = lp.stance ? lp.time_left_s + gait.swing_duration_s(leg) : lp.time_left_s;
-    const Vec3 nominal(nominal_feet_body_m[leg].x(), nominal_feet_body_m[leg].y(), 0.0);
+    const Vec3 nominal(request.nominal_feet_body_m[leg].x(), request.nominal_feet_body_m[leg].y(), 0.0);
     FootholdInput in;
     in.p_hip_world_at_touchdown_m =
         body.p_world_m + v_cmd_world * t_td + rot_z(yaw + command.yaw_rate_radps * t_td) * nominal;
@@ -23,13 +24,13 @@ void plan_footholds(const GaitParams& gait, double phase, const FootholdParams& 
     in.v_cmd_world_mps = v_cmd_world;
     in.yaw_rate_cmd_radps = command.yaw_rate_radps;
     in.stance_duration_s = gait.stance_duration_s(leg);
-    in.body_height_m = body_height_m;
-    in.gravity_mps2 = gravity_mps2;
+    in.body_height_m = request.body_height_m;
+    in.gravity_mps2 = request.gravity_mps2;
     in.ground_z_m = ground_z_m;
     footholds[leg] = foothold(params, in);
     const Vec3 rel = footholds[leg] - body.p_world_m;
     const double dx_heading = std::cos(yaw) * rel.x() + std::sin(yaw) * rel.y();
-    footholds[leg].z() = ground_z_m + ground_slope * dx_heading;
+    footholds[leg].z() = ground_z_m + request.ground_slope * dx_heading;
   }
 }
 

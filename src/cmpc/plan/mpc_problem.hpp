@@ -22,15 +22,24 @@ struct PlanState {
   std::array<Vec3, kNumLegs> foothold_world_m{};    ///< next footholds
 };
 
+/// What plan_footholds plans from, besides the gait and the foothold gains.
+struct FootholdRequest {
+  double phase = 0.0;                                 ///< gait phase now, [0, 1)
+  std::array<Vec3, kNumLegs> nominal_feet_body_m{};   ///< each hip's nominal foot point, body frame (z ignored)
+  BodyState body;                                     ///< the trunk now
+  BodyMotionCommand command;                          ///< filtered command (velocity, yaw rate)
+  double body_height_m = 0.45;                        ///< h of the centripetal term (footholds.hpp)
+  double ground_z_m = 0.0;                            ///< foothold z under the COM, world frame
+  double ground_slope = 0.0;                          ///< dz/dx of the footholds' plane along the heading
+  double gravity_mps2 = 9.8;                          ///< g of the centripetal term
+};
+
 /// Footholds of all legs by eq. (33) and the terms of footholds.hpp: for each leg, the hip's
-/// nominal foot point (body frame, `nominal_feet_body_m`, its z ignored) carried along the
-/// reference to the leg's next touch-down. The footholds' z lies on the ground plane
-/// z = ground_z_m + ground_slope * dx, dx the foothold's forward distance from the COM (heading frame).
-void plan_footholds(const GaitParams& gait, double phase, const FootholdParams& params,
-                    const std::array<Vec3, kNumLegs>& nominal_feet_body_m, const BodyState& body,
-                    const BodyMotionCommand& command, double body_height_m, double ground_z_m,
-                    double gravity_mps2, std::array<Vec3, kNumLegs>& footholds_world_m,
-                    double ground_slope = 0.0);
+/// nominal foot point carried along the reference (commanded velocity and yaw rate) to the leg's
+/// next touch-down. The footholds' z lies on the plane z = ground_z_m + ground_slope * dx, dx the
+/// foothold's forward distance from the COM (heading frame).
+void plan_footholds(const GaitParams& gait, const FootholdParams& params, const FootholdRequest& request,
+                    std::array<Vec3, kNumLegs>& footholds_world_m);
 
 /// Fills `in` (x0, x_ref, contacts, r_world_m) for a horizon of `horizon` steps of dt_s. Step 0's
 /// contacts are the feet down now (early and late touch-downs included), later steps follow the
