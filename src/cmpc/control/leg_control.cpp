@@ -2,10 +2,17 @@
 
 namespace cmpc {
 
+namespace {
+
+// Floor of the operational-space mass of eq. (3)'s gains (a guard near singular leg poses).
+constexpr double kMinApparentMass_kg = 1e-3;
+
+}  // namespace
+
 void swing_gains_eq3(const Mat3& Lambda, const SwingGains& gains, Vec3& kp, Vec3& kd) {
   const double w = gains.natural_frequency_radps;
   for (int i = 0; i < 3; ++i) {
-    const double apparent_mass_kg = std::max(Lambda(i, i), 1e-3);
+    const double apparent_mass_kg = std::max(Lambda(i, i), kMinApparentMass_kg);
     kp[i] = w * w * apparent_mass_kg;
     kd[i] = 2.0 * gains.damping_ratio * w * apparent_mass_kg;
   }

@@ -14,12 +14,19 @@ void min_jerk(double u, double& s, double& ds, double& dds) {
 
 namespace {
 
+// Guards on the shape and timing the caller gives (not tuning: they keep the quintics defined).
+constexpr double kMinWindowWidth = 1e-6;       // narrowest phase window of a blend
+constexpr double kMinSwingDuration_s = 1e-3;   // shortest swing the reference is timed over
+constexpr double kMinApexPhase = 0.05, kMaxApexPhase = 0.95;  // the rise and the descent both take time
+constexpr double kMaxXyStartPhase = 0.9;       // the x-y blend starts by then ...
+constexpr double kMinXyWindow = 0.1;           // ... and lasts at least this fraction of the swing
+
 /// A quintic from 0 to 1 over the phase window [from, to] of a swing lasting T: s and its time
 /// derivatives (zero outside the window).
 void window_blend(double phase, double from, double to, double T, double& s, double& ds_dt, double& dds_dt2) {
-  const double width_s = std::max(to - from, 1e-6) * T;
+  const double width_s = std::max(to - from, kMinWindowWidth) * T;
   double ds, dds;
-  min_jerk((phase - from) / std::max(to - from, 1e-6), s, ds, dds);
+  min_jerk((phase - from) / std::max(to - from, kMinWindowWidth), s, ds, dds);
   const bool inside = phase > from && phase < to;
   ds_dt = inside ? ds / width_s : 0.0;
   dds_dt2 = inside ? dds / (width_s * width_s) : 0.0;
@@ -31,10 +38,10 @@ SwingPoint swing_reference(const Vec3& p0, const Vec3& p1, double height, double
                            const SwingShape& shape) {
   SwingPoint out;
   phase = std::clamp(phase, 0.0, 1.0);
-  T = std::max(T, 1e-3);
-  double apex_phase = std::clamp(shape.apex_phase, 0.05, 0.95);
-  double xy0 = std::clamp(shape.xy_start_phase, 0.0, 0.9);
-  double xy1 = std::clamp(shape.xy_end_phase, xy0 + 0.1, 1.0);
+  T = std::max(T, kMinSwingDuration_s);
+  double apex_phase = std::clamp(shape.apex_phase, kMinApexPhase, kMaxApexPhase);
+  double xy0 = std::clamp(shape.xy_start_phase, 0.0, kMaxXyStartPhase);
+  double xy1 = std::clamp(shape.xy_end_phase, xy0 + kMinXyWindow, 1.0);
   // blend toward the plain arc (apex 0.5, x-y over the whole swing) where the shaped window
   // would need a mean x-y speed above the limit: window width w >= distance / (limit T)
   const double w_shape = xy1 - xy0;

@@ -26,7 +26,8 @@
 //
 // C is taken either dense (compressed internally, O(mn)) or already row-compressed
 // (CompressedRowsView, e.g. the MPC's friction rows with 1-2 nonzeros each), in which case
-// nothing in a solve is O(mn).
+// nothing in a solve is O(mn). A solver built with ConstraintInput::kCompressed takes the
+// compressed form only and reserves no m x n storage for a dense C.
 #include <Eigen/Core>
 #include <cstdint>
 #include <span>
