@@ -68,6 +68,11 @@ TEST(MpcFaults, OverrunsFollowThePreviousPlanShiftedInTime) {
   Loop loop;
   const ControllerConfig config = load_controller_config(kSource + "/config");
   LocomotionController c(loop.robot, config, nullptr, sim::kTickPeriod_s);
+  // Outside the overrun phase the budget is one no update reaches (1e12 us), not the default (the
+  // update period): on a loaded machine a descheduled update can take longer than 20 ms of wall
+  // time, and it would be counted as an overrun.
+  constexpr double kNeverReached_us = 1e12;
+  c.mpc_supervisor().set_time_budget_us(kNeverReached_us);
   const GaitParams& trot = config.gaits[static_cast<int>(GaitId::kTrot)];
   const double dt = trot.mpc_dt_s();
   int i = loop.trot_to_fresh_plan(c);  // a good update: keep its plan
@@ -97,7 +102,7 @@ TEST(MpcFaults, OverrunsFollowThePreviousPlanShiftedInTime) {
     EXPECT_TRUE(matched) << "update " << faulted << ": forces are not the kept plan's step " << step;
   }
   // back within budget: the count stays, the streak resets
-  c.mpc_supervisor().set_time_budget_us(0.0);
+  c.mpc_supervisor().set_time_budget_us(kNeverReached_us);
   for (int k = 0; k < 200; ++k) loop.tick(c, i++);
   EXPECT_EQ(loop.telemetry.mpc_overruns, 3);
   EXPECT_EQ(loop.telemetry.mpc_consecutive_faults, 0);
