@@ -15,6 +15,7 @@
 
 #include "app/command_registry.hpp"
 #include "app/mpc_cases.hpp"
+#include "cmpc/math/percentile.hpp"
 
 namespace cmpc::app {
 
@@ -26,8 +27,7 @@ struct Percentiles {
 
 Percentiles percentiles(std::vector<double> v) {
   std::sort(v.begin(), v.end());
-  auto at = [&](double q) { return v[std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5))]; };
-  return {at(0.5), at(0.9), at(0.99)};
+  return {percentile_of_sorted(v, 0.5), percentile_of_sorted(v, 0.9), percentile_of_sorted(v, 0.99)};
 }
 
 nlohmann::json to_json(const Percentiles& p) { return {{"median", p.median}, {"p90", p.p90}, {"p99", p.p99}}; }
