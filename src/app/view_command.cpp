@@ -74,7 +74,7 @@ std::unique_ptr<LiveRun> make_live_run(const scenario::Scenario& sc) {
   auto run = std::make_unique<LiveRun>();
   const RobotModel nominal = load_robot_model(sc.robot_path);
   const scenario::RobotOverrides& ro = sc.robot_overrides;
-  run->robot = sim::with_actuator_limits(nominal, ro.torque_limit_Nm.value_or(nominal.joint_torque_limit_Nm),
+  run->robot = with_actuator_limits(nominal, ro.torque_limit_Nm.value_or(nominal.joint_torque_limit_Nm),
                                          ro.joint_velocity_limit_radps.value_or(nominal.joint_velocity_limit_radps));
   sim::SimulationOptions so;
   so.terrain = sc.terrain;

@@ -196,4 +196,11 @@ RobotModel load_robot_model(const std::string& yaml_path) {
   }
 }
 
+RobotModel with_actuator_limits(const RobotModel& robot, double torque_limit_Nm, double velocity_limit_radps) {
+  RobotModel r = robot;
+  r.joint_torque_limit_Nm = torque_limit_Nm;
+  r.joint_velocity_limit_radps = velocity_limit_radps;
+  return r;
+}
+
 }  // namespace cmpc

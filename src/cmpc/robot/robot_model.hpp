@@ -123,4 +123,8 @@ struct RobotModel {
 /// malformed YAML, a missing or mistyped field, an unknown key or a non-physical value.
 RobotModel load_robot_model(const std::string& yaml_path);
 
+/// The robot with other actuator limits (a scenario's robot_overrides): the joint torque limit
+/// and the speed at which the motor's torque falls to zero. Everything else is kept.
+RobotModel with_actuator_limits(const RobotModel& robot, double torque_limit_Nm, double velocity_limit_radps);
+
 }  // namespace cmpc

@@ -288,7 +288,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   const std::uint64_t seed = opt.seed.value_or(sc.seed);
   const RobotModel nominal = load_robot_model(sc.robot_path);
   const RobotOverrides& ro = sc.robot_overrides;
-  const RobotModel robot = sim::with_actuator_limits(nominal, ro.torque_limit_Nm.value_or(nominal.joint_torque_limit_Nm),
+  const RobotModel robot = with_actuator_limits(nominal, ro.torque_limit_Nm.value_or(nominal.joint_torque_limit_Nm),
                                                      ro.joint_velocity_limit_radps.value_or(nominal.joint_velocity_limit_radps));
   sim::SimulationOptions so;
   so.terrain = sc.terrain;

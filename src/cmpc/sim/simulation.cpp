@@ -40,13 +40,6 @@ void fill_heightfields(mjModel* m, const Terrain& terrain) {
 
 }  // namespace
 
-RobotModel with_actuator_limits(const RobotModel& robot, double torque_limit_Nm, double velocity_limit_radps) {
-  RobotModel r = robot;
-  r.joint_torque_limit_Nm = torque_limit_Nm;
-  r.joint_velocity_limit_radps = velocity_limit_radps;
-  return r;
-}
-
 SensorNoise::SensorNoise(const SensorNoiseParams& params, double scale, std::uint64_t seed)
     : p_(params), scale_(scale), rng_(seed) {}
 

@@ -100,8 +100,4 @@ class Simulation {
   std::vector<std::string> warnings_;
 };
 
-/// The robot with scenario overrides of its actuator limits applied (payload is not part of the
-/// RobotModel: it is unmodeled).
-RobotModel with_actuator_limits(const RobotModel& robot, double torque_limit_Nm, double velocity_limit_radps);
-
 }  // namespace cmpc::sim
