@@ -85,7 +85,8 @@ enable_testing()
 include(GoogleTest)
 file(GLOB_RECURSE CMPC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*_test.cpp)
 file(GLOB CMPC_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/support/*.cpp)
-add_executable(cmpc_tests ${CMPC_TEST_SOURCES} ${CMPC_TEST_SUPPORT})
+# the app's teleoperation logic (src/app/teleop.cpp) is tested as well
+add_executable(cmpc_tests ${CMPC_TEST_SOURCES} ${CMPC_TEST_SUPPORT} ${CMAKE_SOURCE_DIR}/src/app/teleop.cpp)
 target_include_directories(cmpc_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # GCC 12 false positive inside its AVX-512 header when Eigen stores 3-vectors in tests.

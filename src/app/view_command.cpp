@@ -1,6 +1,6 @@
 // `cmpc view [SCENARIO.yaml]`: the interactive viewer. Runs the scenario's robot, terrain and
 // controller live at real time in a MuJoCo window (src/cmpc/sim/viewer.hpp), driven from the
-// keyboard or a gamepad (src/cmpc/scenario/teleop.hpp). The scenario's `commands` play until the
+// keyboard or a gamepad (src/app/teleop.hpp). The scenario's `commands` play until the
 // first key or stick input; from then on the operator drives. `--log FILE` writes what happened
 // (a CSV at 50 Hz of simulated time), `--duration S` quits by itself.
 #include <chrono>
@@ -12,12 +12,12 @@
 #include <sstream>
 
 #include "app/command_registry.hpp"
+#include "app/teleop.hpp"
 #include "cmpc/control/controller_factory.hpp"
 #include "cmpc/math/rotation.hpp"
 #include "cmpc/robot/yaml_fields.hpp"
 #include "cmpc/scenario/command_schedule.hpp"
 #include "cmpc/scenario/scenario_loader.hpp"
-#include "cmpc/scenario/teleop.hpp"
 #include "cmpc/sim/simulation.hpp"
 #include "cmpc/sim/viewer.hpp"
 
@@ -164,8 +164,8 @@ class ViewLog {
   std::ofstream out_;
 };
 
-std::string action_name(const sim::KeyBinding& b) {
-  using A = scenario::TeleopAction;
+std::string action_name(const KeyBinding& b) {
+  using A = TeleopAction;
   switch (b.action) {
     case A::kSelectGait: return "gait:" + std::string(gait_name(b.gait));
     case A::kFaster: return "faster";
@@ -212,10 +212,10 @@ int view(const ViewArgs& a) {
     auto run = make_live_run(sc);
     sim::Viewer viewer(vo);
     viewer.attach(run->sim->model());
-    scenario::Teleop teleop(run->schedule->at(0.0));
+    Teleop teleop(run->schedule->at(0.0));
     bool show_help = false;
     std::string help_keys, help_what, labels, values;
-    sim::key_help_columns(help_keys, help_what);
+    key_help_columns(help_keys, help_what);
     const auto wall_start = std::chrono::steady_clock::now();
     auto wall_now = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
     double last_wall = wall_now(), next_log_s = 0.0;
@@ -223,12 +223,14 @@ int view(const ViewArgs& a) {
     std::string events;
     std::cout << "cmpc view: " << sc.name << " (H shows the keys, Esc quits)\n" << std::flush;
     while (!viewer.should_close()) {
-      for (const sim::KeyBinding& b : viewer.poll_keys()) {
-        teleop.apply(b.action, b.gait);
-        events += (events.empty() ? "" : " ") + action_name(b);
+      for (const sim::KeyPress& key : viewer.poll_keys()) {
+        const std::optional<KeyBinding> b = binding_for_key(key.key, key.mods, key.repeat);
+        if (!b) continue;
+        teleop.apply(b->action, b->gait);
+        events += (events.empty() ? "" : " ") + action_name(*b);
       }
       if (auto pad = viewer.gamepad()) teleop.apply_gamepad(*pad);
-      const scenario::TeleopRequests req = teleop.take_requests();
+      const TeleopRequests req = teleop.take_requests();
       if (req.quit) {
         log.row(*run, teleop.command(), wall_now(), teleop.paused(), teleop.engaged(), events);
         break;
@@ -239,7 +241,7 @@ int view(const ViewArgs& a) {
       if (req.reset) {
         run = make_live_run(sc);
         viewer.attach(run->sim->model());
-        teleop = scenario::Teleop(run->schedule->at(0.0));
+        teleop = Teleop(run->schedule->at(0.0));
         next_log_s = 0.0;
         diverged = false;
       }
@@ -307,8 +309,8 @@ void add_view_command(CLI::App& app, int* exit_code) {
       ->check(CLI::Range(0, 16));
   v->add_option("--speed", a->speed, "simulated seconds per wall-clock second (default 1: real time)")
       ->check(CLI::Range(0.05, 10.0));
-  v->footer("Keys:\n" + sim::key_help_text() + "Gamepad (GLFW's standard mapping, first connected):\n" +
-            sim::gamepad_help_text() +
+  v->footer("Keys:\n" + key_help_text() + "Gamepad (GLFW's standard mapping, first connected):\n" +
+            gamepad_help_text() +
             "The scenario's commands play until a key or stick changes the command; then the operator drives.\n"
             "Needs a display (for a virtual one: Xvfb :99 & DISPLAY=:99 cmpc view).\n"
             "Exit status: 0 closed normally, 1 no window or a failure, 2 bad input.");

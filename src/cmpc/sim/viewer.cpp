@@ -9,97 +9,6 @@
 
 namespace cmpc::sim {
 
-using scenario::TeleopAction;
-
-const std::vector<KeyBinding>& key_bindings() {
-  using A = TeleopAction;
-  static const std::vector<KeyBinding> bindings = [] {
-    std::vector<KeyBinding> b = {
-        {GLFW_KEY_UP, "Up / W", A::kFaster, GaitId::kStand, true, "forward velocity +0.1 m/s"},
-        {GLFW_KEY_W, nullptr, A::kFaster, GaitId::kStand, true, nullptr},
-        {GLFW_KEY_DOWN, "Down / S", A::kSlower, GaitId::kStand, true, "forward velocity -0.1 m/s"},
-        {GLFW_KEY_S, nullptr, A::kSlower, GaitId::kStand, true, nullptr},
-        {GLFW_KEY_LEFT, "Left / A", A::kLeft, GaitId::kStand, true, "lateral velocity +0.1 m/s (left)"},
-        {GLFW_KEY_A, nullptr, A::kLeft, GaitId::kStand, true, nullptr},
-        {GLFW_KEY_RIGHT, "Right / D", A::kRight, GaitId::kStand, true, "lateral velocity -0.1 m/s (right)"},
-        {GLFW_KEY_D, nullptr, A::kRight, GaitId::kStand, true, nullptr},
-        {GLFW_KEY_Q, "Q / E", A::kTurnLeft, GaitId::kStand, true, "yaw rate +/-15 deg/s (turn left / right)"},
-        {GLFW_KEY_E, nullptr, A::kTurnRight, GaitId::kStand, true, nullptr},
-        {GLFW_KEY_PAGE_UP, "PgUp / PgDn", A::kHigher, GaitId::kStand, true, "body height +/-2 cm"},
-        {GLFW_KEY_PAGE_DOWN, nullptr, A::kLower, GaitId::kStand, true, nullptr},
-        {GLFW_KEY_EQUAL, nullptr, A::kHigher, GaitId::kStand, true, nullptr},
-        {GLFW_KEY_MINUS, nullptr, A::kLower, GaitId::kStand, true, nullptr},
-    };
-    for (int g = 0; g < kNumGaits; ++g)
-      b.push_back({GLFW_KEY_0 + g, g == 0 ? "0 .. 7" : nullptr, A::kSelectGait, static_cast<GaitId>(g), false,
-                   g == 0 ? "gait: 0 stand, 1 trot, 2 flying_trot, 3 pace,\n4 bound, 5 pronk, 6 gallop, 7 three_leg"
-                          : nullptr});
-    const std::vector<KeyBinding> rest = {
-        {GLFW_KEY_G, "G / Shift+G", A::kNextGait, GaitId::kStand, false, "next / previous gait"},
-        {GLFW_KEY_X, "X", A::kStand, GaitId::kStand, false, "stand: zero velocity, stand gait"},
-        {GLFW_KEY_Z, "Z", A::kStop, GaitId::kStand, false, "zero velocity, keep the gait"},
-        {GLFW_KEY_P, "P", A::kPush, GaitId::kStand, false, "push the trunk sideways (300 N, 0.1 s)"},
-        {GLFW_KEY_SPACE, "Space", A::kPause, GaitId::kStand, false, "pause / resume"},
-        {GLFW_KEY_BACKSPACE, "Backspace / R", A::kReset, GaitId::kStand, false, "reset the robot"},
-        {GLFW_KEY_R, nullptr, A::kReset, GaitId::kStand, false, nullptr},
-        {GLFW_KEY_F, "F", A::kToggleDecorations, GaitId::kStand, false, "show / hide forces and footholds"},
-        {GLFW_KEY_H, "H / F1", A::kToggleHelp, GaitId::kStand, false, "show / hide this help"},
-        {GLFW_KEY_F1, nullptr, A::kToggleHelp, GaitId::kStand, false, nullptr},
-        {GLFW_KEY_ESCAPE, "Esc", A::kQuit, GaitId::kStand, false, "quit"},
-    };
-    b.insert(b.end(), rest.begin(), rest.end());
-    return b;
-  }();
-  return bindings;
-}
-
-std::optional<KeyBinding> binding_for_key(int key, int mods, bool repeat) {
-  for (const KeyBinding& b : key_bindings()) {
-    if (b.key != key) continue;
-    if (repeat && !b.repeats) return std::nullopt;
-    KeyBinding out = b;
-    if (b.action == TeleopAction::kNextGait && (mods & GLFW_MOD_SHIFT)) out.action = TeleopAction::kPreviousGait;
-    return out;
-  }
-  return std::nullopt;
-}
-
-std::string key_help_text() {
-  std::string s;
-  char line[256];
-  for (const KeyBinding& b : key_bindings()) {
-    if (!b.name) continue;
-    std::string what = b.what;
-    for (std::size_t i = what.find('\n'); i != std::string::npos; i = what.find('\n', i + 1))
-      what.replace(i, 1, "\n" + std::string(18, ' '));  // continuation lines line up
-    std::snprintf(line, sizeof line, "  %-15s %s\n", b.name, what.c_str());
-    s += line;
-  }
-  s += "  mouse           left drag: rotate, right drag: pan, wheel: zoom\n";
-  return s;
-}
-
-void key_help_columns(std::string& keys, std::string& what) {
-  keys.clear();
-  what.clear();
-  for (const KeyBinding& b : key_bindings()) {
-    if (!b.name) continue;
-    keys.append(b.name).append("\n");
-    what.append(b.what).append("\n");
-    for (const char* c = b.what; *c; ++c)
-      if (*c == '\n') keys.append("\n");  // a continuation line of the description
-  }
-  keys.append("mouse drag\nmouse wheel\n");
-  what.append("rotate (left button), pan (right button)\nzoom\n");
-}
-
-std::string gamepad_help_text() {
-  return "  left stick      forward / lateral velocity (up to 2 m/s forward, 0.8 m/s sideways)\n"
-         "  right stick     x: yaw rate (120 deg/s), y: body height +/-8 cm\n"
-         "  A / B           trot / stand      X: push      Y, RB / LB: next / previous gait\n"
-         "  D-pad up/down   body height       Start: pause      Back: reset\n";
-}
-
 // --- the window --------------------------------------------------------------------------------
 
 namespace {
@@ -182,18 +91,18 @@ void Viewer::attach(mjModel* m) {
 
 bool Viewer::should_close() const { return glfwWindowShouldClose(window_); }
 
-std::vector<KeyBinding> Viewer::poll_keys() {
+std::vector<KeyPress> Viewer::poll_keys() {
   glfwPollEvents();
-  std::vector<KeyBinding> out;
+  std::vector<KeyPress> out;
   out.swap(pending_);
   return out;
 }
 
-std::optional<scenario::GamepadState> Viewer::gamepad() const {
+std::optional<GamepadState> Viewer::gamepad() const {
   for (int j = GLFW_JOYSTICK_1; j <= GLFW_JOYSTICK_LAST; ++j) {
     GLFWgamepadstate s;
     if (!glfwJoystickIsGamepad(j) || !glfwGetGamepadState(j, &s)) continue;
-    scenario::GamepadState g;
+    GamepadState g;
     for (int a = 0; a <= GLFW_GAMEPAD_AXIS_LAST && a < static_cast<int>(g.axes.size()); ++a) g.axes[a] = s.axes[a];
     for (int b = 0; b <= GLFW_GAMEPAD_BUTTON_LAST && b < static_cast<int>(g.buttons.size()); ++b)
       g.buttons[b] = s.buttons[b];
@@ -233,7 +142,7 @@ void Viewer::pace() {
 void Viewer::on_key(GLFWwindow* w, int key, int, int action, int mods) {
   auto* self = static_cast<Viewer*>(glfwGetWindowUserPointer(w));
   if (action == GLFW_RELEASE) return;
-  if (auto b = binding_for_key(key, mods, action == GLFW_REPEAT)) self->pending_.push_back(*b);
+  self->pending_.push_back({key, mods, action == GLFW_REPEAT});
 }
 
 void Viewer::on_mouse_button(GLFWwindow* w, int button, int action, int) {

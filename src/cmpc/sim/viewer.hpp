@@ -1,9 +1,9 @@
 #pragma once
 // The interactive viewer's window (`cmpc view`): a GLFW window with MuJoCo's renderer, a camera
 // that follows the trunk (mouse: left drag rotates, right drag pans, wheel zooms), the controller's
-// plan drawn into the scene (render.hpp), a status overlay and a key-binding help panel. Keys and
-// the first connected gamepad are read here and handed on as teleoperation actions
-// (src/cmpc/scenario/teleop.hpp); this file knows GLFW, the teleoperation logic does not.
+// plan drawn into the scene (render.hpp), a status overlay and a help panel. Key presses and the
+// first connected gamepad are read here and handed on as GLFW codes (input.hpp); what they mean
+// is the app's (src/app/teleop.hpp). This file knows GLFW, the teleoperation logic does not.
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,34 +11,12 @@
 #include <mujoco/mujoco.h>
 
 #include "cmpc/control/io.hpp"
-#include "cmpc/scenario/teleop.hpp"
+#include "cmpc/sim/input.hpp"
 #include "cmpc/sim/render.hpp"
 
 struct GLFWwindow;
 
 namespace cmpc::sim {
-
-/// One key binding: the GLFW key, its name in the help, the action (and gait for kSelectGait),
-/// whether holding the key repeats it.
-struct KeyBinding {
-  int key;
-  const char* name;
-  scenario::TeleopAction action;
-  GaitId gait;
-  bool repeats;
-  const char* what;
-};
-
-/// Every key binding of the viewer.
-const std::vector<KeyBinding>& key_bindings();
-/// The bindings for a key press (shift held selects kPreviousGait for G); nullopt when unbound.
-std::optional<KeyBinding> binding_for_key(int glfw_key, int mods, bool repeat);
-/// The key help as text lines ("Up / W    forward velocity +0.1 m/s"), for --help and the overlay.
-std::string key_help_text();
-/// The key help as two columns (keys, what they do), for the overlay.
-void key_help_columns(std::string& keys, std::string& what);
-/// The gamepad mapping as text, for --help.
-std::string gamepad_help_text();
 
 struct ViewerOptions {
   int width = 1280, height = 720;
@@ -58,11 +36,11 @@ class Viewer {
   /// (Re)creates MuJoCo's scene and GPU context for a model; call after every new model (reset).
   void attach(mjModel* m);
   bool should_close() const;
-  /// Processes window events; returns the teleoperation actions of the keys pressed since the
-  /// last call, in order.
-  std::vector<KeyBinding> poll_keys();
+  /// Processes window events; returns the keys pressed (or repeating) since the last call, in
+  /// order.
+  std::vector<KeyPress> poll_keys();
   /// The first connected gamepad with a standard mapping, if any.
-  std::optional<scenario::GamepadState> gamepad() const;
+  std::optional<GamepadState> gamepad() const;
   /// Draws a frame: the scene, the plan (`telemetry`, may be null), the status overlay (two
   /// columns, top left), the help panel (two columns, top right; empty: none) and a bottom-left
   /// line.
@@ -88,7 +66,7 @@ class Viewer {
   mjrContext context_;
   bool attached_ = false;
   DrawOptions draw_;
-  std::vector<KeyBinding> pending_;
+  std::vector<KeyPress> pending_;
   bool left_down_ = false, right_down_ = false;
   double last_x_ = 0, last_y_ = 0;
   double last_frame_s_ = 0;

@@ -1,15 +1,20 @@
 #pragma once
 // Teleoperation: the operator's command from key presses and a gamepad, as the paper's operator
-// drove Cheetah 3 with a game controller. Pure logic (no window, no GL), used by `cmpc view`;
-// the key bindings themselves live in src/cmpc/sim/viewer.hpp.
+// drove Cheetah 3 with a game controller, and the key bindings of `cmpc view`. Pure logic (no
+// window, no GL: the window, src/cmpc/sim/viewer.hpp, hands over key codes and the gamepad state).
 //
 // Until the first input the viewer plays the scenario's `commands`; from the first input on, the
 // command is the operator's (engaged()).
-#include <array>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "cmpc/control/io.hpp"
+#include "cmpc/sim/input.hpp"
 
-namespace cmpc::scenario {
+namespace cmpc::app {
+
+using sim::GamepadState;
 
 /// What a key or button asks for. The actions up to kStand change the command.
 enum class TeleopAction {
@@ -30,18 +35,6 @@ struct TeleopLimits {
   double max_vx_mps = 2.0, min_vx_mps = -1.0, max_vy_mps = 0.8, max_yaw_rate_dps = 120.0;
   double min_height_m = 0.30, max_height_m = 0.55;
   double stick_dead_zone = 0.12;   ///< |axis| below this reads as centred
-};
-
-/// A gamepad in GLFW's standard layout (GLFWgamepadstate): axes in [-1, 1] (stick up is
-/// negative), buttons 0/1.
-struct GamepadState {
-  enum Axis { kLeftX = 0, kLeftY, kRightX, kRightY, kLeftTrigger, kRightTrigger };
-  enum Button {
-    kA = 0, kB, kX, kY, kLeftBumper, kRightBumper, kBack, kStart, kGuide, kLeftThumb, kRightThumb,
-    kDpadUp, kDpadRight, kDpadDown, kDpadLeft
-  };
-  std::array<float, 6> axes{};
-  std::array<unsigned char, 15> buttons{};
 };
 
 /// Requests that are not part of the command; each is read (and cleared) once.
@@ -86,4 +79,26 @@ class Teleop {
 /// The axis value with the dead zone removed and the rest rescaled to [-1, 1].
 double apply_dead_zone(double axis, double dead_zone);
 
-}  // namespace cmpc::scenario
+/// One key binding: the GLFW key, its name in the help, the action (and gait for kSelectGait),
+/// whether holding the key repeats it.
+struct KeyBinding {
+  int key;
+  const char* name;
+  TeleopAction action;
+  GaitId gait;
+  bool repeats;
+  const char* what;
+};
+
+/// Every key binding of the viewer.
+const std::vector<KeyBinding>& key_bindings();
+/// The bindings for a key press (shift held selects kPreviousGait for G); nullopt when unbound.
+std::optional<KeyBinding> binding_for_key(int glfw_key, int mods, bool repeat);
+/// The key help as text lines ("Up / W    forward velocity +0.1 m/s"), for --help and the overlay.
+std::string key_help_text();
+/// The key help as two columns (keys, what they do), for the overlay.
+void key_help_columns(std::string& keys, std::string& what);
+/// The gamepad mapping as text, for --help.
+std::string gamepad_help_text();
+
+}  // namespace cmpc::app

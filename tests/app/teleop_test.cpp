@@ -1,6 +1,6 @@
-// Teleoperation: keys and gamepad to the operator's command (src/cmpc/scenario/teleop.hpp) and the
-// viewer's key bindings (src/cmpc/sim/viewer.hpp). No window needed.
-#include "cmpc/scenario/teleop.hpp"
+// Teleoperation: keys and gamepad to the operator's command and the viewer's key bindings
+// (src/app/teleop.hpp). No window needed.
+#include "app/teleop.hpp"
 
 #include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
@@ -8,9 +8,7 @@
 #include <cmath>
 #include <set>
 
-#include "cmpc/sim/viewer.hpp"
-
-namespace cmpc::scenario {
+namespace cmpc::app {
 namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
@@ -170,7 +168,7 @@ TEST(Teleop, GamepadButtonsAreEdgeTriggered) {
 
 TEST(ViewerKeys, EveryGaitHasANumberKey) {
   for (int g = 0; g < kNumGaits; ++g) {
-    const auto b = sim::binding_for_key(GLFW_KEY_0 + g, 0, false);
+    const auto b = binding_for_key(GLFW_KEY_0 + g, 0, false);
     ASSERT_TRUE(b) << "no binding for key " << g;
     EXPECT_EQ(b->action, TeleopAction::kSelectGait);
     EXPECT_EQ(b->gait, static_cast<GaitId>(g));
@@ -178,22 +176,22 @@ TEST(ViewerKeys, EveryGaitHasANumberKey) {
 }
 
 TEST(ViewerKeys, BindingsAndRepeats) {
-  EXPECT_EQ(sim::binding_for_key(GLFW_KEY_UP, 0, false)->action, TeleopAction::kFaster);
-  EXPECT_EQ(sim::binding_for_key(GLFW_KEY_W, 0, true)->action, TeleopAction::kFaster);  // held: repeats
-  EXPECT_FALSE(sim::binding_for_key(GLFW_KEY_1, 0, true));  // a held gait key does not repeat
-  EXPECT_EQ(sim::binding_for_key(GLFW_KEY_G, 0, false)->action, TeleopAction::kNextGait);
-  EXPECT_EQ(sim::binding_for_key(GLFW_KEY_G, GLFW_MOD_SHIFT, false)->action, TeleopAction::kPreviousGait);
-  EXPECT_EQ(sim::binding_for_key(GLFW_KEY_SPACE, 0, false)->action, TeleopAction::kPause);
-  EXPECT_EQ(sim::binding_for_key(GLFW_KEY_BACKSPACE, 0, false)->action, TeleopAction::kReset);
-  EXPECT_EQ(sim::binding_for_key(GLFW_KEY_P, 0, false)->action, TeleopAction::kPush);
-  EXPECT_EQ(sim::binding_for_key(GLFW_KEY_X, 0, false)->action, TeleopAction::kStand);
-  EXPECT_FALSE(sim::binding_for_key(GLFW_KEY_F12, 0, false));
+  EXPECT_EQ(binding_for_key(GLFW_KEY_UP, 0, false)->action, TeleopAction::kFaster);
+  EXPECT_EQ(binding_for_key(GLFW_KEY_W, 0, true)->action, TeleopAction::kFaster);  // held: repeats
+  EXPECT_FALSE(binding_for_key(GLFW_KEY_1, 0, true));  // a held gait key does not repeat
+  EXPECT_EQ(binding_for_key(GLFW_KEY_G, 0, false)->action, TeleopAction::kNextGait);
+  EXPECT_EQ(binding_for_key(GLFW_KEY_G, GLFW_MOD_SHIFT, false)->action, TeleopAction::kPreviousGait);
+  EXPECT_EQ(binding_for_key(GLFW_KEY_SPACE, 0, false)->action, TeleopAction::kPause);
+  EXPECT_EQ(binding_for_key(GLFW_KEY_BACKSPACE, 0, false)->action, TeleopAction::kReset);
+  EXPECT_EQ(binding_for_key(GLFW_KEY_P, 0, false)->action, TeleopAction::kPush);
+  EXPECT_EQ(binding_for_key(GLFW_KEY_X, 0, false)->action, TeleopAction::kStand);
+  EXPECT_FALSE(binding_for_key(GLFW_KEY_F12, 0, false));
   // every action a key can trigger appears in the help
-  const std::string help = sim::key_help_text();
+  const std::string help = key_help_text();
   for (const char* word : {"forward", "lateral", "yaw rate", "body height", "gait", "stand", "push", "pause",
                            "reset", "quit", "three_leg"})
     EXPECT_NE(help.find(word), std::string::npos) << word;
 }
 
 }  // namespace
-}  // namespace cmpc::scenario
+}  // namespace cmpc::app
