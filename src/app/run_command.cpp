@@ -13,6 +13,7 @@
 #include "app/plot_command.hpp"
 #include "cmpc/control/controller_factory.hpp"
 #include "cmpc/robot/yaml_fields.hpp"
+#include "cmpc/scenario/run_outputs.hpp"
 #include "cmpc/scenario/runner.hpp"
 #include "cmpc/scenario/scenario_loader.hpp"
 #include "cmpc/scenario/video_recorder.hpp"
@@ -44,11 +45,10 @@ bool parse_size(const std::string& s, int& w, int& h) {
 }
 
 /// Runs one scenario file; returns the exit code (0 passed, 1 failed, 2 bad input).
-int run_one(const RunArgs& a, bool print, scenario::RunResult* result_out = nullptr) {
+int run_one(const RunArgs& a, bool print, scenario::RunMetrics* result_out = nullptr) {
   try {
     const scenario::Scenario sc = scenario::load_scenario(a.scenario, a.sets);
     scenario::RunOptions opt;
-    opt.out_dir = a.out_dir;
     if (a.seed >= 0) opt.seed = static_cast<std::uint64_t>(a.seed);
     opt.log_hz = a.log_hz;
     opt.timing_in_log = a.timing_in_log;
@@ -58,24 +58,27 @@ int run_one(const RunArgs& a, bool print, scenario::RunResult* result_out = null
           scenario::VideoOptions{a.video, a.video_width, a.video_height, 30, sc.duration_s, print});
       opt.on_tick = video->hook();
     }
-    const scenario::RunResult r = scenario::run_scenario(sc, opt);
+    scenario::RunResult r = scenario::run_scenario(sc, opt);
     if (video) video->finish();
-    if (print) std::cout << scenario::format_human_summary(sc, r) << std::flush;
+    const std::string out_dir = a.out_dir.empty() ? "out/" + sc.name : a.out_dir;
+    scenario::write_run_outputs(r, out_dir);
+    if (print) std::cout << scenario::format_human_summary(r.metrics, out_dir) << std::flush;
     if (video && print)
       std::cout << "  video: " << a.video << " (" << video->frames() << " frames at 30 fps, " << a.video_width << "x"
                 << a.video_height << ", rendered at " << std::fixed << std::setprecision(1) << video->render_fps()
                 << " fps)\n";
-    if (result_out) *result_out = r;
+    const bool passed = r.metrics.passed;
+    if (result_out) *result_out = std::move(r.metrics);
     if (a.plots) {
       PlotOptions po;
       po.quiet = true;
-      const int rc = write_plots(r.out_dir, po);
+      const int rc = write_plots(out_dir, po);
       if (rc != kExitOk) {
-        std::cerr << "cmpc: the plots of " << r.out_dir << " failed (see above)\n";
+        std::cerr << "cmpc: the plots of " << out_dir << " failed (see above)\n";
         return kExitFailed;
       }
     }
-    return r.passed ? kExitOk : kExitFailed;
+    return passed ? kExitOk : kExitFailed;
   } catch (const YamlError& e) {
     std::cerr << "cmpc: bad input: " << e.what() << "\n";
     return kExitBadInput;
@@ -188,7 +191,7 @@ int run_suite(const std::string& dir, const std::string& markdown_path) {
     std::cout << "[" << i + 1 << "/" << files.size() << "] " << stem << " ..." << std::flush;
     RunArgs a;
     a.scenario = files[i];
-    scenario::RunResult r;
+    scenario::RunMetrics r;
     const int rc = run_one(a, false, &r);
     std::string failed;
     for (const auto& c : r.checks) {
@@ -205,7 +208,7 @@ int run_suite(const std::string& dir, const std::string& markdown_path) {
     std::snprintf(nums, sizeof nums, "%-8.2f%-8.2f%-7.1f", r.sim_time_s, r.wall_time_s, r.realtime_factor);
     table << pad(stem, 28) << pad(result, 10) << pad(rc == kExitBadInput ? "-" : (r.fell ? "yes" : "no"), 6) << nums
           << failed << "\n";
-    markdown << markdown_row(stem, result, r.summary);
+    markdown << markdown_row(stem, result, scenario::summary_json(r));
   }
   if (!markdown_path.empty()) {
     std::ofstream f(markdown_path);

@@ -15,6 +15,7 @@
 
 #include "app/command_registry.hpp"
 #include "cmpc/robot/yaml_fields.hpp"
+#include "cmpc/scenario/run_outputs.hpp"
 #include "cmpc/scenario/runner.hpp"
 #include "cmpc/scenario/scenario_loader.hpp"
 #include "cmpc/scenario/sweep.hpp"
@@ -149,11 +150,11 @@ int run_one_variant(const SweepArgs& a, const sc::Scenario& base, const sc::Swee
   const sc::Variant v = sc::make_variant(base, spec, a.index, robot.total_mass_kg());
   const sc::Scenario s = sc::apply_variant(base, v);
   std::printf("variant #%d: %s\n", v.index, describe_variant(v).c_str());
-  sc::RunOptions ro;
-  ro.out_dir = a.out_dir.empty() ? "out/" + base.name + "-sweep-" + std::to_string(a.index) : a.out_dir;
-  const sc::RunResult r = sc::run_scenario(s, ro);
-  std::cout << sc::format_human_summary(s, r);
-  return r.passed ? kExitOk : kExitFailed;
+  const std::string out_dir = a.out_dir.empty() ? "out/" + base.name + "-sweep-" + std::to_string(a.index) : a.out_dir;
+  const sc::RunResult r = sc::run_scenario(s, sc::RunOptions{});
+  sc::write_run_outputs(r, out_dir);
+  std::cout << sc::format_human_summary(r.metrics, out_dir);
+  return r.metrics.passed ? kExitOk : kExitFailed;
 }
 
 int run_sweep_command(const SweepArgs& a) {

@@ -1,6 +1,6 @@
 // `cmpc view [SCENARIO.yaml]`: the interactive viewer. Runs the scenario's robot, terrain and
 // controller live at real time in a MuJoCo window (src/cmpc/sim/viewer.hpp), driven from the
-// keyboard or a gamepad (src/app/teleop.hpp). The scenario's `commands` play until the
+// keyboard or a gamepad (src/app/teleop.hpp), on a simulation session (src/cmpc/scenario/session.hpp). The scenario's `commands` play until the
 // first key or stick input; from then on the operator drives. `--log FILE` writes what happened
 // (a CSV at 50 Hz of simulated time), `--duration S` quits by itself.
 #include <chrono>
@@ -13,11 +13,10 @@
 
 #include "app/command_registry.hpp"
 #include "app/teleop.hpp"
-#include "cmpc/control/controller_factory.hpp"
 #include "cmpc/math/rotation.hpp"
 #include "cmpc/robot/yaml_fields.hpp"
-#include "cmpc/scenario/command_schedule.hpp"
 #include "cmpc/scenario/scenario_loader.hpp"
+#include "cmpc/scenario/session.hpp"
 #include "cmpc/sim/simulation.hpp"
 #include "cmpc/sim/viewer.hpp"
 
@@ -54,84 +53,6 @@ scenario::Scenario default_scenario() {
   return sc;
 }
 
-/// One live run: the simulated robot, its controller and the scenario's command schedule (built
-/// as the scenario runner builds them).
-struct LiveRun {
-  RobotModel robot;
-  std::unique_ptr<sim::Simulation> sim;
-  std::unique_ptr<Controller> controller;
-  std::unique_ptr<scenario::CommandSchedule> schedule;
-  SensorReadings sensors;
-  BodyState truth;
-  JointTorques torques;
-  ControllerTelemetry telemetry;
-  double push_until_s = -1.0;
-  Vec3 push_world_N = Vec3::Zero();
-  double last_mpc_us = 0.0;
-};
-
-std::unique_ptr<LiveRun> make_live_run(const scenario::Scenario& sc) {
-  auto run = std::make_unique<LiveRun>();
-  const RobotModel nominal = load_robot_model(sc.robot_path);
-  const scenario::RobotOverrides& ro = sc.robot_overrides;
-  run->robot = with_actuator_limits(nominal, ro.torque_limit_Nm.value_or(nominal.joint_torque_limit_Nm),
-                                         ro.joint_velocity_limit_radps.value_or(nominal.joint_velocity_limit_radps));
-  sim::SimulationOptions so;
-  so.terrain = sc.terrain;
-  so.initial_lying = sc.initial_lying;
-  so.payload_kg = ro.payload_kg;
-  so.payload_offset_body_m = ro.payload_offset_body_m;
-  so.sensor_noise_scale = ro.sensor_noise_scale;
-  so.seed = sc.seed;
-  run->sim = std::make_unique<sim::Simulation>(run->robot, so);
-  ControllerSetup setup;
-  setup.robot = &run->robot;
-  setup.config_dir = scenario::repo_root() + "/config";
-  setup.overrides = sc.controller_overrides;
-  setup.estimator = sc.estimator;
-  setup.tick_period_s = sim::kTickPeriod_s;
-  setup.starts_lying = sc.initial_lying;
-  try {
-    run->controller = make_controller(setup);
-  } catch (const ControllerConfigError& e) {
-    throw YamlError(sc.file, "controller_overrides." + e.key(), e.what());
-  }
-  OperatorCommand initial;
-  initial.body_height_m = run->robot.nominal_body_height_m;
-  run->schedule = std::make_unique<scenario::CommandSchedule>(sc.commands, initial);
-  run->sim->true_state(run->truth);
-  return run;
-}
-
-/// One controller tick and one simulation step with `command`; false when the simulation diverged.
-bool step(const scenario::Scenario& sc, LiveRun& run, const OperatorCommand& command) {
-  const double t = run.sim->time_s();
-  run.sim->read_sensors(run.sensors);
-  run.sim->true_state(run.truth);
-  run.controller->tick(run.sensors, sc.estimator == EstimatorChoice::kGroundTruth ? &run.truth : nullptr, command,
-                       run.torques, run.telemetry);
-  if (run.telemetry.mpc_solved_this_tick) run.last_mpc_us = run.telemetry.mpc_solve_us;
-  run.sim->set_torques(run.torques.tau_Nm);
-  Vec3 force = t < run.push_until_s ? run.push_world_N : Vec3::Zero();
-  Vec3 point = Vec3::Zero();
-  for (const scenario::Disturbance& d : sc.disturbances)
-    if (t >= d.t_s && t < d.t_s + d.duration_s) {
-      force += d.force_in_body_frame ? Vec3(run.truth.R_body_to_world * d.force_N) : d.force_N;
-      point = d.point_body_m;
-    }
-  run.sim->set_push(force, point);
-  return run.sim->tick() == sim::TickStatus::kOk;
-}
-
-/// The fall condition of DESIGN.md, for the overlay and the log.
-bool fallen(const LiveRun& run) {
-  const BodyState& b = run.truth;
-  const double height = b.p_world_m.z() - run.sim->terrain().height(b.p_world_m.x(), b.p_world_m.y());
-  return !run.telemetry.standing_up &&
-         (height < 0.4 * run.robot.nominal_body_height_m || std::abs(b.rpy_rad.x()) * kRadToDeg > 60 ||
-          std::abs(b.rpy_rad.y()) * kRadToDeg > 60);
-}
-
 /// The --log file: one row every 20 ms of simulated time and one per event.
 class ViewLog {
  public:
@@ -142,21 +63,22 @@ class ViewLog {
     out_ << "t_s,wall_s,gait,cmd_gait,cmd_vx_mps,cmd_vy_mps,cmd_yaw_rate_dps,cmd_body_height_m,x_m,y_m,z_m,"
             "vx_mps,vy_mps,yaw_rate_dps,roll_deg,pitch_deg,contacts,mpc_solve_us,paused,teleop,fallen,event\n";
   }
-  void row(const LiveRun& run, const OperatorCommand& cmd, double wall_s, bool paused, bool teleop,
-           const std::string& event) {
+  void row(const scenario::Session& session, double last_mpc_us, const OperatorCommand& cmd, double wall_s,
+           bool paused, bool teleop, const std::string& event) {
     if (!out_.is_open()) return;
-    const BodyState& b = run.truth;
+    const scenario::TickSample& k = session.last_tick();
+    const BodyState& b = k.truth;
     const Vec3 v = rot_z(b.rpy_rad.z()).transpose() * b.v_world_mps;
     std::string contacts;
-    for (bool c : run.telemetry.contact_scheduled) contacts += c ? '1' : '0';
+    for (bool c : k.telemetry.contact_scheduled) contacts += c ? '1' : '0';
     char buf[512];
     std::snprintf(buf, sizeof buf,
                   "%.3f,%.3f,%s,%s,%.3f,%.3f,%.2f,%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%.2f,%.2f,%.2f,%s,%.1f,%d,%d,%d,%s\n",
-                  run.sim->time_s(), wall_s, std::string(gait_name(run.telemetry.gait)).c_str(),
+                  session.time_s(), wall_s, std::string(gait_name(k.telemetry.gait)).c_str(),
                   std::string(gait_name(cmd.gait)).c_str(), cmd.vx_mps, cmd.vy_mps, cmd.yaw_rate_radps * kRadToDeg,
                   cmd.body_height_m, b.p_world_m.x(), b.p_world_m.y(), b.p_world_m.z(), v.x(), v.y(),
                   b.omega_world_radps.z() * kRadToDeg, b.rpy_rad.x() * kRadToDeg, b.rpy_rad.y() * kRadToDeg,
-                  contacts.c_str(), run.last_mpc_us, paused, teleop, fallen(run), event.c_str());
+                  contacts.c_str(), last_mpc_us, paused, teleop, session.fall().fell, event.c_str());
     out_ << buf << std::flush;  // flushed: a test reads it while the viewer runs
   }
 
@@ -209,18 +131,21 @@ int view(const ViewArgs& a) {
   vo.title = "cmpc view: " + sc.name;
   try {
     ViewLog log(a.log);
-    auto run = make_live_run(sc);
+    scenario::Session session(sc);
+    sim::Simulation& simulation = session.simulation();
     sim::Viewer viewer(vo);
-    viewer.attach(run->sim->model());
-    Teleop teleop(run->schedule->at(0.0));
+    viewer.attach(simulation.model());
+    Teleop teleop(session.scheduled_command());
     bool show_help = false;
     std::string help_keys, help_what, labels, values;
     key_help_columns(help_keys, help_what);
     const auto wall_start = std::chrono::steady_clock::now();
     auto wall_now = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
-    double last_wall = wall_now(), next_log_s = 0.0;
-    bool diverged = false;
+    double last_wall = wall_now(), next_log_s = 0.0, last_mpc_us = 0.0;
     std::string events;
+    auto log_row = [&](double wall_s, const std::string& event) {
+      log.row(session, last_mpc_us, teleop.command(), wall_s, teleop.paused(), teleop.engaged(), event);
+    };
     std::cout << "cmpc view: " << sc.name << " (H shows the keys, Esc quits)\n" << std::flush;
     while (!viewer.should_close()) {
       for (const sim::KeyPress& key : viewer.poll_keys()) {
@@ -232,60 +157,56 @@ int view(const ViewArgs& a) {
       if (auto pad = viewer.gamepad()) teleop.apply_gamepad(*pad);
       const TeleopRequests req = teleop.take_requests();
       if (req.quit) {
-        log.row(*run, teleop.command(), wall_now(), teleop.paused(), teleop.engaged(), events);
+        log_row(wall_now(), events);
         break;
       }
       if (req.toggle_help) show_help = !show_help;
       if (req.toggle_decorations) viewer.draw_options().forces = viewer.draw_options().footholds =
                                       !viewer.draw_options().forces;
       if (req.reset) {
-        run = make_live_run(sc);
-        viewer.attach(run->sim->model());
-        teleop = Teleop(run->schedule->at(0.0));
+        session.reset(sc.seed);
+        teleop = Teleop(session.scheduled_command());
         next_log_s = 0.0;
-        diverged = false;
+        last_mpc_us = 0.0;
       }
-      if (req.push) {
-        run->push_world_N = run->truth.R_body_to_world * Vec3(0.0, kPushForce_N, 0.0);
-        run->push_until_s = run->sim->time_s() + kPushDuration_s;
-      }
+      if (req.push) session.push(session.last_tick().truth.R_body_to_world * Vec3(0.0, kPushForce_N, 0.0), kPushDuration_s);
       // advance the simulation by the wall time since the last frame (capped: slow motion)
       const double now = wall_now();
       const double sim_budget = std::min(kMaxSimPerFrame_s, (now - last_wall) * a.speed);
       last_wall = now;
+      const bool diverged = session.status() == scenario::StepStatus::kDiverged;
       if (!teleop.paused() && !diverged) {
         const long ticks = std::lround(sim_budget / sim::kTickPeriod_s);
         for (long i = 0; i < ticks; ++i) {
-          teleop.follow(run->schedule->at(run->sim->time_s()));
-          if (!step(sc, *run, teleop.command())) {
-            diverged = true;
-            break;
-          }
-          const bool due = run->sim->time_s() >= next_log_s - 1e-9;
+          teleop.follow(session.scheduled_command());
+          const scenario::StepStatus status = session.step(teleop.command());
+          if (session.last_tick().telemetry.mpc_solved_this_tick) last_mpc_us = session.last_tick().telemetry.mpc_solve_us;
+          if (status != scenario::StepStatus::kOk) break;
+          const bool due = session.time_s() >= next_log_s - 1e-9;
           if (due || !events.empty()) {
-            log.row(*run, teleop.command(), now, teleop.paused(), teleop.engaged(), events);
+            log_row(now, events);
             events.clear();
             if (due) next_log_s += kLogPeriod_s;
           }
         }
       } else if (!events.empty()) {
-        log.row(*run, teleop.command(), now, teleop.paused(), teleop.engaged(), events);
+        log_row(now, events);
         events.clear();
       }
-      sim::status_overlay(run->sim->time_s(), teleop.command(), run->truth, run->telemetry, run->last_mpc_us, labels,
-                          values);
+      const scenario::TickSample& k = session.last_tick();
+      sim::status_overlay(session.time_s(), teleop.command(), k.truth, k.telemetry, last_mpc_us, labels, values);
       std::string bottom = teleop.paused() ? "PAUSED (Space resumes)" : "";
-      if (diverged) bottom = "the simulation diverged: Backspace resets";
-      else if (fallen(*run)) bottom = "fallen: Backspace resets";
+      if (session.status() == scenario::StepStatus::kDiverged) bottom = "the simulation diverged: Backspace resets";
+      else if (session.fall().fell) bottom = "fallen (" + std::string(session.fall().reason) + "): Backspace resets";
       if (!teleop.engaged()) bottom += std::string(bottom.empty() ? "" : "   ") + "playing the scenario's commands";
       if (!show_help) bottom += std::string(bottom.empty() ? "" : "   ") + "H: keys";
-      viewer.draw(run->sim->model(), run->sim->data(), &run->telemetry, labels, values, show_help ? help_keys : "",
+      viewer.draw(simulation.model(), simulation.data(), &k.telemetry, labels, values, show_help ? help_keys : "",
                   help_what, bottom);
-      if (a.duration_s > 0 && run->sim->time_s() >= a.duration_s) break;
+      if (a.duration_s > 0 && session.time_s() >= a.duration_s) break;
       viewer.pace();
     }
-    log.row(*run, teleop.command(), wall_now(), teleop.paused(), teleop.engaged(), "end");
-    std::cout << "cmpc view: " << run->sim->time_s() << " s simulated in " << wall_now() << " s\n";
+    log_row(wall_now(), "end");
+    std::cout << "cmpc view: " << session.time_s() << " s simulated in " << wall_now() << " s\n";
     return kExitOk;
   } catch (const YamlError& e) {
     std::cerr << "cmpc view: bad input: " << e.what() << "\n";

@@ -3,42 +3,40 @@
 // the configured noise) not breaking the run.
 #include <gtest/gtest.h>
 
-#include <filesystem>
-
 #include "cmpc/scenario/runner.hpp"
 #include "cmpc/scenario/scenario_loader.hpp"
 
 namespace cmpc::scenario {
 namespace {
 
-RunResult run_trot(const std::vector<std::string>& sets, std::uint64_t seed, const std::string& tag) {
+RunMetrics run_trot(const std::vector<std::string>& sets, std::uint64_t seed) {
   const Scenario s = load_scenario(std::string(CMPC_SOURCE_DIR) + "/scenarios/trot_forward.yaml", sets);
   RunOptions o;
   o.seed = seed;
-  o.out_dir = (std::filesystem::temp_directory_path() / ("cmpc_estimator_" + tag)).string();
-  return run_scenario(s, o);
+  o.record_log = false;
+  return run_scenario(s, o).metrics;
 }
 
-void expect_targets(const RunResult& r) {
+void expect_targets(const RunMetrics& r) {
   EXPECT_TRUE(r.passed);
-  const auto& e = r.summary["estimator"];
-  EXPECT_EQ(e["kind"], "kalman");
-  EXPECT_LT(e["velocity_rms_error_mps"].get<double>(), 0.05);
-  EXPECT_LT(e["height_rms_error_m"].get<double>(), 0.02);
-  EXPECT_LT(e["orientation_rms_error_deg"].get<double>(), 0.5);
-  EXPECT_GT(e["distance_travelled_m"].get<double>(), 5.0);
-  EXPECT_LT(e["position_drift_per_m"].get<double>(), 0.02);
+  const EstimatorMetrics& e = r.estimator;
+  EXPECT_EQ(e.kind, EstimatorChoice::kKalman);
+  EXPECT_LT(e.velocity_rms_error_mps.value(), 0.05);
+  EXPECT_LT(e.height_rms_error_m.value(), 0.02);
+  EXPECT_LT(e.orientation_rms_error_deg.value(), 0.5);
+  EXPECT_GT(e.distance_travelled_m.value(), 5.0);
+  EXPECT_LT(e.position_drift_per_m.value(), 0.02);
 }
 
 TEST(EstimatorScenario, TrotMeetsTheTargetsWithConfiguredNoise) {
   for (std::uint64_t seed : {1u, 2u}) {
     SCOPED_TRACE(seed);
-    expect_targets(run_trot({"estimator=kalman"}, seed, "trot" + std::to_string(seed)));
+    expect_targets(run_trot({"estimator=kalman"}, seed));
   }
 }
 
 TEST(EstimatorScenario, TrotMeetsTheTargetsWithoutNoise) {
-  expect_targets(run_trot({"estimator=kalman", "robot_overrides.sensor_noise_scale=0"}, 1, "trot_clean"));
+  expect_targets(run_trot({"estimator=kalman", "robot_overrides.sensor_noise_scale=0"}, 1));
 }
 
 // Up and down the 15 deg ramps of slope_trot: the ground prior must follow a ramp whose steps
@@ -47,12 +45,10 @@ TEST(EstimatorScenario, SlopeHeightFollowsTheRamp) {
   const Scenario s = load_scenario(std::string(CMPC_SOURCE_DIR) + "/scenarios/slope_trot.yaml", {"estimator=kalman"});
   RunOptions o;
   o.seed = 1;
-  o.out_dir = (std::filesystem::temp_directory_path() / "cmpc_estimator_slope").string();
-  const RunResult r = run_scenario(s, o);
+  const RunMetrics r = run_scenario(s, o).metrics;
   EXPECT_TRUE(r.passed);
-  const auto& e = r.summary["estimator"];
-  EXPECT_LT(e["height_rms_error_m"].get<double>(), 0.05);
-  EXPECT_LT(e["velocity_rms_error_mps"].get<double>(), 0.05);
+  EXPECT_LT(r.estimator.height_rms_error_m.value(), 0.05);
+  EXPECT_LT(r.estimator.velocity_rms_error_mps.value(), 0.05);
 }
 
 }  // namespace

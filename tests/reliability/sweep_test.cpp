@@ -1,8 +1,11 @@
 // The robustness sweep's pieces: Wilson intervals, shards, seeded variants, runs.csv.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <set>
 
 #include "cmpc/scenario/scenario_loader.hpp"
@@ -149,6 +152,38 @@ TEST(Sweep, RunsCsvRoundTripsAndRejectsGarbage) {
   }
   EXPECT_THROW(read_runs_csv(path), std::runtime_error);
   std::filesystem::remove(path);
+}
+
+// A sweep without an output folder writes nothing and records what the same sweep with one
+// records (and writes in DIR/runs/<i>/summary.json).
+TEST(Sweep, RunsWithoutFilesAsWithThem) {
+  const Scenario base =
+      load_scenario(kSource + "/scenarios/stand.yaml", {"duration_s=1.5", "initial=standing", "expect={}"});
+  SweepSpec spec;
+  spec.runs = 2;
+  spec.push_window_s = Range{0.5, 0.8};
+  SweepOptions quiet;
+  const std::vector<RunRecord> a = run_sweep(base, spec, 0, 2, quiet);
+  SweepOptions files;
+  files.out_dir = (std::filesystem::temp_directory_path() / "cmpc_sweep_test_files").string();
+  std::filesystem::remove_all(files.out_dir);
+  const std::vector<RunRecord> b = run_sweep(base, spec, 0, 2, files);
+  ASSERT_EQ(a.size(), 2u);
+  ASSERT_EQ(b.size(), 2u);
+  for (int i = 0; i < 2; ++i) {
+    SCOPED_TRACE(i);
+    EXPECT_FALSE(a[i].error) << a[i].fall_reason;
+    EXPECT_EQ(a[i].survived, b[i].survived);
+    EXPECT_EQ(a[i].fell, b[i].fell);
+    EXPECT_EQ(a[i].max_abs_roll_deg, b[i].max_abs_roll_deg);
+    EXPECT_EQ(a[i].max_abs_pitch_deg, b[i].max_abs_pitch_deg);
+    EXPECT_EQ(a[i].mpc_failures, b[i].mpc_failures);
+    std::ifstream in(files.out_dir + "/runs/" + std::to_string(i) + "/summary.json");
+    ASSERT_TRUE(in) << "no summary.json of run " << i;
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["max_abs_roll_deg"].get<double>(), b[i].max_abs_roll_deg);
+  }
+  std::filesystem::remove_all(files.out_dir);
 }
 
 }  // namespace

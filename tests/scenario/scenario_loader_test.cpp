@@ -161,9 +161,7 @@ TEST(ScenarioLoader, BadOverrideAmongSeveralIsNamed) {
                                       "  mpc: {weights: \"{[1]: 2}\"}\n");
   std::string field = "no error", message;
   try {
-    RunOptions o;
-    o.out_dir = (std::filesystem::temp_directory_path() / "cmpc_bad_out").string();
-    run_scenario(load_scenario(path), o);
+    run_scenario(load_scenario(path), RunOptions{});
   } catch (const YamlError& e) {
     field = e.field();
     message = e.what();
@@ -196,9 +194,7 @@ TEST(ScenarioLoader, EveryBadInputFileNamesItsField) {
     std::string got_field = "no error", got_message;
     try {
       const Scenario s = load_scenario(path);
-      RunOptions o;  // some errors (controller overrides) only show when the run is set up
-      o.out_dir = (std::filesystem::temp_directory_path() / "cmpc_bad_out").string();
-      run_scenario(s, o);
+      run_scenario(s, RunOptions{});  // some errors (controller overrides) only show when the run is set up
     } catch (const YamlError& e) {
       got_field = e.field();
       got_message = e.what();

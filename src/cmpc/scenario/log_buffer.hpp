@@ -26,6 +26,8 @@ class LogBuffer {
  public:
   /// Room for max_rows rows; timing columns are written as 0 when deterministic is set.
   LogBuffer(std::size_t max_rows, bool deterministic);
+  /// No room: a run that keeps no log.
+  LogBuffer() : LogBuffer(0, true) {}
   /// Appends a row (ignored when full). No allocation.
   void append(const LogSample& s);
   std::size_t rows() const { return rows_; }

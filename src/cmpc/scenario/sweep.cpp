@@ -2,19 +2,18 @@
 
 #include <nlohmann/json.hpp>
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
 
+#include "cmpc/control/safety.hpp"
 #include "cmpc/robot/robot_model.hpp"
+#include "cmpc/scenario/run_outputs.hpp"
 #include "cmpc/scenario/runner.hpp"
 
 namespace cmpc::scenario {
@@ -327,30 +326,31 @@ RunRecord run_variant(const Scenario& base, const Variant& v, const SweepOptions
   const Scenario sc = apply_variant(base, v);
   RunOptions ro;
   ro.log_hz = opt.log_hz;
-  ro.out_dir = opt.out_dir.empty() ? std::string() : opt.out_dir + "/runs/" + std::to_string(v.index);
+  ro.record_log = !opt.out_dir.empty();
   try {
-    if (opt.out_dir.empty()) ro.out_dir = (std::filesystem::temp_directory_path() / ("cmpc-sweep-" +
-                                           std::to_string(::getpid()) + "-" + std::to_string(v.index))).string();
     const RunResult r = run_scenario(sc, ro);
-    if (opt.out_dir.empty()) std::filesystem::remove_all(ro.out_dir);
-    const auto& j = r.summary;
-    rec.completed = r.completed;
-    rec.fell = r.fell;
-    rec.diverged = r.diverged;
-    rec.fall_time_s = r.fall_time_s;
-    rec.fall_reason = r.fall_reason;
-    rec.expect_passed = r.passed;
-    rec.safe_mode = j["safety"]["safe_mode"].get<bool>();
-    rec.max_abs_roll_deg = j["max_abs_roll_deg"].get<double>();
-    rec.max_abs_pitch_deg = j["max_abs_pitch_deg"].get<double>();
-    rec.mpc_failures = j["mpc"]["failures"].get<int>();
-    rec.mpc_qp_failures = j["mpc"]["qp_failures"].get<int>();
-    rec.mpc_overruns = j["mpc"]["overruns"].get<int>();
-    rec.wall_time_s = r.wall_time_s;
-    if (rec.safe_mode && !rec.fell) rec.fall_reason = "safe mode (" + j["safety"]["safe_mode_reason"].get<std::string>() + ")";
+    if (!opt.out_dir.empty()) write_run_outputs(r, opt.out_dir + "/runs/" + std::to_string(v.index));
+    const RunMetrics& m = r.metrics;
+    const std::optional<double>& safe_mode_t = m.safety.safe_mode_time_s;
+    rec.completed = m.completed;
+    rec.fell = m.fell;
+    rec.diverged = m.diverged;
+    rec.fall_time_s = m.fall_time_s;
+    rec.fall_reason = m.fall_reason;
+    rec.expect_passed = m.passed;
+    rec.safe_mode = safe_mode_t.has_value();
+    // as summary.json reports them (rounded to 0.001)
+    rec.max_abs_roll_deg = rounded(m.max_abs_roll_deg, 1e3).get<double>();
+    rec.max_abs_pitch_deg = rounded(m.max_abs_pitch_deg, 1e3).get<double>();
+    rec.mpc_failures = m.mpc.failures;
+    rec.mpc_qp_failures = m.mpc.qp_failures;
+    rec.mpc_overruns = m.mpc.overruns;
+    rec.wall_time_s = m.wall_time_s;
+    if (rec.safe_mode && !rec.fell)
+      rec.fall_reason = "safe mode (" + std::string(safe_mode_reason_name(m.safety.counters.safe_mode_reason)) + ")";
     if (rec.diverged && rec.fall_reason.empty()) rec.fall_reason = "simulation diverged";
-    rec.survived = r.completed && !r.fell && !r.diverged && !rec.safe_mode;
-    if (rec.safe_mode && !rec.fell) rec.fall_time_s = j["safety"]["safe_mode_time_s"].get<double>();
+    rec.survived = m.completed && !m.fell && !m.diverged && !rec.safe_mode;
+    if (rec.safe_mode && !rec.fell) rec.fall_time_s = rounded(*safe_mode_t, 1e3).get<double>();
   } catch (const std::exception& e) {
     rec.error = true;
     rec.fall_reason = std::string("error: ") + e.what();

@@ -16,17 +16,19 @@ VideoRecorder::VideoRecorder(const VideoOptions& o)
 }
 
 TickHook VideoRecorder::hook() {
-  return [this](sim::Simulation& sim, const TickView& v) { on_tick(sim, v); };
+  return [this](Session& session) { on_tick(session); };
 }
 
-void VideoRecorder::on_tick(sim::Simulation& sim, const TickView& v) {
-  if (v.telemetry->mpc_solved_this_tick) last_mpc_us_ = v.telemetry->mpc_solve_us;
+void VideoRecorder::on_tick(Session& session) {
+  const TickSample& k = session.last_tick();
+  if (k.telemetry.mpc_solved_this_tick) last_mpc_us_ = k.telemetry.mpc_solve_us;
   // frame k shows the state at t = k / fps (the first tick at or after it)
-  if (static_cast<double>(next_frame_) / options_.fps > v.t_s + 1e-6) return;
+  if (static_cast<double>(next_frame_) / options_.fps > k.t_s + 1e-6) return;
   const auto start = std::chrono::steady_clock::now();
+  sim::Simulation& sim = session.simulation();
   if (!renderer_) renderer_ = std::make_unique<sim::FrameRenderer>(sim.model(), options_.width, options_.height);
-  sim::status_overlay(v.t_s, *v.command, *v.truth, *v.telemetry, last_mpc_us_, labels_, values_);
-  renderer_->render(sim.model(), sim.data(), v.telemetry, labels_, values_, rgb_);
+  sim::status_overlay(k.t_s, k.command, k.truth, k.telemetry, last_mpc_us_, labels_, values_);
+  renderer_->render(sim.model(), sim.data(), &k.telemetry, labels_, values_, rgb_);
   encoder_.write_frame(rgb_);
   ++next_frame_;
   busy_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

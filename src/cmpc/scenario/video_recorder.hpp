@@ -1,8 +1,8 @@
 #pragma once
-// `cmpc run --video FILE.mp4`: a run-loop hook (RunOptions::on_tick) that renders the simulation
-// off-screen every 1/fps s of simulated time, with the camera following the trunk, the MPC forces
-// and footholds drawn in and a status overlay, and pipes the frames to ffmpeg. It shows a
-// progress bar on stderr. Rendering happens in the hook, outside the controller tick.
+// `cmpc run --video FILE.mp4`: renders a Session's simulation off-screen every 1/fps s of
+// simulated time, with the camera following the trunk, the MPC forces and footholds drawn in and
+// a status overlay, and pipes the frames to ffmpeg. It shows a progress bar on stderr. Called
+// after each tick (RunOptions::on_tick), outside the controller tick.
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cmpc/scenario/runner.hpp"
+#include "cmpc/scenario/session.hpp"
 #include "cmpc/sim/render.hpp"
 
 namespace cmpc::scenario {
@@ -28,8 +29,10 @@ class VideoRecorder {
   /// unavailable, before any simulation runs.
   explicit VideoRecorder(const VideoOptions& options);
 
-  /// The run-loop hook: renders a frame when the simulated time reaches the next 1/fps s.
-  void on_tick(sim::Simulation& sim, const TickView& view);
+  /// After a tick: renders a frame when the tick's start time (session.last_tick().t_s) has
+  /// reached the next 1/fps s; the frame shows the simulation as the tick left it, the overlay
+  /// that tick's command, true state and telemetry.
+  void on_tick(Session& session);
   /// A hook bound to this recorder, for RunOptions::on_tick.
   TickHook hook();
   /// Finishes the file (waits for ffmpeg); throws sim::RenderError when encoding failed.

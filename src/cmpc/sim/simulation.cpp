@@ -65,7 +65,8 @@ Simulation::Simulation(const RobotModel& robot, const SimulationOptions& options
       terrain_(options.terrain),
       model_(load_model_from_xml(build_xml(robot, terrain_, options))),
       data_(mj_makeData(model_.get())),
-      noise_(robot.sensors, options.sensor_noise_scale, options.seed) {
+      noise_(robot.sensors, options.sensor_noise_scale, options.seed),
+      options_(options) {
   fill_heightfields(model_.get(), terrain_);
   substeps_ = static_cast<int>(std::lround(kTickPeriod_s / model_->opt.timestep));
   if (substeps_ < 1 || std::abs(substeps_ * model_->opt.timestep - kTickPeriod_s) > 1e-12)
@@ -77,6 +78,13 @@ Simulation::Simulation(const RobotModel& robot, const SimulationOptions& options
   for (int leg = 0; leg < kNumLegs; ++leg)
     foot_geom_[leg] = require_id(model_.get(), mjOBJ_GEOM, std::string(kLegPrefix[leg]) + "_foot");
   place_initial_state(options.initial_lying);
+}
+
+void Simulation::reset(std::uint64_t seed) {
+  noise_ = SensorNoise(robot_.sensors, options_.sensor_noise_scale, seed);
+  tau_applied_.setZero();
+  warnings_.clear();
+  place_initial_state(options_.initial_lying);  // mj_resetData: zero time, controls and applied forces
 }
 
 void Simulation::place_initial_state(bool lying) {

@@ -50,6 +50,10 @@ class Simulation {
   /// `robot` is the true robot (with any robot_overrides applied). Throws MujocoError.
   Simulation(const RobotModel& robot, const SimulationOptions& options);
 
+  /// Back to the initial state (options.initial_lying), time 0, no torque, no push, no warnings,
+  /// the sensor noise reseeded with `seed`: the same as a new Simulation with that seed.
+  void reset(std::uint64_t seed);
+
   double time_s() const { return data_->time; }
   const RobotModel& robot() const { return robot_; }
   const Terrain& terrain() const { return terrain_; }
@@ -93,6 +97,7 @@ class Simulation {
   ModelPtr model_;
   DataPtr data_;
   SensorNoise noise_;
+  SimulationOptions options_;
   int substeps_ = 1;
   int trunk_body_ = -1, trunk_geom_ = -1, imu_accel_adr_ = -1;
   std::array<int, kNumLegs> foot_geom_{};
