@@ -129,6 +129,15 @@ TEST(Sweep, RunsCsvRoundTripsAndRejectsGarbage) {
   }
   const std::string path = (std::filesystem::temp_directory_path() / "cmpc_sweep_test_runs.csv").string();
   write_runs_csv(path, records);
+  {
+    std::ifstream in(path);
+    std::string header;
+    std::getline(in, header);
+    EXPECT_EQ(header,  // the columns of runs.csv, in order (scripts and --merge read them)
+              "index,seed,push_t_s,push_impulse_Ns,push_direction,push_fx_body_N,push_fy_body_N,friction,payload_kg,"
+              "terrain_seed,survived,completed,fell,fall_time_s,fall_reason,diverged,safe_mode,expect_passed,error,"
+              "max_abs_roll_deg,max_abs_pitch_deg,mpc_failures,mpc_qp_failures,mpc_overruns,wall_time_s");
+  }
   const std::vector<RunRecord> back = read_runs_csv(path);
   ASSERT_EQ(back.size(), 3u);
   for (int i = 0; i < 3; ++i) {
@@ -139,6 +148,10 @@ TEST(Sweep, RunsCsvRoundTripsAndRejectsGarbage) {
     EXPECT_FALSE(back[i].variant.friction.has_value());
     EXPECT_EQ(back[i].survived, records[i].survived);
     EXPECT_EQ(back[i].mpc_qp_failures, i);
+    EXPECT_EQ(back[i].fell, records[i].fell);
+    EXPECT_EQ(back[i].fall_time_s, i == 1 ? 5.25 : 0.0);  // only a fall has a time
+    EXPECT_EQ(back[i].variant.push_direction, records[i].variant.push_direction);
+    EXPECT_EQ(back[i].max_abs_roll_deg, records[i].max_abs_roll_deg);
   }
   EXPECT_EQ(back[1].fall_reason, "roll over 60 deg; then more");
   const auto worst = worst_cases(back, 2);

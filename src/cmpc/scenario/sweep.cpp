@@ -161,12 +161,6 @@ std::vector<RunRecord> worst_cases(std::vector<RunRecord> r, std::size_t count) 
 
 namespace {
 
-const char* const kCsvHeader =
-    "index,seed,push_t_s,push_impulse_Ns,push_direction,push_fx_body_N,push_fy_body_N,friction,payload_kg,"
-    "terrain_seed,survived,completed,fell,fall_time_s,fall_reason,diverged,safe_mode,expect_passed,error,"
-    "max_abs_roll_deg,max_abs_pitch_deg,mpc_failures,mpc_qp_failures,mpc_overruns,wall_time_s";
-constexpr int kCsvColumns = 25;
-
 std::string num(double x) {
   std::ostringstream s;
   s.precision(10);
@@ -189,23 +183,99 @@ std::vector<std::string> split_csv(const std::string& line) {
   return out;
 }
 
+bool flag(const std::string& s) {
+  if (s != "0" && s != "1") throw std::invalid_argument("expected 0 or 1, got '" + s + "'");
+  return s == "1";
+}
+
+/// One runs.csv column: its name, how a record writes it and how a field reads back into one.
+/// Columns are read in order, so a reader may look at the columns before it (push, fell).
+struct CsvColumn {
+  const char* name;
+  std::string (*write)(const RunRecord& r);
+  void (*read)(const std::string& field, RunRecord& r);
+};
+
+// Columns that are one member of RunRecord: 0/1 flags, counts, numbers.
+template <bool RunRecord::*M>
+constexpr CsvColumn flag_column(const char* name) {
+  return {name, [](const RunRecord& r) { return std::string(r.*M ? "1" : "0"); },
+          [](const std::string& f, RunRecord& r) { r.*M = flag(f); }};
+}
+template <int RunRecord::*M>
+constexpr CsvColumn count_column(const char* name) {
+  return {name, [](const RunRecord& r) { return std::to_string(r.*M); },
+          [](const std::string& f, RunRecord& r) { r.*M = std::stoi(f); }};
+}
+template <double RunRecord::*M>
+constexpr CsvColumn number_column(const char* name) {
+  return {name, [](const RunRecord& r) { return num(r.*M); },
+          [](const std::string& f, RunRecord& r) { r.*M = std::stod(f); }};
+}
+
+const CsvColumn kCsvColumns[] = {
+    {"index", [](const RunRecord& r) { return std::to_string(r.variant.index); },
+     [](const std::string& f, RunRecord& r) { r.variant.index = std::stoi(f); }},
+    {"seed", [](const RunRecord& r) { return std::to_string(r.variant.seed); },
+     [](const std::string& f, RunRecord& r) { r.variant.seed = std::stoull(f); }},
+    {"push_t_s", [](const RunRecord& r) { return r.variant.push ? num(r.variant.push_t_s) : ""; },
+     [](const std::string& f, RunRecord& r) {
+       r.variant.push = !f.empty();
+       if (r.variant.push) r.variant.push_t_s = std::stod(f);
+     }},
+    {"push_impulse_Ns", [](const RunRecord& r) { return r.variant.push ? num(r.variant.push_impulse_Ns) : ""; },
+     [](const std::string& f, RunRecord& r) { r.variant.push_impulse_Ns = r.variant.push ? std::stod(f) : 0.0; }},
+    {"push_direction", [](const RunRecord& r) { return r.variant.push_direction; },
+     [](const std::string& f, RunRecord& r) { r.variant.push_direction = r.variant.push ? f : ""; }},
+    {"push_fx_body_N", [](const RunRecord& r) { return r.variant.push ? num(r.variant.push_force_body_N.x()) : ""; },
+     [](const std::string& f, RunRecord& r) { r.variant.push_force_body_N.x() = r.variant.push ? std::stod(f) : 0.0; }},
+    {"push_fy_body_N", [](const RunRecord& r) { return r.variant.push ? num(r.variant.push_force_body_N.y()) : ""; },
+     [](const std::string& f, RunRecord& r) { r.variant.push_force_body_N.y() = r.variant.push ? std::stod(f) : 0.0; }},
+    {"friction", [](const RunRecord& r) { return r.variant.friction ? num(*r.variant.friction) : ""; },
+     [](const std::string& f, RunRecord& r) { if (!f.empty()) r.variant.friction = std::stod(f); }},
+    {"payload_kg", [](const RunRecord& r) { return r.variant.payload_kg ? num(*r.variant.payload_kg) : ""; },
+     [](const std::string& f, RunRecord& r) { if (!f.empty()) r.variant.payload_kg = std::stod(f); }},
+    {"terrain_seed",
+     [](const RunRecord& r) { return r.variant.terrain_seed ? std::to_string(*r.variant.terrain_seed) : ""; },
+     [](const std::string& f, RunRecord& r) { if (!f.empty()) r.variant.terrain_seed = std::stoull(f); }},
+    flag_column<&RunRecord::survived>("survived"),
+    flag_column<&RunRecord::completed>("completed"),
+    flag_column<&RunRecord::fell>("fell"),
+    {"fall_time_s", [](const RunRecord& r) { return r.fell ? num(r.fall_time_s) : ""; },
+     [](const std::string& f, RunRecord& r) { r.fall_time_s = r.fell ? std::stod(f) : 0.0; }},
+    {"fall_reason", [](const RunRecord& r) { return csv_text(r.fall_reason); },
+     [](const std::string& f, RunRecord& r) { r.fall_reason = f; }},
+    flag_column<&RunRecord::diverged>("diverged"),
+    flag_column<&RunRecord::safe_mode>("safe_mode"),
+    flag_column<&RunRecord::expect_passed>("expect_passed"),
+    flag_column<&RunRecord::error>("error"),
+    number_column<&RunRecord::max_abs_roll_deg>("max_abs_roll_deg"),
+    number_column<&RunRecord::max_abs_pitch_deg>("max_abs_pitch_deg"),
+    count_column<&RunRecord::mpc_failures>("mpc_failures"),
+    count_column<&RunRecord::mpc_qp_failures>("mpc_qp_failures"),
+    count_column<&RunRecord::mpc_overruns>("mpc_overruns"),
+    number_column<&RunRecord::wall_time_s>("wall_time_s"),
+};
+constexpr std::size_t kCsvColumnCount = std::size(kCsvColumns);
+
+std::string csv_header() {
+  std::string h;
+  for (const CsvColumn& c : kCsvColumns) {
+    if (!h.empty()) h += ',';
+    h += c.name;
+  }
+  return h;
+}
+
 }  // namespace
 
 void write_runs_csv(const std::string& path, const std::vector<RunRecord>& records) {
   std::ofstream f(path);
   if (!f) throw std::runtime_error("cannot write " + path);
-  f << kCsvHeader << "\n";
+  f << csv_header() << "\n";
   for (const RunRecord& r : records) {
-    const Variant& v = r.variant;
-    f << v.index << ',' << v.seed << ',' << (v.push ? num(v.push_t_s) : "") << ','
-      << (v.push ? num(v.push_impulse_Ns) : "") << ',' << v.push_direction << ','
-      << (v.push ? num(v.push_force_body_N.x()) : "") << ',' << (v.push ? num(v.push_force_body_N.y()) : "") << ','
-      << (v.friction ? num(*v.friction) : "") << ',' << (v.payload_kg ? num(*v.payload_kg) : "") << ','
-      << (v.terrain_seed ? std::to_string(*v.terrain_seed) : "") << ',' << r.survived << ',' << r.completed << ','
-      << r.fell << ',' << (r.fell ? num(r.fall_time_s) : "") << ',' << csv_text(r.fall_reason) << ',' << r.diverged
-      << ',' << r.safe_mode << ',' << r.expect_passed << ',' << r.error << ',' << num(r.max_abs_roll_deg) << ','
-      << num(r.max_abs_pitch_deg) << ',' << r.mpc_failures << ',' << r.mpc_qp_failures << ',' << r.mpc_overruns
-      << ',' << num(r.wall_time_s) << "\n";
+    for (std::size_t i = 0; i < kCsvColumnCount; ++i) f << (i ? "," : "") << kCsvColumns[i].write(r);
+    f << "\n";
   }
   if (!f) throw std::runtime_error("cannot write " + path);
 }
@@ -214,7 +284,7 @@ std::vector<RunRecord> read_runs_csv(const std::string& path) {
   std::ifstream f(path);
   if (!f) throw std::runtime_error(path + ": cannot open");
   std::string line;
-  if (!std::getline(f, line) || line != kCsvHeader)
+  if (!std::getline(f, line) || line != csv_header())
     throw std::runtime_error(path + ":1: not a runs.csv of cmpc sweep (unexpected header)");
   std::vector<RunRecord> out;
   int line_no = 1;
@@ -223,47 +293,17 @@ std::vector<RunRecord> read_runs_csv(const std::string& path) {
     if (line.empty()) continue;
     const std::vector<std::string> c = split_csv(line);
     const std::string where = path + ":" + std::to_string(line_no);
-    if (static_cast<int>(c.size()) != kCsvColumns)
-      throw std::runtime_error(where + ": expected " + std::to_string(kCsvColumns) + " fields, got " +
+    if (c.size() != kCsvColumnCount)
+      throw std::runtime_error(where + ": expected " + std::to_string(kCsvColumnCount) + " fields, got " +
                                std::to_string(c.size()));
+    RunRecord r;
+    std::size_t i = 0;
     try {
-      RunRecord r;
-      Variant& v = r.variant;
-      auto flag = [&](const std::string& s) {
-        if (s != "0" && s != "1") throw std::invalid_argument("expected 0 or 1, got '" + s + "'");
-        return s == "1";
-      };
-      v.index = std::stoi(c[0]);
-      v.seed = std::stoull(c[1]);
-      v.push = !c[2].empty();
-      if (v.push) {
-        v.push_t_s = std::stod(c[2]);
-        v.push_impulse_Ns = std::stod(c[3]);
-        v.push_direction = c[4];
-        v.push_force_body_N = Vec3(std::stod(c[5]), std::stod(c[6]), 0.0);
-      }
-      if (!c[7].empty()) v.friction = std::stod(c[7]);
-      if (!c[8].empty()) v.payload_kg = std::stod(c[8]);
-      if (!c[9].empty()) v.terrain_seed = std::stoull(c[9]);
-      r.survived = flag(c[10]);
-      r.completed = flag(c[11]);
-      r.fell = flag(c[12]);
-      if (r.fell) r.fall_time_s = std::stod(c[13]);
-      r.fall_reason = c[14];
-      r.diverged = flag(c[15]);
-      r.safe_mode = flag(c[16]);
-      r.expect_passed = flag(c[17]);
-      r.error = flag(c[18]);
-      r.max_abs_roll_deg = std::stod(c[19]);
-      r.max_abs_pitch_deg = std::stod(c[20]);
-      r.mpc_failures = std::stoi(c[21]);
-      r.mpc_qp_failures = std::stoi(c[22]);
-      r.mpc_overruns = std::stoi(c[23]);
-      r.wall_time_s = std::stod(c[24]);
-      out.push_back(r);
+      for (; i < kCsvColumnCount; ++i) kCsvColumns[i].read(c[i], r);
     } catch (const std::exception& e) {
-      throw std::runtime_error(where + ": malformed row (" + e.what() + ")");
+      throw std::runtime_error(where + ": malformed row (" + kCsvColumns[i].name + ": " + e.what() + ")");
     }
+    out.push_back(r);
   }
   return out;
 }
