@@ -34,6 +34,13 @@ rc=$?
 [ "$rc" -eq 1 ] || { echo "FAIL: failing expectation gave exit $rc"; fail=1; }
 grep -q "FAILED min_x_m" "$out/fail.txt" || { echo "FAIL: the failed check is not named"; cat "$out/fail.txt"; fail=1; }
 grep -q '"passed": false' "$out/fail/summary.json" || { echo "FAIL: summary.json does not record the failure"; fail=1; }
+# an output that cannot be written (summary.json is a folder): exit 1, the file is named
+mkdir -p "$out/unwritable/summary.json"
+"$cmpc" run scenarios/stand.yaml --out "$out/unwritable" --set duration_s=0.2 > /dev/null 2> "$out/unwritable.err"
+rc=$?
+[ "$rc" -eq 1 ] || { echo "FAIL: an unwritable summary.json gave exit $rc"; fail=1; }
+grep -q "cannot write $out/unwritable/summary.json" "$out/unwritable.err" \
+  || { echo "FAIL: the unwritable file is not named"; cat "$out/unwritable.err"; fail=1; }
 "$cmpc" run --help > /dev/null || { echo "FAIL: run --help"; fail=1; }
 [ "$fail" -eq 0 ] && echo "outputs complete, exit codes right"
 exit "$fail"
