@@ -1,8 +1,11 @@
 // The robustness sweep's pieces: Wilson intervals, shards, seeded variants, runs.csv.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <set>
 
 #include "cmpc/scenario/scenario_loader.hpp"
@@ -126,6 +129,15 @@ TEST(Sweep, RunsCsvRoundTripsAndRejectsGarbage) {
   }
   const std::string path = (std::filesystem::temp_directory_path() / "cmpc_sweep_test_runs.csv").string();
   write_runs_csv(path, records);
+  {
+    std::ifstream in(path);
+    std::string header;
+    std::getline(in, header);
+    EXPECT_EQ(header,  // the columns of runs.csv, in order (scripts and --merge read them)
+              "index,seed,push_t_s,push_impulse_Ns,push_direction,push_fx_body_N,push_fy_body_N,friction,payload_kg,"
+              "terrain_seed,survived,completed,fell,fall_time_s,fall_reason,diverged,safe_mode,expect_passed,error,"
+              "max_abs_roll_deg,max_abs_pitch_deg,mpc_failures,mpc_qp_failures,mpc_overruns,wall_time_s");
+  }
   const std::vector<RunRecord> back = read_runs_csv(path);
   ASSERT_EQ(back.size(), 3u);
   for (int i = 0; i < 3; ++i) {
@@ -136,6 +148,10 @@ TEST(Sweep, RunsCsvRoundTripsAndRejectsGarbage) {
     EXPECT_FALSE(back[i].variant.friction.has_value());
     EXPECT_EQ(back[i].survived, records[i].survived);
     EXPECT_EQ(back[i].mpc_qp_failures, i);
+    EXPECT_EQ(back[i].fell, records[i].fell);
+    EXPECT_EQ(back[i].fall_time_s, i == 1 ? 5.25 : 0.0);  // only a fall has a time
+    EXPECT_EQ(back[i].variant.push_direction, records[i].variant.push_direction);
+    EXPECT_EQ(back[i].max_abs_roll_deg, records[i].max_abs_roll_deg);
   }
   EXPECT_EQ(back[1].fall_reason, "roll over 60 deg; then more");
   const auto worst = worst_cases(back, 2);
@@ -149,6 +165,38 @@ TEST(Sweep, RunsCsvRoundTripsAndRejectsGarbage) {
   }
   EXPECT_THROW(read_runs_csv(path), std::runtime_error);
   std::filesystem::remove(path);
+}
+
+// A sweep without an output folder writes nothing and records what the same sweep with one
+// records (and writes in DIR/runs/<i>/summary.json).
+TEST(Sweep, RunsWithoutFilesAsWithThem) {
+  const Scenario base =
+      load_scenario(kSource + "/scenarios/stand.yaml", {"duration_s=1.5", "initial=standing", "expect={}"});
+  SweepSpec spec;
+  spec.runs = 2;
+  spec.push_window_s = Range{0.5, 0.8};
+  SweepOptions quiet;
+  const std::vector<RunRecord> a = run_sweep(base, spec, 0, 2, quiet);
+  SweepOptions files;
+  files.out_dir = (std::filesystem::temp_directory_path() / "cmpc_sweep_test_files").string();
+  std::filesystem::remove_all(files.out_dir);
+  const std::vector<RunRecord> b = run_sweep(base, spec, 0, 2, files);
+  ASSERT_EQ(a.size(), 2u);
+  ASSERT_EQ(b.size(), 2u);
+  for (int i = 0; i < 2; ++i) {
+    SCOPED_TRACE(i);
+    EXPECT_FALSE(a[i].error) << a[i].fall_reason;
+    EXPECT_EQ(a[i].survived, b[i].survived);
+    EXPECT_EQ(a[i].fell, b[i].fell);
+    EXPECT_EQ(a[i].max_abs_roll_deg, b[i].max_abs_roll_deg);
+    EXPECT_EQ(a[i].max_abs_pitch_deg, b[i].max_abs_pitch_deg);
+    EXPECT_EQ(a[i].mpc_failures, b[i].mpc_failures);
+    std::ifstream in(files.out_dir + "/runs/" + std::to_string(i) + "/summary.json");
+    ASSERT_TRUE(in) << "no summary.json of run " << i;
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["max_abs_roll_deg"].get<double>(), b[i].max_abs_roll_deg);
+  }
+  std::filesystem::remove_all(files.out_dir);
 }
 
 }  // namespace
