@@ -84,6 +84,7 @@ void Simulation::reset(std::uint64_t seed) {
   noise_ = SensorNoise(robot_.sensors, options_.sensor_noise_scale, seed);
   tau_applied_.setZero();
   warnings_.clear();
+  take_mujoco_warnings();  // this thread's warnings so far belong to the run before the reset
   place_initial_state(options_.initial_lying);  // mj_resetData: zero time, controls and applied forces
 }
 
