@@ -52,23 +52,29 @@ find_package(mujoco 2.2 REQUIRED CONFIG)
 find_package(glfw3 3.3 REQUIRED)   # the viewer's window; off-screen GL (EGL, OSMesa) is opened with dlopen
 
 # --- the controller library: every stage folder, no simulator -------------------------------
-set(CMPC_STAGES math qp mpc robot gait plan control estimate util)
+# config/ holds every file reader (the only yaml-cpp user); its scenario reader produces the
+# simulator's types and is built into cmpc_sim below.
+set(CMPC_STAGES math qp mpc robot gait plan control estimate config util)
+set(CMPC_SIM_CONFIG_SOURCES ${CMAKE_SOURCE_DIR}/src/cmpc/config/scenario_file.cpp)
 set(CMPC_CORE_SOURCES "")
 foreach(stage ${CMPC_STAGES})
   file(GLOB stage_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cmpc/${stage}/*.cpp)
   list(APPEND CMPC_CORE_SOURCES ${stage_sources})
 endforeach()
+list(REMOVE_ITEM CMPC_CORE_SOURCES ${CMPC_SIM_CONFIG_SOURCES})
 add_library(cmpc_core STATIC ${CMPC_CORE_SOURCES})
 target_include_directories(cmpc_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(cmpc_core PUBLIC Eigen3::Eigen yaml-cpp)
+target_link_libraries(cmpc_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
 target_compile_definitions(cmpc_core PUBLIC CMPC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # --- the simulation and the scenario runner: the only MuJoCo users ----------------------------
 file(GLOB CMPC_SIM_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/src/cmpc/sim/*.cpp ${CMAKE_SOURCE_DIR}/src/cmpc/scenario/*.cpp)
+list(APPEND CMPC_SIM_SOURCES ${CMPC_SIM_CONFIG_SOURCES})
 if(CMPC_SIM_SOURCES)
   add_library(cmpc_sim STATIC ${CMPC_SIM_SOURCES})
-  target_link_libraries(cmpc_sim PUBLIC cmpc_core mujoco::mujoco nlohmann_json::nlohmann_json glfw ${CMAKE_DL_LIBS})
+  target_link_libraries(cmpc_sim PUBLIC cmpc_core mujoco::mujoco nlohmann_json::nlohmann_json glfw ${CMAKE_DL_LIBS}
+                        PRIVATE yaml-cpp)
 else()
   add_library(cmpc_sim INTERFACE)
   target_link_libraries(cmpc_sim INTERFACE cmpc_core mujoco::mujoco nlohmann_json::nlohmann_json)
@@ -91,7 +97,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # GCC 12 false positive inside its AVX-512 header when Eigen stores 3-vectors in tests.
   target_compile_options(cmpc_tests PRIVATE -Wno-array-bounds)
 endif()
-target_link_libraries(cmpc_tests PRIVATE cmpc_sim GTest::gtest GTest::gtest_main)
+target_link_libraries(cmpc_tests PRIVATE cmpc_sim yaml-cpp GTest::gtest GTest::gtest_main)
 target_compile_definitions(cmpc_tests PRIVATE CMPC_BINARY="$<TARGET_FILE:cmpc>")
 add_dependencies(cmpc_tests cmpc)
 gtest_discover_tests(cmpc_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)

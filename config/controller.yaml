@@ -1,4 +1,7 @@
 # Controller parameters: ONE set for every gait (the paper's claim, Sec. V). Units in the names.
+# Every key is required: this file is the one source of the values (the C++ structs' defaults are
+# the same numbers, tests/config/controller_file_test.cpp checks it). Each key's unit, range and
+# meaning are in the field tables of src/cmpc/config/controller_file.cpp.
 # Scenario files may override any key under controller_overrides (dotted path, e.g. mpc.alpha).
 mpc:
   # Table I of the paper: the MPC's simplified single-rigid-body model.
@@ -19,7 +22,9 @@ mpc:
     omega: [0.0, 0.0, 1.0]
     v: [1.0, 1.0, 1.0]
   # The horizon (steps) and step length come from each gait: one gait cycle (config/gaits.yaml).
+  solver: least_distance                    # the QP solver: least_distance, active_set or ipm
   qp_max_iterations: 500
+  warm_start: true                          # seed each QP with the previous active set, shifted
 
 # Swing and stance leg control (Sec. II-D, II-E).
 leg_control:
@@ -92,3 +97,27 @@ estimator:
     initial_position_sigma_m: 0.01
     initial_velocity_sigma_mps: 0.1
     dropped_input_accel_sigma_mps2: 5.0      # a lost accelerometer sample: constant velocity, this uncertain
+
+# The start-up controller (src/cmpc/control/standup.hpp): from lying to the nominal stance.
+standup:
+  duration_s: 1.5                   # rise time
+  kp_Nm_per_rad: 400.0              # joint stiffness
+  kd_Nms_per_rad: 12.0              # joint damping
+  weight_feedforward: true          # carry a quarter of the weight per leg (J^T m g / 4), ramped in
+
+# The safety guard around the controller (src/cmpc/control/safety.hpp).
+safety:
+  enabled: true                     # wrap the controller in the guard
+  mpc_time_budget_us: 0.0           # an MPC update slower than this is an overrun and an MPC fault (0: overruns of the update period are only counted)
+  fault_persist_ticks: 50           # consecutive ticks with a rejected reading (50 ms) before the safe damping mode
+  mpc_fault_persist_updates: 5      # failed or overrun MPC updates in a row before the safe damping mode
+  joint_range_margin_rad: 0.3       # joint readings this far past the joint range are rejected
+  max_joint_speed_radps: 105.0      # faster joint-velocity readings are rejected (5x the limit)
+  max_gyro_radps: 35.0              # a typical IMU's range (2000 deg/s)
+  max_accel_mps2: 160.0             # 16 g
+  damping_Nms_per_rad: 4.0          # kd of the safe damping mode
+
+# Injected faults, for tests and demonstrations (LocomotionController::inject_infeasible_qps).
+faults:
+  infeasible_qp_first_update: 0     # from this MPC update on (0-based) ...
+  infeasible_qp_updates: 0          # ... this many updates get an infeasible QP (0: none)

@@ -12,8 +12,8 @@
 #include <string>
 #include <typeinfo>
 
-#include "cmpc/robot/yaml_fields.hpp"
-#include "cmpc/scenario/scenario_loader.hpp"
+#include "cmpc/config/scenario_file.hpp"
+#include "cmpc/config/yaml_error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = "/tmp/cmpc_fuzz_scenario_" + std::to_string(getpid()) + ".yaml";

@@ -17,7 +17,7 @@ struct MpcCase {
 };
 
 /// Loads bench/cases/<name>.yaml (or a path ending in .yaml). horizon_override > 0 replaces the
-/// gait's horizon. Throws std::invalid_argument naming the file and field.
+/// gait's horizon. Throws YamlError naming the file, line and field (src/cmpc/config/mpc_case_file.hpp).
 MpcCase load_mpc_case(const std::string& name_or_path, int horizon_override = 0);
 
 /// Names of every case in bench/cases, sorted.

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "app/command_registry.hpp"
-#include "cmpc/scenario/scenario_loader.hpp"
+#include "cmpc/config/scenario_file.hpp"
 #include "cmpc/sim/render.hpp"
 
 extern char** environ;

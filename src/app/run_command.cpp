@@ -12,9 +12,9 @@
 #include "app/command_registry.hpp"
 #include "app/plot_command.hpp"
 #include "cmpc/control/controller_factory.hpp"
-#include "cmpc/robot/yaml_fields.hpp"
+#include "cmpc/config/yaml_error.hpp"
 #include "cmpc/scenario/runner.hpp"
-#include "cmpc/scenario/scenario_loader.hpp"
+#include "cmpc/config/scenario_file.hpp"
 #include "cmpc/scenario/video_recorder.hpp"
 #include "cmpc/sim/mujoco_model.hpp"
 

@@ -14,9 +14,10 @@
 #include <thread>
 
 #include "app/command_registry.hpp"
-#include "cmpc/robot/yaml_fields.hpp"
+#include "cmpc/config/yaml_error.hpp"
+#include "cmpc/config/robot_file.hpp"
 #include "cmpc/scenario/runner.hpp"
-#include "cmpc/scenario/scenario_loader.hpp"
+#include "cmpc/config/scenario_file.hpp"
 #include "cmpc/scenario/sweep.hpp"
 
 namespace cmpc::app {

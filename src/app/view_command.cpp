@@ -12,11 +12,12 @@
 #include <sstream>
 
 #include "app/command_registry.hpp"
+#include "cmpc/config/robot_file.hpp"
 #include "cmpc/control/controller_factory.hpp"
 #include "cmpc/math/rotation.hpp"
-#include "cmpc/robot/yaml_fields.hpp"
+#include "cmpc/config/yaml_error.hpp"
 #include "cmpc/scenario/command_schedule.hpp"
-#include "cmpc/scenario/scenario_loader.hpp"
+#include "cmpc/config/scenario_file.hpp"
 #include "cmpc/scenario/teleop.hpp"
 #include "cmpc/sim/simulation.hpp"
 #include "cmpc/sim/viewer.hpp"

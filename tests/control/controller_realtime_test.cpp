@@ -5,6 +5,8 @@
 
 #include <cstdlib>
 
+#include "cmpc/config/controller_file.hpp"
+#include "cmpc/config/robot_file.hpp"
 #include "cmpc/control/controller_config.hpp"
 #include "cmpc/control/controller_factory.hpp"
 #include "cmpc/control/locomotion_controller.hpp"
@@ -12,6 +14,7 @@
 #include "cmpc/mpc/convex_mpc.hpp"
 #include "cmpc/sim/simulation.hpp"
 #include "support/allocation_counter.hpp"
+#include "support/production_config.hpp"
 
 namespace cmpc {
 namespace {
@@ -117,9 +120,7 @@ TEST(ControllerRealtime, NoAllocationInTenThousandTicksOfATrotWithTheKalmanEstim
 }
 
 TEST(ControllerRealtime, MpcUpdateDoesNotAllocate) {
-  MpcParams p = default_mpc_params();
-  p.horizon = 16;
-  p.dt_s = 0.03;
+  const MpcParams p = test::production_mpc_params(16, 0.03);
   ConvexMpc mpc(p);
   MpcInput in;
   in.x0 = make_srbd_state(Vec3(0.05, -0.02, 0.1), Vec3(0, 0, 0.43), Vec3(0.1, 0, 0), Vec3(0.5, 0, 0), 9.8);

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "cmpc/config/robot_file.hpp"
 #include "cmpc/control/contact_state.hpp"
 #include "cmpc/control/leg_control.hpp"
 #include "cmpc/estimate/contact_detector.hpp"

@@ -7,6 +7,7 @@
 
 #include <limits>
 
+#include "cmpc/config/robot_file.hpp"
 #include "cmpc/math/rotation.hpp"
 #include "cmpc/robot/leg_model.hpp"
 

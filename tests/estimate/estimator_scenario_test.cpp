@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "cmpc/scenario/runner.hpp"
-#include "cmpc/scenario/scenario_loader.hpp"
+#include "cmpc/config/scenario_file.hpp"
 
 namespace cmpc::scenario {
 namespace {

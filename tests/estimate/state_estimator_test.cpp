@@ -6,13 +6,15 @@
 #include "cmpc/estimate/state_estimator.hpp"
 
 #include <gtest/gtest.h>
-#include <yaml-cpp/yaml.h>
 
 #include <Eigen/LU>
 #include <cmath>
 #include <limits>
 #include <random>
 
+#include "cmpc/config/controller_file.hpp"
+#include "cmpc/config/robot_file.hpp"
+#include "cmpc/config/yaml_error.hpp"
 #include "cmpc/control/controller_config.hpp"
 #include "cmpc/math/rotation.hpp"
 #include "cmpc/robot/leg_model.hpp"
@@ -173,15 +175,22 @@ TEST(StateEstimator, WaitsForAValidImuSample) {
   EXPECT_TRUE(est.state().p_world_m.allFinite());
 }
 
-TEST(EstimatorParams, ConfigSectionLoadsAndRejectsUnknownKeys) {
-  const EstimatorParams p = load_controller_config(std::string(CMPC_SOURCE_DIR) + "/config").estimator;
+TEST(EstimatorParams, ConfigSectionLoadsAndRejectsBadKeys) {
+  const std::string dir = std::string(CMPC_SOURCE_DIR) + "/config";
+  const EstimatorParams p = load_controller_config(dir).estimator;
   EXPECT_GT(p.kalman.vertical_settle_s, p.kalman.touchdown_ramp_s);
-  EXPECT_DOUBLE_EQ(estimator_params_from_yaml(YAML::Node(), "x").kalman.slip_velocity_mps,
-                   default_estimator_params().kalman.slip_velocity_mps);
-  EXPECT_THROW(estimator_params_from_yaml(YAML::Load("{kalman: {bogus: 1}}"), "x"), std::invalid_argument);
-  EXPECT_THROW(estimator_params_from_yaml(YAML::Load("{kalman: {touchdown_ramp_s: -1}}"), "x"), std::invalid_argument);
-  EXPECT_THROW(estimator_params_from_yaml(YAML::Load("{orientation: {correction_gain_per_s: abc}}"), "x"),
-               std::invalid_argument);
+  auto field_of = [&](const std::string& key, const std::string& value) {
+    try {
+      load_controller_config(dir, {{key, value}});
+    } catch (const YamlError& e) {
+      return e.field() + ": " + e.problem();
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(field_of("estimator.kalman.bogus", "1").rfind("estimator.kalman.bogus: unknown key; expected one of: ", 0), 0u);
+  EXPECT_EQ(field_of("estimator.kalman.touchdown_ramp_s", "-1"), "estimator.kalman.touchdown_ramp_s: expected a number > 0 (s), got -1");
+  EXPECT_EQ(field_of("estimator.orientation.correction_gain_per_s", "abc"),
+            "estimator.orientation.correction_gain_per_s: expected a number, got 'abc'");
 }
 
 }  // namespace

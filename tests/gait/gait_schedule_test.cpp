@@ -2,17 +2,19 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <utility>
 
+#include "cmpc/config/controller_file.hpp"
+#include "cmpc/config/yaml_error.hpp"
 #include "cmpc/gait/gait_schedule.hpp"
 
 namespace cmpc {
 namespace {
 
-GaitTable load_gaits() {
-  return gait_table_from_yaml(YAML::LoadFile(std::string(CMPC_SOURCE_DIR) + "/config/gaits.yaml"), "config/gaits.yaml");
-}
+GaitTable load_gaits() { return load_gait_table(std::string(CMPC_SOURCE_DIR) + "/config/gaits.yaml"); }
 
 TEST(GaitSchedule, LoadsEveryGaitWithThePapersTimings) {
   const GaitTable g = load_gaits();
@@ -166,16 +168,29 @@ TEST(GaitSchedule, ChangesOnlyAtCycleBoundary) {
   EXPECT_NEAR(s.phase(), 0.0, 1e-12);
 }
 
-TEST(GaitSchedule, BadGaitFileNamesTheField) {
-  YAML::Node root = YAML::Load("gaits: {trot: {period_s: -1, horizon_steps: 10, offsets: [0,0,0,0], stance_fractions: [1,1,1,1]}}");
-  try {
-    gait_table_from_yaml(root, "g.yaml");
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("g.yaml: gaits.trot.period_s"), std::string::npos) << e.what();
-  }
-  root = YAML::Load("gaits: {canter: {}}");
-  EXPECT_THROW(gait_table_from_yaml(root, "g.yaml"), std::invalid_argument);
+TEST(GaitSchedule, BadGaitFileNamesTheFileLineAndField) {
+  auto error = [](const std::string& text) {
+    const std::string path = (std::filesystem::temp_directory_path() / "cmpc_gaits_test.yaml").string();
+    std::ofstream(path) << text;
+    try {
+      load_gait_table(path);
+    } catch (const YamlError& e) {
+      return std::string(e.what()).substr(path.size());
+    }
+    return std::string("no error");
+  };
+  std::string good = "gaits:\n";
+  for (std::string_view name : kGaitNames)
+    good += "  " + std::string(name) + ": {period_s: 0.3, horizon_steps: 10, offsets: [0, 0, 0, 0], stance_fractions: [1, 1, 1, 1]}\n";
+  EXPECT_EQ(error(good), "no error");
+  std::string bad = good;
+  bad.replace(bad.find("period_s: 0.3"), 13, "period_s: -1");
+  EXPECT_EQ(error(bad), ":2: field `gaits.stand.period_s`: expected a number > 0 (s), got -1");
+  bad = good;
+  bad.replace(bad.rfind("[1, 1, 1, 1]"), 12, "[1, 1, 2, 1]");
+  EXPECT_EQ(error(bad), ":9: field `gaits.three_leg.stance_fractions[2]`: expected a number in [0, 1], got 2");
+  EXPECT_EQ(error(good + "  canter: {}\n").rfind(":10: field `gaits.canter`: unknown key; expected one of: stand, trot", 0), 0u);
+  EXPECT_EQ(error("gaits: {trot: {}}\n").rfind(": field `gaits.stand`: missing", 0), 0u) << error("gaits: {trot: {}}\n");
 }
 
 }  // namespace

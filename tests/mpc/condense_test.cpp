@@ -4,12 +4,13 @@
 
 #include "cmpc/mpc/condense.hpp"
 #include "cmpc/mpc/discretize.hpp"
+#include "support/production_config.hpp"
 
 namespace cmpc {
 namespace {
 
 struct Fixture {
-  MpcParams params = default_mpc_params();
+  MpcParams params = test::production_config().mpc;
   HorizonModel model;
   ContactTable contacts{};
   StateVec x0;

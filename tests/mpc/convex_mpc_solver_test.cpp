@@ -7,6 +7,7 @@
 #include "support/allocation_counter.hpp"
 #include "cmpc/mpc/convex_mpc.hpp"
 #include "cmpc/plan/reference.hpp"
+#include "support/production_config.hpp"
 
 namespace cmpc {
 namespace {
@@ -46,9 +47,7 @@ MpcInput random_input(const MpcParams& p, std::mt19937& rng) {
 }
 
 MpcParams params_with(QpSolverKind kind, int horizon) {
-  MpcParams p = default_mpc_params();
-  p.horizon = horizon;
-  p.dt_s = 0.3 / horizon;
+  MpcParams p = test::production_mpc_params(horizon, 0.3 / horizon);
   p.solver = kind;
   return p;
 }

@@ -3,6 +3,7 @@
 #include "cmpc/math/rotation.hpp"
 #include "cmpc/mpc/convex_mpc.hpp"
 #include "cmpc/plan/reference.hpp"
+#include "support/production_config.hpp"
 
 namespace cmpc {
 namespace {
@@ -10,10 +11,7 @@ namespace {
 constexpr double kHeight = 0.45;
 
 MpcParams params10() {
-  MpcParams p = default_mpc_params();
-  p.horizon = 10;
-  p.dt_s = 0.03;
-  return p;
+  return test::production_mpc_params(10, 0.03);
 }
 
 // A robot standing still at the reference, feet under the hips.

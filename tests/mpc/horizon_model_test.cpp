@@ -8,6 +8,7 @@
 
 #include "cmpc/mpc/convex_mpc.hpp"
 #include "cmpc/mpc/discretize.hpp"
+#include "support/production_config.hpp"
 
 namespace cmpc {
 namespace {
@@ -40,10 +41,7 @@ MpcInput turning_input(const MpcParams& p) {
 }
 
 MpcParams params_k10() {
-  MpcParams p = default_mpc_params();
-  p.horizon = 10;
-  p.dt_s = 0.03;
-  return p;
+  return test::production_mpc_params(10, 0.03);
 }
 
 double average_reference_yaw(const MpcParams& p, const MpcInput& in) {

@@ -65,15 +65,14 @@ TEST(Footholds, VelocityErrorAndTurningTerms) {
 }  // namespace
 }  // namespace cmpc
 
-#include <yaml-cpp/yaml.h>
-
+#include "cmpc/config/controller_file.hpp"
 #include "cmpc/plan/mpc_problem.hpp"
 
 namespace cmpc {
 namespace {
 
 TEST(FlightReference, PronkFollowsTheSymmetricBallisticArc) {
-  const GaitTable gaits = gait_table_from_yaml(YAML::LoadFile(std::string(CMPC_SOURCE_DIR) + "/config/gaits.yaml"), "gaits");
+  const GaitTable gaits = load_gait_table(std::string(CMPC_SOURCE_DIR) + "/config/gaits.yaml");
   const GaitParams& pronk = gaits[static_cast<int>(GaitId::kPronk)];
   BodyState now;
   now.p_world_m = Vec3(0, 0, 0.45);

@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "cmpc/config/controller_file.hpp"
+#include "cmpc/config/robot_file.hpp"
 #include "cmpc/control/controller_config.hpp"
 #include "cmpc/control/controller_factory.hpp"
 #include "cmpc/control/locomotion_controller.hpp"

@@ -9,6 +9,8 @@
 #include <functional>
 #include <limits>
 
+#include "cmpc/config/controller_file.hpp"
+#include "cmpc/config/robot_file.hpp"
 #include "cmpc/control/controller_config.hpp"
 #include "cmpc/control/locomotion_controller.hpp"
 #include "cmpc/control/safety.hpp"

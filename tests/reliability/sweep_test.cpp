@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <set>
 
-#include "cmpc/scenario/scenario_loader.hpp"
+#include "cmpc/config/scenario_file.hpp"
 #include "cmpc/scenario/sweep.hpp"
 
 namespace cmpc::scenario {

@@ -11,6 +11,7 @@
 #include <array>
 #include <random>
 
+#include "cmpc/config/robot_file.hpp"
 #include "cmpc/sim/mjcf_builder.hpp"
 #include "cmpc/sim/mujoco_model.hpp"
 

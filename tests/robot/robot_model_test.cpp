@@ -7,8 +7,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "cmpc/config/robot_file.hpp"
 #include "cmpc/robot/leg_model.hpp"
-#include "cmpc/robot/yaml_fields.hpp"
+#include "cmpc/config/yaml_error.hpp"
 
 namespace cmpc {
 namespace {

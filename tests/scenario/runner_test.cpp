@@ -7,7 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "cmpc/scenario/scenario_loader.hpp"
+#include "cmpc/config/scenario_file.hpp"
 
 namespace cmpc::scenario {
 namespace {

@@ -1,13 +1,13 @@
 // Scenario files: every documented field is read; bad input (tests/data/scenarios/*.yaml, each
 // naming the expected field and message in its header) is rejected with the field named; --set.
-#include "cmpc/scenario/scenario_loader.hpp"
+#include "cmpc/config/scenario_file.hpp"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "cmpc/robot/yaml_fields.hpp"
+#include "cmpc/config/reader.hpp"
 #include "cmpc/scenario/runner.hpp"
 
 namespace cmpc::scenario {
@@ -169,7 +169,7 @@ TEST(ScenarioLoader, BadOverrideAmongSeveralIsNamed) {
     message = e.what();
   }
   EXPECT_EQ(field, "controller_overrides.mpc.weights") << message;
-  EXPECT_NE(message.find("expected a name as the key (theta, p, omega or v)"), std::string::npos) << message;
+  EXPECT_NE(message.find("field `mpc.weights.[1]`: expected a name as the key (one of: theta, p, omega, v)"), std::string::npos) << message;
 }
 
 // A yaml-cpp exception that a reader failed to prevent still becomes bad input in the right file.

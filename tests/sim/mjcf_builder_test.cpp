@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 
+#include "cmpc/config/robot_file.hpp"
 #include "cmpc/sim/mujoco_model.hpp"
 
 namespace cmpc::sim {

@@ -2,13 +2,14 @@
 // geometry against the terrain height query, divergence detection.
 #include "cmpc/sim/simulation.hpp"
 
+#include "cmpc/config/robot_file.hpp"
 #include "cmpc/sim/mujoco_model.hpp"
 
 #include <gtest/gtest.h>
 
 #include "cmpc/control/standup.hpp"
 #include "cmpc/robot/motor_model.hpp"
-#include "cmpc/scenario/scenario_loader.hpp"
+#include "cmpc/config/scenario_file.hpp"
 
 namespace cmpc::sim {
 namespace {

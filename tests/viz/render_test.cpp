@@ -5,7 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "cmpc/scenario/scenario_loader.hpp"
+#include "cmpc/config/robot_file.hpp"
+#include "cmpc/config/scenario_file.hpp"
 #include "cmpc/sim/simulation.hpp"
 
 namespace cmpc::sim {

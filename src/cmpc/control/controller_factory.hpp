@@ -43,14 +43,14 @@ class ControllerConfigError : public std::runtime_error {
   std::string key_;
 };
 
-/// Builds the controller for one run. Throws ControllerConfigError for an unknown or malformed
-/// override (the runner reports it as bad input, exit 2). Keys understood today:
-/// standup.duration_s, standup.kp_Nm_per_rad, standup.kd_Nms_per_rad, standup.weight_feedforward,
-/// safety.* (the safety guard that wraps the controller, src/cmpc/control/safety.hpp), and any
-/// dotted key of config/controller.yaml (e.g. mpc.alpha, leg_control.swing_natural_frequency_hz).
-/// Fault injection (tests, demonstrations): faults.infeasible_qp_updates (how many MPC updates
-/// get an infeasible QP) and faults.infeasible_qp_first_update (from which update on, 0-based;
-/// default 0), see LocomotionController::inject_infeasible_qps.
+/// Builds the controller for one run from config_dir/controller.yaml with the overrides applied
+/// (load_controller_config, src/cmpc/config/controller_file.hpp): the start-up controller
+/// (`standup:`), the locomotion controller with its MPC time budget and injected faults
+/// (`safety.mpc_time_budget_us`, `faults:`), wrapped in the safety guard (`safety:`) unless
+/// safety.enabled is false. Every dotted key of config/controller.yaml may be overridden (e.g.
+/// mpc.alpha, standup.kp_Nm_per_rad, safety.enabled, faults.infeasible_qp_updates). Throws
+/// ControllerConfigError for an unknown or malformed override (key(): the override's dotted key;
+/// the runner reports it as bad input, exit 2), YamlError for a bad config file.
 std::unique_ptr<Controller> make_controller(const ControllerSetup& setup);
 
 }  // namespace cmpc

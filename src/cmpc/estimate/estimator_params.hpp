@@ -1,12 +1,8 @@
 #pragma once
 // Tuning of the proprioceptive state estimator (orientation_filter.hpp, kalman_filter.hpp),
-// loaded from the `estimator:` section of config/controller.yaml. The file documents where each
-// value comes from; the defaults here are the same numbers (one place: default_estimator_params).
-#include <string>
-
-namespace YAML {
-class Node;
-}
+// read from the `estimator:` section of config/controller.yaml (src/cmpc/config/controller_file.hpp).
+// The file documents where each value comes from; the defaults here are the same numbers (a test
+// checks it).
 
 namespace cmpc {
 
@@ -32,8 +28,8 @@ struct KalmanFilterParams {
   double vertical_settle_s = 0.10;              ///< z trust: over this (the foot settles into the ground)
   double liftoff_ramp_s = 0.02;                 ///< and falls to 0 over this before scheduled lift-off
   double foothold_height_noise_m = 0.01;        ///< ground prior (per sample): a settled foot is as high as its last foothold
-  double foothold_step_gate_m = 0.04;           ///< no prior for a stance this far off the predicted height (a step)
-  double foothold_plane_tolerance_m = 0.01;     ///< footholds within this of their best-fit plane lie on a plane (a ramp)
+  double foothold_step_gate_m = 0.03;           ///< no prior for a stance this far off the predicted height (a step)
+  double foothold_plane_tolerance_m = 0.005;    ///< footholds within this of their best-fit plane lie on a plane (a ramp)
   double slip_velocity_mps = 0.3;               ///< a stance leg whose velocity disagrees by more is slipping
   double initial_position_sigma_m = 0.01;       ///< initial standard deviations
   double initial_velocity_sigma_mps = 0.1;
@@ -44,13 +40,5 @@ struct EstimatorParams {
   OrientationFilterParams orientation;
   KalmanFilterParams kalman;
 };
-
-/// Named defaults (the values of config/controller.yaml's `estimator:` section).
-EstimatorParams default_estimator_params();
-
-/// Reads the `estimator:` section (keys `orientation.*` and `kalman.*`, each optional; missing
-/// keys keep the defaults). Throws std::invalid_argument naming `source` and the field on an
-/// unknown key, a non-number or a non-positive value. A missing or null node gives the defaults.
-EstimatorParams estimator_params_from_yaml(const YAML::Node& node, const std::string& source);
 
 }  // namespace cmpc

@@ -1,5 +1,6 @@
 #pragma once
-// Gait scheduling (Sec. V): gaits are data (config/gaits.yaml); the scheduler turns a gait and
+// Gait scheduling (Sec. V): gaits are data (config/gaits.yaml, read by
+// src/cmpc/config/controller_file.hpp); the scheduler turns a gait and
 // a clock into each leg's phase and the contact table over the MPC horizon.
 //
 // A leg is in stance while its local phase (phase - offset mod 1) is below its stance fraction.
@@ -7,15 +8,10 @@
 // cycle of the new gait (phase 0), which for every gait here is a touch-down of leg 0 or a
 // four-feet instant, so no leg is left mid-swing without a stance to land in.
 #include <array>
-#include <string>
 
 #include "cmpc/gait/gait_id.hpp"
 #include "cmpc/math/types.hpp"
 #include "cmpc/mpc/condense.hpp"
-
-namespace YAML {
-class Node;
-}
 
 namespace cmpc {
 
@@ -32,11 +28,6 @@ struct GaitParams {
 
 /// All gaits, indexed by GaitId.
 using GaitTable = std::array<GaitParams, kNumGaits>;
-
-/// Throws std::invalid_argument naming `source`, the gait and the field (period_s > 0,
-/// horizon_steps in [1, kMaxHorizon], offsets in [0, 1), stance fractions in [0, 1], MPC step
-/// within [0.01, 0.1] s, every gait present, no unknown key).
-GaitTable gait_table_from_yaml(const YAML::Node& root, const std::string& source);
 
 /// Per-leg timing at one instant.
 struct LegPhase {

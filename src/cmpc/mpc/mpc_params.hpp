@@ -1,13 +1,11 @@
 #pragma once
 // Immutable parameters of the convex MPC (Table I of the paper), validated once at construction.
+// Read from the `mpc:` section of config/controller.yaml (src/cmpc/config/controller_file.hpp);
+// the weights have no C++ default: tests that need them load the file.
 #include <string>
 #include <string_view>
 
 #include "cmpc/mpc/srbd_model.hpp"
-
-namespace YAML {
-class Node;
-}
 
 namespace cmpc {
 
@@ -34,23 +32,16 @@ struct MpcParams {
   double f_min_N = 10.0;           ///< eq. (22)
   double f_max_N = 666.0;          ///< eq. (22)
   double alpha = 1e-6;             ///< force weight, K = alpha I (eq. 28)
-  StateVec weights = StateVec::Zero();  ///< diagonal of L per step (eq. 28); [12] must be 0
-  int horizon = 10;                ///< k, steps
-  double dt_s = 0.03;              ///< step length
+  StateVec weights = StateVec::Zero();  ///< diagonal of L per step (eq. 28); [12] must be 0; no default (zero)
+  int horizon = 10;                ///< k, steps (not a file key: each gait's horizon_steps)
+  double dt_s = 0.03;              ///< step length (not a file key: each gait's period_s / horizon_steps)
   QpSolverKind solver = QpSolverKind::kLeastDistance;
   int qp_max_iterations = 500;
   bool warm_start = true;          ///< seed the QP with the previous active set, shifted
 };
 
-/// Table I defaults with the weights of config/controller.yaml.
-MpcParams default_mpc_params();
-
 /// Throws std::invalid_argument naming the first invalid parameter (mass <= 0, mu <= 0,
 /// horizon outside [1, kMaxHorizon], f_min > f_max, negative weights, non-finite values, ...).
 void validate(const MpcParams& params);
-
-/// Reads the `mpc:` map of config/controller.yaml. `source` names the file in error messages;
-/// unknown keys, wrong types and invalid values throw std::invalid_argument naming the field.
-MpcParams mpc_params_from_yaml(const YAML::Node& mpc_node, const std::string& source);
 
 }  // namespace cmpc

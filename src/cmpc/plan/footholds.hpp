@@ -15,7 +15,7 @@ struct FootholdParams {
   double velocity_feedback_gain_s = 0.1;  ///< k_v; 0 disables the feedback term
   double centripetal_gain = 1.0;          ///< scales the turning term; 0 disables it
   double max_step_from_hip_m = 0.30;      ///< clamp of |p_des - p_hip| in x-y
-  double max_rise_above_feet_m = 1.0;     ///< the controller caps foothold z at the highest stance foot + this
+  double max_rise_above_feet_m = 0.0;     ///< the controller caps foothold z at the highest stance foot + this
 };
 
 struct FootholdInput {

@@ -1,5 +1,5 @@
 #pragma once
-// The robot's immutable parameters (robots/<name>.yaml): geometry, inertials, joints, motors,
+// The robot's immutable parameters (robots/<name>.yaml, read by src/cmpc/config/robot_file.hpp): geometry, inertials, joints, motors,
 // nominal stance, sensors. MPC-independent and simulator-independent (no MuJoCo here).
 //
 // Frames and conventions (shared with the generated MJCF, src/cmpc/sim/mjcf_builder.hpp):
@@ -58,7 +58,7 @@ struct SimulationParams {
   int njmax = 2000;
 };
 
-/// Every parameter of the robot. Immutable after load_robot_model (copy and edit to derive a
+/// Every parameter of the robot. Immutable after load_robot_model (config/robot_file.hpp) (copy and edit to derive a
 /// variant, e.g. robot_overrides).
 struct RobotModel {
   std::string name;
@@ -118,9 +118,9 @@ struct RobotModel {
   double total_mass_kg() const;
 };
 
-/// Loads robots/<name>.yaml. Throws std::runtime_error naming the file and the field
-/// ("robots/x.yaml: field `leg.thigh_m`: expected a positive number") on a missing file,
-/// malformed YAML, a missing or mistyped field, an unknown key or a non-physical value.
-RobotModel load_robot_model(const std::string& yaml_path);
+/// The moving-link inertials of one leg [ab/ad link, thigh, shank], rotors included (the hip and
+/// knee rotors ride on the ab/ad link at the hip axis), mirrored for right legs: what
+/// RobotModel::link_inertial holds.
+std::array<Inertial, kJointsPerLeg> leg_link_inertials(const RobotModel& robot, int leg);
 
 }  // namespace cmpc

@@ -9,13 +9,14 @@
 #include <iomanip>
 #include <sstream>
 
+#include "cmpc/config/robot_file.hpp"
 #include "cmpc/control/controller_factory.hpp"
 #include "cmpc/control/safety.hpp"
 #include "cmpc/math/rotation.hpp"
-#include "cmpc/robot/yaml_fields.hpp"
+#include "cmpc/config/yaml_error.hpp"
 #include "cmpc/scenario/command_schedule.hpp"
 #include "cmpc/scenario/log_buffer.hpp"
-#include "cmpc/scenario/scenario_loader.hpp"
+#include "cmpc/config/scenario_file.hpp"
 #include "cmpc/sim/simulation.hpp"
 
 namespace cmpc::scenario {

@@ -1,6 +1,6 @@
 #pragma once
 // A scenario file (DESIGN.md "Scenario files") as data: what to simulate, what to command, what to
-// expect. Loaded and validated by scenario_loader.hpp; run by runner.hpp.
+// expect. Loaded and validated by src/cmpc/config/scenario_file.hpp; run by runner.hpp.
 #include <array>
 #include <cstdint>
 #include <map>

@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "cmpc/config/robot_file.hpp"
 #include "cmpc/robot/robot_model.hpp"
 #include "cmpc/scenario/runner.hpp"
 

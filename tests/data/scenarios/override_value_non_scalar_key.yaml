@@ -1,5 +1,5 @@
 # field: controller_overrides.mpc.weights
-# message: mpc.weights.[1]: expected a name as the key (theta, p, omega or v), got a list
+# message: field `mpc.weights.[1]`: expected a name as the key (one of: theta, p, omega, v), got a list
 name: bad
 duration_s: 1
 controller_overrides:

@@ -1,4 +1,4 @@
-#include "cmpc/robot/yaml_fields.hpp"
+#include "cmpc/config/reader.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -30,7 +30,11 @@ std::string describe(const YAML::Node& n) {
 }  // namespace
 
 YamlError::YamlError(const std::string& file, const std::string& field, const std::string& problem, int line)
-    : std::runtime_error(format_message(file, field, problem, line)), file_(file), field_(field) {}
+    : std::runtime_error(format_message(file, field, problem, line)),
+      file_(file),
+      field_(field),
+      problem_(problem),
+      line_(line > 0 ? line : -1) {}
 
 int yaml_line(const YAML::Node& n) {
   if (!n.IsDefined()) return -1;
@@ -69,10 +73,31 @@ std::string yaml_key(const YAML::Node& key, const std::string& file, const std::
   throw YamlError(file, field, "expected a name as the key (" + expected + "), got " + describe(key), yaml_line(key));
 }
 
-std::string yaml_key_or_invalid(const YAML::Node& key, const std::string& where, const std::string& expected) {
-  if (key.IsScalar()) return key.Scalar();
-  throw std::invalid_argument(where + "." + yaml_flow(key) + ": expected a name as the key (" + expected + "), got " +
-                              describe(key));
+void apply_dotted_override(YAML::Node root, const std::string& file, const std::string& dotted,
+                           const std::string& value) {
+  YAML::Node parsed;
+  try {
+    parsed = YAML::Load(value);
+  } catch (const YAML::Exception& e) {
+    throw YamlError(file, dotted, "cannot parse the value `" + value + "` as YAML: " + e.msg);
+  }
+  YAML::Node cur = root;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = dotted.find('.', start);
+    const std::string part = dotted.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    const std::string path = dotted.substr(0, dot);
+    if (part.empty()) throw YamlError(file, dotted, "expected a dotted key such as mpc.alpha");
+    if (cur.IsDefined() && !cur.IsNull() && !cur.IsMap())
+      throw YamlError(file, path, "expected a section above `" + part + "`, but it holds the value " + yaml_flow(cur));
+    if (dot == std::string::npos) {
+      cur[part] = parsed;
+      return;
+    }
+    YAML::Node next = cur[part];
+    cur.reset(next);
+    start = dot + 1;
+  }
 }
 
 double yaml_number(const YAML::Node& n, const std::string& file, const std::string& field) {

@@ -1,7 +1,10 @@
 #pragma once
-// Loading and validating scenario files. Every documented field is type- and range-checked,
-// unknown keys anywhere are errors, and errors name the file, the line, the field
-// (`commands[2].gait`) and what was expected (cmpc::YamlError).
+// Loading and validating scenario files through the one reader (reader.hpp). Every documented
+// field is type- and range-checked, unknown keys anywhere are errors, and errors name the file,
+// the line, the field (`commands[2].gait`) and what was expected (cmpc::YamlError).
+// The result is a scenario::Scenario (with the simulator's sim::TerrainSpec), so this reader is
+// built into cmpc_sim, not the controller library: the controller-side readers (robot, controller,
+// gaits) stay free of the simulation's headers.
 #include <string>
 #include <vector>
 

@@ -1,32 +1,19 @@
 #pragma once
-// Strict reading of YAML mappings for data files (robots/*.yaml, scenarios/*.yaml): every value
-// is type-checked, unknown keys are errors, and every error names the file, the line, the field
-// path (`commands[2].gait`) and what was expected. Used at load time only (allocates, throws).
+// The one YAML reader of the project: every file (robots/*.yaml, config/controller.yaml,
+// config/gaits.yaml, scenarios/*.yaml, bench/cases/*.yaml) is read through YamlMap. Every value is
+// type-checked, unknown keys are errors, and every error is a YamlError naming the file, the line,
+// the field path (`commands[2].gait`, `mpc.weights.p`) and what was expected. Only src/cmpc/config
+// includes yaml-cpp. Used at load time only (allocates, throws).
 #include <yaml-cpp/yaml.h>
 
 #include <initializer_list>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "cmpc/config/yaml_error.hpp"
 #include "cmpc/math/types.hpp"
 
 namespace cmpc {
-
-/// A bad data file: what() is the full message "<file>:<line>: field `<field>`: <problem>".
-class YamlError : public std::runtime_error {
- public:
-  YamlError(const std::string& file, const std::string& field, const std::string& problem, int line = -1);
-  const std::string& file() const { return file_; }
-  const std::string& field() const { return field_; }
-  /// True for yaml_error_from's last-resort translation (no reader checked the input first).
-  bool unchecked() const { return unchecked_; }
-
- private:
-  friend YamlError yaml_error_from(const YAML::Exception& e, const std::string& file);
-  std::string file_, field_;
-  bool unchecked_ = false;
-};
 
 /// Parses a YAML file; malformed YAML or a missing file become YamlError (field "" ).
 YAML::Node load_yaml_file(const std::string& path);
@@ -40,9 +27,6 @@ YamlError yaml_error_from(const YAML::Exception& e, const std::string& file);
 /// its path (`parent.[1, 2]`) with what was expected ("a name", plus `expected`).
 std::string yaml_key(const YAML::Node& key, const std::string& file, const std::string& parent_path,
                      const std::string& expected);
-/// The same check for the config/ readers, which report std::invalid_argument: the message is
-/// "<where>.<key as YAML>: expected a name as the key (<expected>), got a list".
-std::string yaml_key_or_invalid(const YAML::Node& key, const std::string& where, const std::string& expected);
 /// A node as flow-style YAML text (`[1, 2]`, `{a: 1}`), for messages.
 std::string yaml_flow(const YAML::Node& n);
 
@@ -85,6 +69,13 @@ class YamlMap {
   YAML::Node node_;
   std::string file_, path_;
 };
+
+/// Sets the dotted key `dotted` ("mpc.alpha", "standup.kp_Nm_per_rad") of `root` to `value`
+/// parsed as YAML ("0.5", "[1, 2, 3]", "{theta: [1, 1, 1]}"), creating missing sections; the
+/// readers then report an unknown key or a bad value under that dotted path. YamlError (file,
+/// field `dotted`) for a value that is not YAML or a path through a value that is not a section.
+void apply_dotted_override(YAML::Node root, const std::string& file, const std::string& dotted,
+                           const std::string& value);
 
 /// Reads a scalar node as a number (no key context); throws YamlError on failure.
 double yaml_number(const YAML::Node& n, const std::string& file, const std::string& field);

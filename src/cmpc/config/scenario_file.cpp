@@ -1,10 +1,10 @@
-#include "cmpc/scenario/scenario_loader.hpp"
+#include "cmpc/config/scenario_file.hpp"
 
 #include <cstdlib>
 #include <filesystem>
 #include <regex>
 
-#include "cmpc/robot/yaml_fields.hpp"
+#include "cmpc/config/reader.hpp"
 
 namespace cmpc::scenario {
 

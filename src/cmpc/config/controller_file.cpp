@@ -1,0 +1,425 @@
+#include "cmpc/config/controller_file.hpp"
+
+#include <stdexcept>
+
+#include "cmpc/config/reader.hpp"
+
+namespace cmpc {
+
+namespace config {
+
+namespace {
+
+// --- custom fields of the `mpc:` section ---------------------------------------------------------
+
+void read_inertia(const YamlMap& m, const std::string& key, SrbdBody& out) {
+  const Vec3 I = m.vec3(key);
+  if ((I.array() <= 0.0).any()) m.fail(key, "expected three positive numbers [Ixx, Iyy, Izz] (kg m^2)");
+  out.inertia_body_kgm2 = I.asDiagonal();
+}
+bool same_inertia(const SrbdBody& a, const SrbdBody& b) { return a.inertia_body_kgm2 == b.inertia_body_kgm2; }
+
+void read_weights(const YamlMap& m, const std::string& key, MpcParams& out) {
+  const YamlMap w = m.map(key);
+  w.check_keys({"theta", "p", "omega", "v"});
+  const std::pair<const char*, int> blocks[] = {{"theta", kTheta}, {"p", kPos}, {"omega", kOmega}, {"v", kVel}};
+  out.weights.setZero();
+  for (const auto& [name, offset] : blocks) {
+    const Vec3 v = w.vec3(name);
+    if ((v.array() < 0.0).any()) w.fail(name, "expected three numbers >= 0");
+    out.weights.segment<3>(offset) = v;
+  }
+}
+
+void read_solver(const YamlMap& m, const std::string& key, MpcParams& out) {
+  const std::string name = m.string(key);
+  if (!parse_qp_solver_name(name, &out.solver))
+    m.fail(key, std::string("expected ") + kQpSolverNames + ", got '" + name + "'");
+}
+bool same_solver(const MpcParams& a, const MpcParams& b) { return a.solver == b.solver; }
+
+// --- the tables -----------------------------------------------------------------------------------
+
+const FieldTable<SrbdBody>& body_fields() {
+  static const FieldTable<SrbdBody> t = {
+      {"mass_kg", &SrbdBody::mass_kg, "kg", above(0), "mass of the MPC's single rigid body (Table I)"},
+      {"inertia_body_kgm2", CustomField<SrbdBody>{read_inertia, same_inertia, "[Ixx, Iyy, Izz], each > 0"}, "kg m^2",
+       {}, "rotational inertia about the COM, body frame, diagonal (Table I)"},
+  };
+  return t;
+}
+
+const FieldTable<MpcParams>& mpc_fields() {
+  static const FieldTable<MpcParams> t = {
+      {"gravity_mps2", &MpcParams::gravity_mps2, "m/s^2", above(0), "|g_z| of the MPC's model"},
+      {"mu", &MpcParams::mu, "", above(0), "friction coefficient of the square pyramid (eqs. 23-24)"},
+      {"f_min_N", &MpcParams::f_min_N, "N", at_least(0), "least normal force of a stance foot (eq. 22)"},
+      {"f_max_N", &MpcParams::f_max_N, "N", at_least(0), "largest normal force of a stance foot (eq. 22), >= f_min_N"},
+      {"alpha", &MpcParams::alpha, "", above(0), "force weight, K = alpha I (eq. 28)"},
+      {"weights", CustomField<MpcParams>{read_weights, nullptr, "{theta, p, omega, v: three numbers >= 0 each}"}, "",
+       {}, "diagonal state weights L (eq. 28), order [Theta, p, omega, v]"},
+      {"solver", CustomField<MpcParams>{read_solver, same_solver, "least_distance, active_set or ipm"}, "", {},
+       "the QP solver"},
+      {"qp_max_iterations", &MpcParams::qp_max_iterations, "", at_least(1), "iteration limit of the QP solver"},
+      {"warm_start", &MpcParams::warm_start, "", {}, "seed each QP with the previous active set, shifted"},
+  };
+  return t;
+}
+
+const FieldTable<LegControlParams>& leg_fields() {
+  using P = LegControlParams;
+  static const FieldTable<P> t = {
+      {"swing_natural_frequency_hz", &P::swing_natural_frequency_hz, "Hz", closed(0.1, 100),
+       "omega of eq. (3): Kp_ii = omega^2 Lambda_ii"},
+      {"swing_damping_ratio", &P::swing_damping_ratio, "", closed(0, 5), "Kd_ii = 2 zeta omega Lambda_ii"},
+      {"stance_damping_Ns_per_m", &P::stance_damping_Ns_per_m, "N s/m", closed(0, 1e4),
+       "foot-velocity damping in stance (paper: none)"},
+      {"default_swing_height_m", &P::default_swing_height_m, "m", closed(0, 0.4), "swing apex height when not commanded"},
+      {"late_contact_reach_speed_mps", &P::late_contact_reach_speed_mps, "m/s", closed(0, 5),
+       "a foot not down at its touch-down time keeps reaching down this fast"},
+      {"max_late_reach_m", &P::max_late_reach_m, "m", closed(0, 0.5), "a late foot is declared down after this far"},
+      {"touchdown_depth_m", &P::touchdown_depth_m, "m", closed(0, 0.1),
+       "swing feet aim this far below the believed ground"},
+      {"swing_apex_phase", &P::swing_apex_phase, "", closed(0.1, 0.9), "fraction of the swing at the apex"},
+      {"swing_xy_start_phase", &P::swing_xy_start_phase, "", closed(0, 0.5),
+       "the foot's x-y motion starts at this fraction of the swing"},
+      {"swing_xy_end_phase", &P::swing_xy_end_phase, "", closed(0.5, 1),
+       "... and ends at this one (at least 0.2 after the start)"},
+      {"swing_shape_max_xy_speed_mps", &P::swing_shape_max_xy_speed_mps, "m/s", closed(0.1, 100),
+       "the swing shape gives way to the plain arc above this mean foot speed"},
+      {"swing_shape_full_height_m", &P::swing_shape_full_height_m, "m", closed(0, 0.5),
+       "the shape applies fully from this commanded swing height (above default_swing_height_m)"},
+  };
+  return t;
+}
+
+const FieldTable<FootholdParams>& foothold_fields() {
+  using P = FootholdParams;
+  static const FieldTable<P> t = {
+      {"velocity_feedback_gain_s", &P::velocity_feedback_gain_s, "s", closed(0, 1), "k_v of eq. (33)"},
+      {"centripetal_gain", &P::centripetal_gain, "", closed(0, 5), "scale of the turning term (0: off)"},
+      {"max_step_from_hip_m", &P::max_step_from_hip_m, "m", closed(0.01, 1), "clamp of |p_des - p_hip| in x-y"},
+      {"max_rise_above_feet_m", &P::max_rise_above_feet_m, "m", closed(0, 1),
+       "footholds no higher than the highest stance foot + this"},
+  };
+  return t;
+}
+
+const FieldTable<ContactDetectorParams>& contact_fields() {
+  using P = ContactDetectorParams;
+  static const FieldTable<P> t = {
+      {"observer_gain_per_s", &P::observer_gain_per_s, "1/s", closed(1, 1000),
+       "generalized-momentum observer bandwidth"},
+      {"force_threshold_N", &P::force_threshold_N, "N", closed(1, 1000),
+       "estimated vertical ground force that means contact"},
+      {"min_swing_phase", &P::min_swing_phase, "", closed(0, 1), "no early touch-down before this fraction of the swing"},
+      {"lost_contact_force_ratio", &P::lost_contact_force_ratio, "", closed(0, 1),
+       "a stance foot with less ground force than this fraction of the command ... (0: off)"},
+      {"lost_contact_min_force_N", &P::lost_contact_min_force_N, "N", closed(0, 1000),
+       "... while at least this much is commanded ..."},
+      {"lost_contact_time_s", &P::lost_contact_time_s, "s", closed(0.001, 0.1), "... for this long is not on the ground"},
+  };
+  return t;
+}
+
+const FieldTable<LocomotionParams>& locomotion_fields() {
+  using P = LocomotionParams;
+  static const FieldTable<P> t = {
+      {"mpc_update_period_s", &P::mpc_update_period_s, "s", closed(0.005, 0.05), "MPC rate (the step is the gait's)"},
+      {"max_accel_mps2", &P::max_accel_mps2, "m/s^2", closed(0.1, 100), "command rate limit, forward and lateral"},
+      {"max_yaw_accel_radps2", &P::max_yaw_accel_radps2, "rad/s^2", closed(0.1, 1000), "command rate limit, yaw"},
+      {"max_position_error_m", &P::max_position_error_m, "m", closed(0, 1),
+       "the x-y reference starts at most this far from the body"},
+      {"min_replan_interval_s", &P::min_replan_interval_s, "s", closed(0.001, 0.05),
+       "re-plan at a touch-down or lift-off at most this often"},
+      {"pitch_follows_slope", &P::pitch_follows_slope, "", closed(0, 1), "0: level body (paper); 1: pitch with the ground"},
+      {"footholds_follow_slope", &P::footholds_follow_slope, "", closed(0, 1),
+       "0: footholds at the ground under the COM; 1: on the felt plane"},
+      {"max_pitch_reference_deg", &P::max_pitch_reference_deg, "deg", closed(0, 45),
+       "clamp of the slope-following pitch reference"},
+      {"lower_on_descent", &P::lower_on_descent, "", closed(0, 2),
+       "on a steeper descent, lower the COM by this fraction of what keeps the downhill hips high (0: off)"},
+  };
+  return t;
+}
+
+const FieldTable<OrientationFilterParams>& orientation_fields() {
+  using P = OrientationFilterParams;
+  static const FieldTable<P> t = {
+      {"correction_gain_per_s", &P::correction_gain_per_s, "1/s", above(0), "k_p: pull of the IMU quaternion"},
+      {"bias_gain_per_s2", &P::bias_gain_per_s2, "1/s^2", above(0), "k_i: integral gain of the gyro-bias estimate"},
+      {"max_gyro_bias_radps", &P::max_gyro_bias_radps, "rad/s", above(0), "clamp of the bias estimate (per axis)"},
+  };
+  return t;
+}
+
+const FieldTable<KalmanFilterParams>& kalman_fields() {
+  using P = KalmanFilterParams;
+  static const FieldTable<P> t = {
+      {"accel_noise_mps2_per_sqrt_hz", &P::accel_noise_mps2_per_sqrt_hz, "m/s^2/sqrt(Hz)", above(0),
+       "velocity random walk from the accelerometer input"},
+      {"position_noise_m_per_sqrt_hz", &P::position_noise_m_per_sqrt_hz, "m/sqrt(Hz)", above(0), "position model error"},
+      {"foot_noise_m_per_sqrt_hz", &P::foot_noise_m_per_sqrt_hz, "m/sqrt(Hz)", above(0), "a trusted stance foot creeping"},
+      {"untrusted_foot_noise_m_per_sqrt_hz", &P::untrusted_foot_noise_m_per_sqrt_hz, "m/sqrt(Hz)", above(0),
+       "a swing foot: free to move"},
+      {"kinematic_position_noise_m", &P::kinematic_position_noise_m, "m", above(0),
+       "foot position relative to the trunk, one sample"},
+      {"kinematic_velocity_noise_mps", &P::kinematic_velocity_noise_mps, "m/s", above(0),
+       "trunk velocity from one stance leg, one sample"},
+      {"untrusted_variance_scale", &P::untrusted_variance_scale, "", above(0), "variance multiplier at zero trust"},
+      {"touchdown_ramp_s", &P::touchdown_ramp_s, "s", above(0), "trust rises from 0 to 1 over this after touch-down"},
+      {"vertical_settle_s", &P::vertical_settle_s, "s", above(0), "z trust rises over this"},
+      {"liftoff_ramp_s", &P::liftoff_ramp_s, "s", above(0), "trust falls to 0 over this before lift-off"},
+      {"foothold_height_noise_m", &P::foothold_height_noise_m, "m", above(0),
+       "ground prior per sample: a settled foot is where the ground is predicted"},
+      {"foothold_step_gate_m", &P::foothold_step_gate_m, "m", above(0),
+       "no prior for a stance this far off the predicted height"},
+      {"foothold_plane_tolerance_m", &P::foothold_plane_tolerance_m, "m", above(0),
+       "footholds within this of their best-fit plane lie on a plane"},
+      {"slip_velocity_mps", &P::slip_velocity_mps, "m/s", above(0), "a stance leg disagreeing by more is slipping"},
+      {"initial_position_sigma_m", &P::initial_position_sigma_m, "m", above(0), "initial standard deviation of p"},
+      {"initial_velocity_sigma_mps", &P::initial_velocity_sigma_mps, "m/s", above(0), "initial standard deviation of v"},
+      {"dropped_input_accel_sigma_mps2", &P::dropped_input_accel_sigma_mps2, "m/s^2", above(0),
+       "extra velocity noise on a tick without accelerometer"},
+  };
+  return t;
+}
+
+const FieldTable<StandupParams>& standup_fields() {
+  using P = StandupParams;
+  static const FieldTable<P> t = {
+      {"duration_s", &P::duration_s, "s", above(0), "rise time from lying to the nominal stance"},
+      {"kp_Nm_per_rad", &P::kp_Nm_per_rad, "N m/rad", above(0), "joint stiffness"},
+      {"kd_Nms_per_rad", &P::kd_Nms_per_rad, "N m s/rad", above(0), "joint damping"},
+      {"weight_feedforward", &P::weight_feedforward, "", {}, "carry a quarter of the weight per leg (J^T m g / 4)"},
+  };
+  return t;
+}
+
+const FieldTable<SafetySettings>& safety_fields() {
+  using P = SafetySettings;
+  static const FieldTable<P> t = {
+      {"enabled", &P::enabled, "", {}, "wrap the controller in the safety guard"},
+      {"mpc_time_budget_us", &P::mpc_time_budget_us, "us", at_least(0),
+       "an MPC update slower than this is an overrun and a fault (0: overruns of the update period only counted)"},
+  };
+  return t;
+}
+
+const FieldTable<SafetyParams>& guard_fields() {
+  using P = SafetyParams;
+  static const FieldTable<P> t = {
+      {"fault_persist_ticks", &P::fault_persist_ticks, "ticks", closed(1, 1e9),
+       "consecutive ticks with a rejected reading before the safe damping mode"},
+      {"mpc_fault_persist_updates", &P::mpc_fault_persist_updates, "", closed(1, 1e9),
+       "failed or overrun MPC updates in a row before the safe damping mode"},
+      {"joint_range_margin_rad", &P::joint_range_margin_rad, "rad", above(0),
+       "joint readings this far past the range are rejected"},
+      {"max_joint_speed_radps", &P::max_joint_speed_radps, "rad/s", above(0), "faster joint velocities are rejected"},
+      {"max_gyro_radps", &P::max_gyro_radps, "rad/s", above(0), "larger gyro readings are rejected"},
+      {"max_accel_mps2", &P::max_accel_mps2, "m/s^2", above(0), "larger accelerometer readings are rejected"},
+      {"damping_Nms_per_rad", &P::damping_Nms_per_rad, "N m s/rad", above(0), "kd of the safe damping mode"},
+  };
+  return t;
+}
+
+const FieldTable<FaultInjection>& fault_fields() {
+  using P = FaultInjection;
+  static const FieldTable<P> t = {
+      {"infeasible_qp_first_update", &P::infeasible_qp_first_update, "", at_least(0),
+       "from this MPC update on (0-based) ..."},
+      {"infeasible_qp_updates", &P::infeasible_qp_updates, "", at_least(0),
+       "... this many updates get an infeasible QP (0: none)"},
+  };
+  return t;
+}
+
+const FieldTable<GaitParams>& gait_fields() {
+  using P = GaitParams;
+  static const FieldTable<P> t = {
+      {"period_s", &P::period_s, "s", above(0), "cycle period"},
+      {"horizon_steps", &P::horizon_steps, "", closed(1, kMaxHorizon),
+       "MPC steps over one cycle (the step, period_s / horizon_steps, within [0.01, 0.1] s)"},
+      {"offsets", &P::offsets, "", half_open(0, 1), "per leg [FR, FL, HR, HL]: touch-down phase, fraction of the cycle"},
+      {"stance_fractions", &P::stance_fractions, "", closed(0, 1),
+       "per leg: fraction of the cycle in stance (0: held up, 1: always down)"},
+  };
+  return t;
+}
+
+template <class... Keys>
+std::vector<std::string> joined(const Keys&... lists) {
+  std::vector<std::string> out;
+  (out.insert(out.end(), lists.begin(), lists.end()), ...);
+  return out;
+}
+
+/// Reads the section `key` of root with one table (every key required, no other key).
+template <class S>
+void read_section(const YamlMap& root, const std::string& key, const FieldTable<S>& table, S& out) {
+  const YamlMap m = root.map(key);
+  m.check_keys(keys_of(table));
+  read_fields(m, table, out);
+}
+
+MpcParams read_mpc(const YamlMap& root) {
+  const YamlMap m = root.map("mpc");
+  m.check_keys(joined(keys_of(body_fields()), keys_of(mpc_fields())));
+  MpcParams p;
+  read_fields(m, body_fields(), p.body);
+  read_fields(m, mpc_fields(), p);
+  if (p.f_max_N < p.f_min_N) m.fail("f_max_N", "expected a number >= f_min_N (" + std::to_string(p.f_min_N) + ")");
+  try {
+    validate(p);
+  } catch (const std::invalid_argument& e) {
+    throw YamlError(m.file(), m.path(), e.what(), yaml_line(m.node()));
+  }
+  return p;
+}
+
+LegControlParams read_leg_control(const YamlMap& root) {
+  LegControlParams p;
+  read_section(root, "leg_control", leg_fields(), p);
+  const YamlMap m = root.map("leg_control");
+  if (p.swing_shape_full_height_m <= p.default_swing_height_m)
+    m.fail("swing_shape_full_height_m", "expected a height above default_swing_height_m");
+  if (p.swing_xy_end_phase - p.swing_xy_start_phase < 0.2)
+    m.fail("swing_xy_end_phase", "expected at least 0.2 after swing_xy_start_phase");
+  return p;
+}
+
+EstimatorParams read_estimator(const YamlMap& root) {
+  const YamlMap m = root.map("estimator");
+  m.check_keys({"orientation", "kalman"});
+  EstimatorParams p;
+  read_section(m, "orientation", orientation_fields(), p.orientation);
+  read_section(m, "kalman", kalman_fields(), p.kalman);
+  return p;
+}
+
+SafetySettings read_safety(const YamlMap& root) {
+  const YamlMap m = root.map("safety");
+  m.check_keys(joined(keys_of(safety_fields()), keys_of(guard_fields())));
+  SafetySettings s;
+  read_fields(m, safety_fields(), s);
+  read_fields(m, guard_fields(), s.guard);
+  return s;
+}
+
+ControllerConfig read_controller_file(const YamlMap& root) {
+  root.check_keys({"mpc", "leg_control", "footholds", "contact", "locomotion", "estimator", "standup", "safety", "faults"});
+  ControllerConfig c;
+  c.mpc = read_mpc(root);
+  c.leg = read_leg_control(root);
+  read_section(root, "footholds", foothold_fields(), c.footholds);
+  read_section(root, "contact", contact_fields(), c.contact);
+  read_section(root, "locomotion", locomotion_fields(), c.locomotion);
+  c.estimator = read_estimator(root);
+  read_section(root, "standup", standup_fields(), c.standup);
+  c.safety = read_safety(root);
+  read_section(root, "faults", fault_fields(), c.faults);
+  return c;
+}
+
+GaitTable read_gaits(const YamlMap& root) {
+  root.check_keys({"gaits"});
+  const YamlMap gaits = root.map("gaits");
+  std::vector<std::string> names(kGaitNames.begin(), kGaitNames.end());
+  gaits.check_keys(names);
+  GaitTable table;
+  for (int i = 0; i < kNumGaits; ++i) {
+    GaitParams& g = table[i];
+    g.id = static_cast<GaitId>(i);
+    read_section(gaits, names[i], gait_fields(), g);
+    if (g.mpc_dt_s() < 0.01 || g.mpc_dt_s() > 0.1)
+      gaits.map(names[i]).fail("horizon_steps", "expected period_s / horizon_steps within [0.01, 0.1] s");
+  }
+  return table;
+}
+
+bool on_path(const std::string& inner, const std::string& outer) {
+  return inner.size() > outer.size() && inner.compare(0, outer.size(), outer) == 0 &&
+         (inner[outer.size()] == '.' || inner[outer.size()] == '[');
+}
+
+}  // namespace
+
+std::optional<std::string> override_for_field(const std::string& field,
+                                              const std::map<std::string, std::string>& overrides) {
+  for (const auto& kv : overrides)
+    if (kv.first == field || on_path(field, kv.first)) return kv.first;
+  for (const auto& kv : overrides)
+    if (on_path(kv.first, field)) return kv.first;
+  return std::nullopt;
+}
+
+std::vector<FieldDoc> controller_field_docs() {
+  std::vector<FieldDoc> d;
+  document_fields(body_fields(), "mpc", d);
+  document_fields(mpc_fields(), "mpc", d);
+  document_fields(leg_fields(), "leg_control", d);
+  document_fields(foothold_fields(), "footholds", d);
+  document_fields(contact_fields(), "contact", d);
+  document_fields(locomotion_fields(), "locomotion", d);
+  document_fields(orientation_fields(), "estimator.orientation", d);
+  document_fields(kalman_fields(), "estimator.kalman", d);
+  document_fields(standup_fields(), "standup", d);
+  document_fields(safety_fields(), "safety", d);
+  document_fields(guard_fields(), "safety", d);
+  document_fields(fault_fields(), "faults", d);
+  return d;
+}
+
+std::vector<FieldDoc> gait_field_docs() {
+  std::vector<FieldDoc> d;
+  document_fields(gait_fields(), "gaits.<name>", d);
+  return d;
+}
+
+std::vector<std::string> differing_fields(const ControllerConfig& a, const ControllerConfig& b) {
+  std::vector<std::string> out;
+  auto add = [&out](const std::string& prefix, const std::vector<std::string>& keys) {
+    for (const std::string& k : keys) out.push_back(prefix + "." + k);
+  };
+  add("mpc", differing_fields(body_fields(), a.mpc.body, b.mpc.body));
+  add("mpc", differing_fields(mpc_fields(), a.mpc, b.mpc));
+  add("leg_control", differing_fields(leg_fields(), a.leg, b.leg));
+  add("footholds", differing_fields(foothold_fields(), a.footholds, b.footholds));
+  add("contact", differing_fields(contact_fields(), a.contact, b.contact));
+  add("locomotion", differing_fields(locomotion_fields(), a.locomotion, b.locomotion));
+  add("estimator.orientation", differing_fields(orientation_fields(), a.estimator.orientation, b.estimator.orientation));
+  add("estimator.kalman", differing_fields(kalman_fields(), a.estimator.kalman, b.estimator.kalman));
+  add("standup", differing_fields(standup_fields(), a.standup, b.standup));
+  add("safety", differing_fields(safety_fields(), a.safety, b.safety));
+  add("safety", differing_fields(guard_fields(), a.safety.guard, b.safety.guard));
+  add("faults", differing_fields(fault_fields(), a.faults, b.faults));
+  return out;
+}
+
+}  // namespace config
+
+ControllerConfig load_controller_config(const std::string& config_dir,
+                                        const std::map<std::string, std::string>& overrides) {
+  const std::string path = config_dir + "/controller.yaml";
+  ControllerConfig c;
+  try {
+    YAML::Node doc = load_yaml_file(path);
+    if (!doc.IsMap()) throw YamlError(path, "", "expected a mapping of controller sections at the top level");
+    for (const auto& [key, value] : overrides) apply_dotted_override(doc, path, key, value);
+    c = config::read_controller_file(YamlMap(doc, path, ""));
+  } catch (const YAML::Exception& e) {
+    throw yaml_error_from(e, path);  // a reader that missed a check: still bad input, in this file
+  }
+  c.gaits = load_gait_table(config_dir + "/gaits.yaml");
+  return c;
+}
+
+GaitTable load_gait_table(const std::string& path) {
+  try {
+    return config::read_gaits(YamlMap(load_yaml_file(path), path, ""));
+  } catch (const YAML::Exception& e) {
+    throw yaml_error_from(e, path);
+  }
+}
+
+}  // namespace cmpc

@@ -1,0 +1,68 @@
+#include "cmpc/config/field_table.hpp"
+
+#include <iomanip>
+#include <sstream>
+
+#include "cmpc/config/reader.hpp"
+
+namespace cmpc::config {
+
+namespace {
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << std::setprecision(15) << v;
+  return s.str();
+}
+
+std::string with_unit(const std::string& form, const char* unit) {
+  return unit[0] == '\0' ? form : form + " (" + unit + ")";
+}
+
+}  // namespace
+
+std::string Range::text() const {
+  const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
+  if (has_lo && has_hi)
+    return std::string("in ") + (lo_open ? "(" : "[") + number_text(lo) + ", " + number_text(hi) + (hi_open ? ")" : "]");
+  if (has_lo) return (lo_open ? "> " : ">= ") + number_text(lo);
+  if (has_hi) return (hi_open ? "< " : "<= ") + number_text(hi);
+  return "(any value)";
+}
+
+double read_number(const YamlMap& m, const std::string& key, const Range& range, const char* unit) {
+  const std::string form = with_unit("a number " + range.text(), unit);
+  if (!m.has(key)) m.fail(key, "missing; expected " + form);
+  const double v = yaml_number(m.child(key), m.file(), m.field(key));
+  if (!range.contains(v)) m.fail(key, "expected " + form + ", got " + number_text(v));
+  return v;
+}
+
+long read_integer(const YamlMap& m, const std::string& key, const Range& range) {
+  const std::string form = "an integer " + range.text();
+  if (!m.has(key)) m.fail(key, "missing; expected " + form);
+  const double v = yaml_number(m.child(key), m.file(), m.field(key));
+  if (v != std::floor(v) || std::abs(v) > 1e15 || !range.contains(v))
+    m.fail(key, "expected " + form + ", got " + number_text(v));
+  return static_cast<long>(v);
+}
+
+bool read_flag(const YamlMap& m, const std::string& key) {
+  if (!m.has(key)) m.fail(key, "missing; expected true or false");
+  return m.boolean(key, false);
+}
+
+std::array<double, 4> read_four(const YamlMap& m, const std::string& key, const Range& range, const char* unit) {
+  const std::vector<double> v = m.numbers(key, 4);
+  std::array<double, 4> out{};
+  for (std::size_t i = 0; i < 4; ++i) {
+    if (!range.contains(v[i]))
+      throw YamlError(m.file(), m.field(key) + "[" + std::to_string(i) + "]",
+                      "expected " + with_unit("a number " + range.text(), unit) + ", got " + number_text(v[i]),
+                      yaml_line(m.child(key)[i]));
+    out[i] = v[i];
+  }
+  return out;
+}
+
+}  // namespace cmpc::config
