@@ -190,7 +190,7 @@ TEST(GaitSchedule, BadGaitFileNamesTheFileLineAndField) {
   bad.replace(bad.rfind("[1, 1, 1, 1]"), 12, "[1, 1, 2, 1]");
   EXPECT_EQ(error(bad), ":9: field `gaits.three_leg.stance_fractions[2]`: expected a number in [0, 1], got 2");
   EXPECT_EQ(error(good + "  canter: {}\n").rfind(":10: field `gaits.canter`: unknown key; expected one of: stand, trot", 0), 0u);
-  EXPECT_EQ(error("gaits: {trot: {}}\n").rfind(": field `gaits.stand`: missing", 0), 0u) << error("gaits: {trot: {}}\n");
+  EXPECT_EQ(error("gaits: {trot: {}}\n"), ":1: field `gaits.stand`: missing; expected a mapping");
 }
 
 }  // namespace

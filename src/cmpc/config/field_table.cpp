@@ -52,17 +52,30 @@ bool read_flag(const YamlMap& m, const std::string& key) {
   return m.boolean(key, false);
 }
 
-std::array<double, 4> read_four(const YamlMap& m, const std::string& key, const Range& range, const char* unit) {
-  const std::vector<double> v = m.numbers(key, 4);
-  std::array<double, 4> out{};
-  for (std::size_t i = 0; i < 4; ++i) {
+namespace {
+
+/// A list of n numbers, each within range.
+std::vector<double> read_list(const YamlMap& m, const std::string& key, std::size_t n, const Range& range,
+                              const char* unit) {
+  const std::vector<double> v = m.numbers(key, n);
+  for (std::size_t i = 0; i < n; ++i)
     if (!range.contains(v[i]))
       throw YamlError(m.file(), m.field(key) + "[" + std::to_string(i) + "]",
                       "expected " + with_unit("a number " + range.text(), unit) + ", got " + number_text(v[i]),
                       yaml_line(m.child(key)[i]));
-    out[i] = v[i];
-  }
-  return out;
+  return v;
+}
+
+}  // namespace
+
+Vec3 read_three(const YamlMap& m, const std::string& key, const Range& range, const char* unit) {
+  const std::vector<double> v = read_list(m, key, 3, range, unit);
+  return Vec3(v[0], v[1], v[2]);
+}
+
+std::array<double, 4> read_four(const YamlMap& m, const std::string& key, const Range& range, const char* unit) {
+  const std::vector<double> v = read_list(m, key, 4, range, unit);
+  return {v[0], v[1], v[2], v[3]};
 }
 
 }  // namespace cmpc::config

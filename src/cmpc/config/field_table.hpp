@@ -16,6 +16,8 @@
 #include <variant>
 #include <vector>
 
+#include "cmpc/math/types.hpp"
+
 namespace cmpc {
 class YamlMap;  // cmpc/config/reader.hpp: only the readers' .cpp files include it (and yaml-cpp)
 }
@@ -50,7 +52,8 @@ struct CustomField {
 };
 
 template <class S>
-using FieldMember = std::variant<double S::*, int S::*, long S::*, bool S::*, std::array<double, 4> S::*, CustomField<S>>;
+using FieldMember =
+    std::variant<double S::*, int S::*, long S::*, bool S::*, Vec3 S::*, std::array<double, 4> S::*, CustomField<S>>;
 
 template <class S>
 struct Field {
@@ -76,6 +79,7 @@ struct FieldDoc {
 double read_number(const YamlMap& m, const std::string& key, const Range& range, const char* unit);
 long read_integer(const YamlMap& m, const std::string& key, const Range& range);
 bool read_flag(const YamlMap& m, const std::string& key);
+Vec3 read_three(const YamlMap& m, const std::string& key, const Range& range, const char* unit);
 std::array<double, 4> read_four(const YamlMap& m, const std::string& key, const Range& range, const char* unit);
 
 /// `range` within the values of an int.
@@ -103,6 +107,7 @@ void read_fields(const YamlMap& m, const FieldTable<S>& table, S& out) {
     else if (const auto* i = std::get_if<int S::*>(&f.member)) out.*(*i) = static_cast<int>(read_integer(m, key, int_range(f.range)));
     else if (const auto* l = std::get_if<long S::*>(&f.member)) out.*(*l) = read_integer(m, key, f.range);
     else if (const auto* b = std::get_if<bool S::*>(&f.member)) out.*(*b) = read_flag(m, key);
+    else if (const auto* v = std::get_if<Vec3 S::*>(&f.member)) out.*(*v) = read_three(m, key, f.range, f.unit);
     else if (const auto* a = std::get_if<std::array<double, 4> S::*>(&f.member)) out.*(*a) = read_four(m, key, f.range, f.unit);
     else std::get<CustomField<S>>(f.member).read(m, key, out);
   }
@@ -115,6 +120,7 @@ std::string field_form(const Field<S>& f) {
   if (std::holds_alternative<int S::*>(f.member) || std::holds_alternative<long S::*>(f.member))
     return "an integer " + f.range.text();
   if (std::holds_alternative<bool S::*>(f.member)) return "true or false";
+  if (std::holds_alternative<Vec3 S::*>(f.member)) return "a list of 3 numbers " + f.range.text();
   if (std::holds_alternative<std::array<double, 4> S::*>(f.member)) return "a list of 4 numbers " + f.range.text();
   return std::get<CustomField<S>>(f.member).form;
 }

@@ -86,10 +86,10 @@ void apply_dotted_override(YAML::Node root, const std::string& file, const std::
   while (true) {
     const std::size_t dot = dotted.find('.', start);
     const std::string part = dotted.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    const std::string path = dotted.substr(0, dot);
     if (part.empty()) throw YamlError(file, dotted, "expected a dotted key such as mpc.alpha");
-    if (cur.IsDefined() && !cur.IsNull() && !cur.IsMap())
-      throw YamlError(file, path, "expected a section above `" + part + "`, but it holds the value " + yaml_flow(cur));
+    if (cur.IsDefined() && !cur.IsNull() && !cur.IsMap())  // start > 0: the root is a mapping
+      throw YamlError(file, dotted.substr(0, start - 1),
+                      "expected a section above `" + part + "`, but it holds the value " + yaml_flow(cur));
     if (dot == std::string::npos) {
       cur[part] = parsed;
       return;

@@ -1,5 +1,6 @@
 #include "cmpc/config/robot_file.hpp"
 
+#include "cmpc/config/field_table.hpp"
 #include "cmpc/config/reader.hpp"
 
 namespace cmpc {
@@ -23,11 +24,40 @@ Vec3 positive_vec3(const YamlMap& m, const std::string& key) {
   return v;
 }
 
-void read_trunk(const YamlMap& t, RobotModel& r) {
-  t.check_keys({"mass_kg", "size_m", "inertia_kgm2"});
-  r.trunk_mass_kg = t.number_at_least("mass_kg", 0.0, true);
-  r.trunk_size_m = positive_vec3(t, "size_m");
-  r.trunk_inertia_kgm2 = positive_vec3(t, "inertia_kgm2");
+// The sections whose keys map one to one onto members (the rest derive geometry: read by hand).
+using R = RobotModel;
+const config::FieldTable<R> kTrunk = {
+    {"mass_kg", &R::trunk_mass_kg, "kg", config::above(0), "trunk mass"},
+    {"size_m", &R::trunk_size_m, "m", config::above(0), "full box extents [x, y, z]"},
+    {"inertia_kgm2", &R::trunk_inertia_kgm2, "kg m^2", config::above(0), "diagonal inertia about the COM"},
+};
+const config::FieldTable<R> kMotor = {
+    {"torque_constant_Nm_per_A", &R::torque_constant_Nm_per_A, "N m/A", config::above(0), "motor torque constant"},
+    {"resistance_ohm", &R::resistance_ohm, "ohm", config::above(0), "winding resistance"},
+    {"bus_voltage_V", &R::bus_voltage_V, "V", config::above(0), "supply voltage"},
+    {"motor_torque_max_Nm", &R::motor_torque_max_Nm, "N m", config::above(0), "motor-side torque limit"},
+    {"joint_torque_limit_Nm", &R::joint_torque_limit_Nm, "N m", config::above(0), "joint-side torque limit"},
+    {"joint_velocity_limit_radps", &R::joint_velocity_limit_radps, "rad/s", config::above(0), "joint speed limit"},
+};
+const config::FieldTable<R> kFoot = {
+    {"radius_m", &R::foot_radius_m, "m", config::above(0), "foot sphere radius"},
+    {"friction", &R::foot_friction, "", config::above(0), "foot friction coefficient"},
+};
+using N = SensorNoiseParams;
+const config::FieldTable<N> kSensors = {
+    {"encoder_position_noise_rad", &N::encoder_position_noise_rad, "rad", config::at_least(0), "white noise, std dev"},
+    {"encoder_velocity_noise_radps", &N::encoder_velocity_noise_radps, "rad/s", config::at_least(0), "white noise"},
+    {"gyro_noise_radps", &N::gyro_noise_radps, "rad/s", config::at_least(0), "white noise"},
+    {"gyro_bias_radps", &N::gyro_bias_radps, "rad/s", {}, "constant bias"},
+    {"accel_noise_mps2", &N::accel_noise_mps2, "m/s^2", config::at_least(0), "white noise"},
+    {"accel_bias_mps2", &N::accel_bias_mps2, "m/s^2", {}, "constant bias"},
+    {"orientation_noise_rad", &N::orientation_noise_rad, "rad", config::at_least(0), "white noise of the IMU attitude"},
+};
+
+template <class S>
+void read_section(const YamlMap& m, const config::FieldTable<S>& table, S& out) {
+  m.check_keys(config::keys_of(table));
+  config::read_fields(m, table, out);
 }
 
 void read_leg(const YamlMap& l, RobotModel& r) {
@@ -69,17 +99,6 @@ void read_joints(const YamlMap& j, RobotModel& r) {
   }
 }
 
-void read_motor(const YamlMap& m, RobotModel& r) {
-  m.check_keys({"torque_constant_Nm_per_A", "resistance_ohm", "bus_voltage_V", "motor_torque_max_Nm",
-                "joint_torque_limit_Nm", "joint_velocity_limit_radps"});
-  r.torque_constant_Nm_per_A = m.number_at_least("torque_constant_Nm_per_A", 0.0, true);
-  r.resistance_ohm = m.number_at_least("resistance_ohm", 0.0, true);
-  r.bus_voltage_V = m.number_at_least("bus_voltage_V", 0.0, true);
-  r.motor_torque_max_Nm = m.number_at_least("motor_torque_max_Nm", 0.0, true);
-  r.joint_torque_limit_Nm = m.number_at_least("joint_torque_limit_Nm", 0.0, true);
-  r.joint_velocity_limit_radps = m.number_at_least("joint_velocity_limit_radps", 0.0, true);
-}
-
 void read_stances(const YamlMap& nominal, const YamlMap& lying, RobotModel& r) {
   nominal.check_keys({"body_height_m", "foot_x_m", "foot_y_m"});
   r.nominal_body_height_m = nominal.number_at_least("body_height_m", 0.0, true);
@@ -94,18 +113,6 @@ void read_stances(const YamlMap& nominal, const YamlMap& lying, RobotModel& r) {
     r.p_foot_nominal_body_m[leg] = Vec3(sx * fx, sy * fy, z);
     r.p_foot_lying_body_m[leg] = Vec3(sx * fx, sy * fy, lz);
   }
-}
-
-void read_sensors(const YamlMap& s, SensorNoiseParams& n) {
-  s.check_keys({"encoder_position_noise_rad", "encoder_velocity_noise_radps", "gyro_noise_radps", "gyro_bias_radps",
-                "accel_noise_mps2", "accel_bias_mps2", "orientation_noise_rad"});
-  n.encoder_position_noise_rad = s.number_at_least("encoder_position_noise_rad", 0.0, false);
-  n.encoder_velocity_noise_radps = s.number_at_least("encoder_velocity_noise_radps", 0.0, false);
-  n.gyro_noise_radps = s.number_at_least("gyro_noise_radps", 0.0, false);
-  n.gyro_bias_radps = s.vec3("gyro_bias_radps");
-  n.accel_noise_mps2 = s.number_at_least("accel_noise_mps2", 0.0, false);
-  n.accel_bias_mps2 = s.vec3("accel_bias_mps2");
-  n.orientation_noise_rad = s.number_at_least("orientation_noise_rad", 0.0, false);
 }
 
 void read_simulation(const YamlMap& s, SimulationParams& p) {
@@ -129,16 +136,13 @@ RobotModel load_robot_model_checked(const std::string& yaml_path) {
   r.source_path = yaml_path;
   r.name = root.string("name");
   r.gravity_mps2 = root.number_at_least("gravity_mps2", 0.0, false);
-  read_trunk(root.map("trunk"), r);
+  read_section(root.map("trunk"), kTrunk, r);
   read_leg(root.map("leg"), r);
   read_joints(root.map("joints"), r);
-  read_motor(root.map("motor"), r);
-  const YamlMap foot = root.map("foot");
-  foot.check_keys({"radius_m", "friction"});
-  r.foot_radius_m = foot.number_at_least("radius_m", 0.0, true);
-  r.foot_friction = foot.number_at_least("friction", 0.0, true);
+  read_section(root.map("motor"), kMotor, r);
+  read_section(root.map("foot"), kFoot, r);
   read_stances(root.map("nominal_stance"), root.map("lying"), r);
-  read_sensors(root.map("sensors"), r.sensors);
+  read_section(root.map("sensors"), kSensors, r.sensors);
   if (root.has("simulation")) read_simulation(root.map("simulation"), r.simulation);
   for (int leg = 0; leg < kNumLegs; ++leg) r.link_inertial[leg] = leg_link_inertials(r, leg);
   return r;
