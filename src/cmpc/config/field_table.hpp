@@ -5,8 +5,10 @@
 // (document_fields) and compares two values field by field (differing_fields: the test that the
 // C++ defaults equal config/controller.yaml).
 //
-// Adding a parameter is one row: {"key_unit", &Struct::member, "unit", range, "doc"} in the
-// struct's table (src/cmpc/config/controller_file.cpp), plus its value in the YAML file.
+// Adding a parameter: the member (with its default, the file's value) in the plain struct, one
+// row {"key_unit", &Struct::member, "unit", range, "doc"} in the struct's table
+// (src/cmpc/config/controller_file.cpp), and the key with its value in config/controller.yaml;
+// the defaults test, `cmpc config` and the overrides pick it up from the row.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -33,7 +35,7 @@ struct Range {
   bool contains(double v) const {
     return std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
   }
-  /// "in [0.1, 100]", "> 0", ">= 0", "any".
+  /// "in [0.1, 100]", "> 0", ">= 0", "(any value)".
   std::string text() const;
 };
 inline Range closed(double lo, double hi) { return Range{lo, hi, false, false}; }
