@@ -40,6 +40,14 @@ TEST(ControllerFile, CppDefaultsEqualTheYaml) {
   EXPECT_DOUBLE_EQ(loaded.mpc.weights[kPos + 2], 50.0);
 }
 
+// GaitParams{} is the stand gait of config/gaits.yaml.
+TEST(ControllerFile, GaitDefaultsAreTheStandGait) {
+  const ControllerConfig loaded = load_controller_config(kConfigDir);
+  EXPECT_TRUE(config::differing_fields(GaitParams{}, loaded.gaits[static_cast<int>(GaitId::kStand)]).empty());
+  EXPECT_EQ(config::differing_fields(GaitParams{}, loaded.gaits[static_cast<int>(GaitId::kTrot)]),
+            (std::vector<std::string>{"offsets", "stance_fractions"}));
+}
+
 // The tables document every key the file has, and every documented key is in the file.
 TEST(ControllerFile, TablesDocumentEveryKeyOfTheFile) {
   const std::vector<config::FieldDoc> docs = config::controller_field_docs();

@@ -396,6 +396,10 @@ std::vector<std::string> differing_fields(const ControllerConfig& a, const Contr
   return out;
 }
 
+std::vector<std::string> differing_fields(const GaitParams& a, const GaitParams& b) {
+  return differing_fields(gait_fields(), a, b);
+}
+
 }  // namespace config
 
 ControllerConfig load_controller_config(const std::string& config_dir,

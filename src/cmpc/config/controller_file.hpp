@@ -42,6 +42,8 @@ std::vector<FieldDoc> gait_field_docs();
 /// The dotted keys of config/controller.yaml where a and b differ, compared through the tables
 /// (fields without a C++ default, the MPC weights, are not compared).
 std::vector<std::string> differing_fields(const ControllerConfig& a, const ControllerConfig& b);
+/// The same for one gait (GaitParams{}'s defaults are the `stand` gait of config/gaits.yaml).
+std::vector<std::string> differing_fields(const GaitParams& a, const GaitParams& b);
 
 }  // namespace config
 }  // namespace cmpc
