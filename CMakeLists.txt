@@ -52,23 +52,33 @@ find_package(mujoco 2.2 REQUIRED CONFIG)
 find_package(glfw3 3.3 REQUIRED)   # the viewer's window; off-screen GL (EGL, OSMesa) is opened with dlopen
 
 # --- the controller library: every stage folder, no simulator -------------------------------
-set(CMPC_STAGES common math qp mpc robot gait plan control estimate util)
+# config/ holds every file reader (the only yaml-cpp user); its scenario reader produces the
+# simulator's types and is built into cmpc_sim below.
+set(CMPC_STAGES common math qp mpc robot gait plan control estimate config)
+set(CMPC_SIM_CONFIG_SOURCES ${CMAKE_SOURCE_DIR}/src/cmpc/config/scenario_file.cpp)
+set(CMPC_SIM_CONFIG_FILES ${CMPC_SIM_CONFIG_SOURCES} ${CMAKE_SOURCE_DIR}/src/cmpc/config/scenario_file.hpp)
 set(CMPC_CORE_SOURCES "")
 foreach(stage ${CMPC_STAGES})
+  if(NOT IS_DIRECTORY ${CMAKE_SOURCE_DIR}/src/cmpc/${stage})
+    message(FATAL_ERROR "CMPC_STAGES names ${stage}, but src/cmpc/${stage} does not exist")
+  endif()
   file(GLOB stage_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cmpc/${stage}/*.cpp)
   list(APPEND CMPC_CORE_SOURCES ${stage_sources})
 endforeach()
+list(REMOVE_ITEM CMPC_CORE_SOURCES ${CMPC_SIM_CONFIG_SOURCES})
 add_library(cmpc_core STATIC ${CMPC_CORE_SOURCES})
 target_include_directories(cmpc_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(cmpc_core PUBLIC Eigen3::Eigen yaml-cpp)
+target_link_libraries(cmpc_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
 target_compile_definitions(cmpc_core PUBLIC CMPC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # --- the simulation and the scenario runner: the only MuJoCo users ----------------------------
 file(GLOB CMPC_SIM_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/src/cmpc/sim/*.cpp ${CMAKE_SOURCE_DIR}/src/cmpc/scenario/*.cpp)
+list(APPEND CMPC_SIM_SOURCES ${CMPC_SIM_CONFIG_SOURCES})
 if(CMPC_SIM_SOURCES)
   add_library(cmpc_sim STATIC ${CMPC_SIM_SOURCES})
-  target_link_libraries(cmpc_sim PUBLIC cmpc_core mujoco::mujoco nlohmann_json::nlohmann_json glfw ${CMAKE_DL_LIBS})
+  target_link_libraries(cmpc_sim PUBLIC cmpc_core mujoco::mujoco nlohmann_json::nlohmann_json glfw ${CMAKE_DL_LIBS}
+                        PRIVATE yaml-cpp)
 else()
   add_library(cmpc_sim INTERFACE)
   target_link_libraries(cmpc_sim INTERFACE cmpc_core mujoco::mujoco nlohmann_json::nlohmann_json)
@@ -85,17 +95,47 @@ enable_testing()
 include(GoogleTest)
 file(GLOB_RECURSE CMPC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*_test.cpp)
 file(GLOB CMPC_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/support/*.cpp)
+# The controller library alone: a test that includes no simulation, scenario or app header (nor
+# MuJoCo, GLFW or JSON) is built into cmpc_core_tests, which links cmpc_core, yaml-cpp and GoogleTest
+# only, so the controller is shown to build and pass without the simulator. The rest is cmpc_tests.
+set(CMPC_CORE_TEST_SOURCES "")
+set(CMPC_SIM_TEST_SOURCES "")
+foreach(source ${CMPC_TEST_SOURCES})
+  file(STRINGS ${source} sim_includes
+       REGEX "^#include [<\"](cmpc/sim/|cmpc/scenario/|cmpc/config/scenario_file|app/|mujoco/|GLFW/|nlohmann/)")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${source})  # re-sorted when its includes change
+  if(sim_includes)
+    list(APPEND CMPC_SIM_TEST_SOURCES ${source})
+  else()
+    list(APPEND CMPC_CORE_TEST_SOURCES ${source})
+  endif()
+endforeach()
+add_executable(cmpc_core_tests ${CMPC_CORE_TEST_SOURCES} ${CMPC_TEST_SUPPORT})
+target_include_directories(cmpc_core_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(cmpc_core_tests PRIVATE cmpc_core yaml-cpp GTest::gtest GTest::gtest_main)
+# (one QP test reads the bench cases' QPs as `cmpc qp dump` writes them: a run-time use of the tool)
+target_compile_definitions(cmpc_core_tests PRIVATE CMPC_BINARY="$<TARGET_FILE:cmpc>")
+add_dependencies(cmpc_core_tests cmpc)
+gtest_discover_tests(cmpc_core_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 # the app's teleoperation logic (src/app/teleop.cpp) is tested as well
-add_executable(cmpc_tests ${CMPC_TEST_SOURCES} ${CMPC_TEST_SUPPORT} ${CMAKE_SOURCE_DIR}/src/app/teleop.cpp)
+add_executable(cmpc_tests ${CMPC_SIM_TEST_SOURCES} ${CMPC_TEST_SUPPORT} ${CMAKE_SOURCE_DIR}/src/app/teleop.cpp)
 target_include_directories(cmpc_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # GCC 12 false positive inside its AVX-512 header when Eigen stores 3-vectors in tests.
   target_compile_options(cmpc_tests PRIVATE -Wno-array-bounds)
+  target_compile_options(cmpc_core_tests PRIVATE -Wno-array-bounds)
 endif()
-target_link_libraries(cmpc_tests PRIVATE cmpc_sim GTest::gtest GTest::gtest_main)
+target_link_libraries(cmpc_tests PRIVATE cmpc_sim yaml-cpp GTest::gtest GTest::gtest_main)
 target_compile_definitions(cmpc_tests PRIVATE CMPC_BINARY="$<TARGET_FILE:cmpc>")
 add_dependencies(cmpc_tests cmpc)
 gtest_discover_tests(cmpc_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+
+# Layering: the controller's folders include no MuJoCo, GLFW, JSON or simulation header, and only
+# config/ reads YAML (tests/layering/check_includes.sh).
+add_test(NAME layering.includes
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/layering/check_includes.sh ${CMAKE_SOURCE_DIR}/src ${CMPC_STAGES}
+                 --sim ${CMPC_SIM_CONFIG_FILES}
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 
 # Command-line tests: shell scripts in tests/cli/*.sh, each run with the cmpc binary path.
 file(GLOB CMPC_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/cli/*.sh)

@@ -1,4 +1,7 @@
 # Controller parameters: ONE set for every gait (the paper's claim, Sec. V). Units in the names.
+# Every key is required: this file is the one source of the values (the C++ structs' defaults are
+# the same numbers, tests/config/controller_file_test.cpp checks it). Each key's unit, range and
+# meaning are in the field tables of src/cmpc/config/controller_file.cpp.
 # Scenario files may override any key under controller_overrides (dotted path, e.g. mpc.alpha).
 mpc:
   # Table I of the paper: the MPC's simplified single-rigid-body model.
@@ -19,7 +22,9 @@ mpc:
     omega: [0.0, 0.0, 1.0]
     v: [1.0, 1.0, 1.0]
   # The horizon (steps) and step length come from each gait: one gait cycle (config/gaits.yaml).
+  solver: least_distance                    # the QP solver: least_distance, active_set or ipm
   qp_max_iterations: 500
+  warm_start: true                          # seed each QP with the previous active set, shifted
 
 # Swing and stance leg control (Sec. II-D, II-E).
 leg_control:
@@ -51,18 +56,27 @@ contact:
   lost_contact_force_ratio: 0.25    # a stance foot whose estimated ground force stays below this fraction of the commanded one ...
   lost_contact_min_force_N: 100.0   # ... while at least this much is commanded ...
   lost_contact_time_s: 0.01         # ... for this long pushes on nothing: it is not on the ground (back to swing / reaching down)
+  touchdown_band_m: 0.03            # a late foot (reaching down after its touch-down time) this close above the believed ground is declared down
 
 # Locomotion loop.
 locomotion:
   mpc_update_period_s: 0.02         # MPC rate (25-50 Hz); the horizon step comes from the gait
   max_accel_mps2: 3.0               # command rate limit, forward and lateral
   max_yaw_accel_radps2: 12.0
+  max_body_height_rate_mps: 0.2     # command rate limit of the body height
   max_position_error_m: 0.10        # the x-y reference starts at most this far from the body
   min_replan_interval_s: 0.005       # re-plan at once on a touch-down or lift-off, at most this often
   pitch_follows_slope: 1.0          # 0: level body (paper); 1: pitch with the ground the feet feel
   footholds_follow_slope: 1.0       # 0: footholds at the ground height under the COM; 1: on the felt plane
   max_pitch_reference_deg: 20.0     # clamp of the slope-following pitch reference (stairs feel like 30 deg: 25 let the trunk overshoot to ~40 deg)
   lower_on_descent: 1.0             # descending more steeply than that, lower the COM so the downhill hips keep the body height above the felt plane (0: off)
+
+# The ground the feet feel (src/cmpc/estimate/ground_plane.hpp): a line through the stance feet
+# along the heading, low-passed; blind (joint encoders and the IMU only).
+ground_plane:
+  filter_time_s: 0.1                # low-pass time constant of the ground height and slope
+  max_slope: 0.7                    # clamp of the estimated |dz/dx| (35 deg)
+  min_fore_aft_variance_m2: 0.01    # the stance feet must be spread this much fore-aft (variance, ~0.2 m apart) to measure the slope
 
 # Proprioceptive state estimator (`estimator: kalman`; src/cmpc/estimate/*.hpp give the
 # equations). Sensor figures are robots/cheetah3.yaml's `sensors:` section; the rest was tuned on
@@ -92,3 +106,27 @@ estimator:
     initial_position_sigma_m: 0.01
     initial_velocity_sigma_mps: 0.1
     dropped_input_accel_sigma_mps2: 5.0      # a lost accelerometer sample: constant velocity, this uncertain
+
+# The start-up controller (src/cmpc/control/standup.hpp): from lying to the nominal stance.
+standup:
+  duration_s: 1.5                   # rise time
+  kp_Nm_per_rad: 400.0              # joint stiffness
+  kd_Nms_per_rad: 12.0              # joint damping
+  weight_feedforward: true          # carry a quarter of the weight per leg (J^T m g / 4), ramped in
+
+# The safety guard around the controller (src/cmpc/control/safety.hpp).
+safety:
+  enabled: true                     # wrap the controller in the guard
+  mpc_time_budget_us: 0.0           # an MPC update slower than this is an overrun and an MPC fault (0: overruns of the update period are only counted)
+  fault_persist_ticks: 50           # consecutive ticks with a rejected reading (50 ms) before the safe damping mode
+  mpc_fault_persist_updates: 5      # failed or overrun MPC updates in a row before the safe damping mode
+  joint_range_margin_rad: 0.3       # joint readings this far past the joint range are rejected
+  max_joint_speed_radps: 105.0      # faster joint-velocity readings are rejected (5x the limit)
+  max_gyro_radps: 35.0              # a typical IMU's range (2000 deg/s)
+  max_accel_mps2: 160.0             # 16 g
+  damping_Nms_per_rad: 4.0          # kd of the safe damping mode
+
+# Injected faults, for tests and demonstrations (LocomotionController::inject_infeasible_qps).
+faults:
+  infeasible_qp_first_update: 0     # from this MPC update on (0-based) ...
+  infeasible_qp_updates: 0          # ... this many updates get an infeasible QP (0: none)

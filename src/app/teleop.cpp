@@ -1,4 +1,5 @@
 #include "app/teleop.hpp"
+#include "cmpc/math/units.hpp"
 
 #define GLFW_INCLUDE_NONE  // the key codes only
 #include <GLFW/glfw3.h>
@@ -10,7 +11,6 @@
 namespace cmpc::app {
 
 namespace {
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 constexpr double kStickHeightRange_m = 0.08;  ///< right stick y full deflection
 }  // namespace
 

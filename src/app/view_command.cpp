@@ -14,17 +14,21 @@
 #include "app/command_registry.hpp"
 #include "app/teleop.hpp"
 #include "cmpc/math/rotation.hpp"
-#include "cmpc/robot/yaml_fields.hpp"
-#include "cmpc/scenario/scenario_loader.hpp"
+#include "cmpc/config/yaml_error.hpp"
+#include "cmpc/config/scenario_file.hpp"
 #include "cmpc/scenario/session.hpp"
+#include "cmpc/config/robot_file.hpp"
+#include "cmpc/control/controller_factory.hpp"
+#include "cmpc/scenario/command_schedule.hpp"
+#include "app/teleop.hpp"
 #include "cmpc/sim/simulation.hpp"
 #include "cmpc/sim/viewer.hpp"
+#include "cmpc/math/units.hpp"
 
 namespace cmpc::app {
 
 namespace {
 
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 constexpr double kLogPeriod_s = 0.02;            ///< --log rows every 20 ms of simulated time
 constexpr double kMaxSimPerFrame_s = 0.05;        ///< slower machines run in slow motion
 constexpr double kPushForce_N = 300.0, kPushDuration_s = 0.1;

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "cmpc/scenario/runner.hpp"
-#include "cmpc/scenario/scenario_loader.hpp"
+#include "cmpc/config/scenario_file.hpp"
 
 namespace cmpc::scenario {
 namespace {

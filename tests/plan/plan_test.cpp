@@ -66,8 +66,7 @@ TEST(Footholds, VelocityErrorAndTurningTerms) {
 }  // namespace
 }  // namespace cmpc
 
-#include <yaml-cpp/yaml.h>
-
+#include "cmpc/config/controller_file.hpp"
 #include "cmpc/plan/mpc_problem.hpp"
 
 namespace cmpc {
@@ -104,7 +103,7 @@ TEST(Footholds, PlannedFromARequestOntoTheGroundPlane) {
 }
 
 TEST(FlightReference, PronkFollowsTheSymmetricBallisticArc) {
-  const GaitTable gaits = gait_table_from_yaml(YAML::LoadFile(std::string(CMPC_SOURCE_DIR) + "/config/gaits.yaml"), "gaits");
+  const GaitTable gaits = load_gait_table(std::string(CMPC_SOURCE_DIR) + "/config/gaits.yaml");
   const GaitParams& pronk = gaits[static_cast<int>(GaitId::kPronk)];
   BodyState now;
   now.p_world_m = Vec3(0, 0, 0.45);

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <set>
 
-#include "cmpc/scenario/scenario_loader.hpp"
+#include "cmpc/config/scenario_file.hpp"
 #include "cmpc/scenario/sweep.hpp"
 
 namespace cmpc::scenario {

@@ -9,7 +9,7 @@
 #include <fstream>
 
 #include "cmpc/scenario/run_outputs.hpp"
-#include "cmpc/scenario/scenario_loader.hpp"
+#include "cmpc/config/scenario_file.hpp"
 #include "cmpc/scenario/session.hpp"
 
 namespace cmpc::scenario {

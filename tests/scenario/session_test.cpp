@@ -9,7 +9,7 @@
 #include <cstring>
 #include <vector>
 
-#include "cmpc/scenario/scenario_loader.hpp"
+#include "cmpc/config/scenario_file.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace cmpc::scenario {

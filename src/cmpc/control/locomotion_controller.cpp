@@ -11,6 +11,7 @@
 #include "cmpc/control/swing_trajectory.hpp"
 #include "cmpc/math/rotation.hpp"
 #include "cmpc/plan/mpc_problem.hpp"
+#include "cmpc/math/units.hpp"
 
 namespace cmpc {
 
@@ -22,11 +23,6 @@ constexpr double kTimeTolerance_s = 1e-9;
 // itself: phase 0.5 of a swing of any duration (1 s here; the apex's velocity is zero).
 constexpr double kHoverPhase = 0.5;
 constexpr double kHoverSwingDuration_s = 1.0;
-
-CommandFilterParams command_filter_params(const LocomotionParams& p) {
-  return CommandFilterParams{p.max_accel_mps2, p.max_yaw_accel_radps2, p.max_body_height_rate_mps,
-                             p.max_position_error_m};
-}
 
 double valid_tick_period(double tick_period_s, const LocomotionParams& p) {
   if (!(std::isfinite(tick_period_s) && tick_period_s > 0.0 && tick_period_s <= p.mpc_update_period_s))
@@ -45,7 +41,6 @@ LocomotionController::LocomotionController(const RobotModel& robot, const Contro
     : robot_(robot),
       config_(config),
       tick_s_(valid_tick_period(tick_period_s, config.locomotion)),
-      filter_params_(command_filter_params(config.locomotion)),
       startup_(std::move(startup)),
       scheduler_(config.gaits, GaitId::kStand),
       supervisor_(config.locomotion.mpc_update_period_s),
@@ -145,7 +140,7 @@ BodyMotionCommand LocomotionController::motion_command() const {
   cmd.v_heading_mps = Vec3(filter_.command.vx_mps, filter_.command.vy_mps, 0.0);
   cmd.yaw_rate_radps = filter_.command.yaw_rate_radps;
   cmd.z_world_m = ground_.z_m + filter_.command.body_height_m;
-  const double max_pitch = config_.locomotion.max_pitch_reference_deg * std::numbers::pi / 180.0;
+  const double max_pitch = config_.locomotion.max_pitch_reference_deg * kPi / 180.0;
   cmd.pitch_rad = std::clamp(-std::atan(ground_.slope) * config_.locomotion.pitch_follows_slope, -max_pitch,
                              max_pitch);  // nose up when climbing
   // Going down (the felt ground falls in the direction of travel) with the pitch clamped below the
@@ -222,7 +217,7 @@ void LocomotionController::run_mpc(const BodyState& state) {
 void LocomotionController::leg_torques(const BodyState& state, JointTorques& torques) {
   const Mat3& R = state.R_body_to_world;
   const GaitParams& gait = scheduler_.gait();
-  const SwingGains gains{2.0 * std::numbers::pi * config_.leg.swing_natural_frequency_hz, config_.leg.swing_damping_ratio};
+  const SwingGains gains{2.0 * kPi * config_.leg.swing_natural_frequency_hz, config_.leg.swing_damping_ratio};
   for (int leg = 0; leg < kNumLegs; ++leg) {
     LegState& l = legs_[leg];
     Vec3 tau;
@@ -293,7 +288,7 @@ void LocomotionController::tick(const SensorReadings& sensors, const BodyState* 
     begin_locomotion(state_);
   }
   mpc_ran_ = false;
-  filter_command(filter_params_, command, state_, tick_s_, filter_);
+  filter_command(config_.locomotion.command_filter, command, state_, tick_s_, filter_);
   scheduler_.request(filter_.command.gait);
   scheduler_.advance(tick_s_);
   std::array<bool, kNumLegs> contact_before;

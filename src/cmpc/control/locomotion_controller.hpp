@@ -75,7 +75,6 @@ class LocomotionController final : public Controller {
   RobotModel robot_;
   ControllerConfig config_;
   double tick_s_;
-  CommandFilterParams filter_params_;  ///< from config_.locomotion
   std::unique_ptr<Controller> startup_;
   bool locomotion_ = false;
   GaitScheduler scheduler_;

@@ -1,4 +1,5 @@
 #include "cmpc/math/rotation.hpp"
+#include "cmpc/math/units.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -80,7 +81,6 @@ Mat3 inertia_world_approx(double yaw, const Mat3& I_body) {
 }
 
 double wrap_angle(double a) {
-  constexpr double kPi = std::numbers::pi;
   a = std::fmod(a + kPi, 2.0 * kPi);
   if (a <= 0.0) a += 2.0 * kPi;
   return a - kPi;

@@ -1,4 +1,5 @@
 #include "cmpc/scenario/command_schedule.hpp"
+#include "cmpc/math/units.hpp"
 
 #include <algorithm>
 #include <optional>
@@ -6,7 +7,6 @@
 namespace cmpc::scenario {
 
 namespace {
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 }
 
 CommandSchedule::CommandSchedule(const std::vector<CommandEntry>& entries, const OperatorCommand& initial) {

@@ -7,12 +7,12 @@
 #include <stdexcept>
 
 #include "cmpc/common/gait_id.hpp"
+#include "cmpc/math/units.hpp"
 
 namespace cmpc::scenario {
 
 namespace {
 
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 /// How a column is printed: decimals after the point, or the gait name.
 struct ColumnFormat {

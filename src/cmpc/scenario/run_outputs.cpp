@@ -8,12 +8,12 @@
 #include <sstream>
 
 #include "cmpc/control/safety.hpp"
+#include "cmpc/math/units.hpp"
 
 namespace cmpc::scenario {
 
 namespace {
 
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 nlohmann::json optional_rounded(const std::optional<double>& x, double scale) {
   return x ? rounded(*x, scale) : nlohmann::json(nullptr);

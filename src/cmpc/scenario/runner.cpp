@@ -8,13 +8,20 @@
 #include "cmpc/math/percentile.hpp"
 #include "cmpc/math/rotation.hpp"
 #include "cmpc/scenario/session.hpp"
+#include "cmpc/config/robot_file.hpp"
+#include "cmpc/control/controller_factory.hpp"
+#include "cmpc/control/safety.hpp"
+#include "cmpc/config/yaml_error.hpp"
+#include "cmpc/scenario/command_schedule.hpp"
+#include "cmpc/scenario/log_buffer.hpp"
+#include "cmpc/config/scenario_file.hpp"
 #include "cmpc/sim/simulation.hpp"
+#include "cmpc/math/units.hpp"
 
 namespace cmpc::scenario {
 
 namespace {
 
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 constexpr double kRunOnAfterFall_s = 0.5;
 
 /// Running sums of one expect window.

@@ -3,15 +3,16 @@
 #include <cmath>
 
 #include "cmpc/control/controller_factory.hpp"
-#include "cmpc/robot/yaml_fields.hpp"
-#include "cmpc/scenario/scenario_loader.hpp"
+#include "cmpc/config/yaml_error.hpp"
+#include "cmpc/config/scenario_file.hpp"
 #include "cmpc/sim/simulation.hpp"
+#include "cmpc/math/units.hpp"
+#include "cmpc/config/robot_file.hpp"
 
 namespace cmpc::scenario {
 
 namespace {
 
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 RobotModel true_robot(const Scenario& sc) {
   const RobotModel nominal = load_robot_model(sc.robot_path);

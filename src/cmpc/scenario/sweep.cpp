@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "cmpc/control/safety.hpp"
+#include "cmpc/config/robot_file.hpp"
 #include "cmpc/robot/robot_model.hpp"
 #include "cmpc/scenario/run_outputs.hpp"
 #include "cmpc/scenario/runner.hpp"

@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "cmpc/sim/mjcf_builder.hpp"
+#include "cmpc/math/units.hpp"
 
 extern char** environ;
 
@@ -305,14 +306,13 @@ void FrameRenderer::render(const mjModel* m, mjData* d, const ControllerTelemetr
 
 void status_overlay(double t_s, const OperatorCommand& cmd, const BodyState& truth, const ControllerTelemetry& tel,
                     double last_mpc_solve_us, std::string& labels, std::string& values) {
-  constexpr double kDeg = 180.0 / 3.14159265358979323846;
   const Eigen::Matrix3d Rz_t = Eigen::AngleAxisd(truth.rpy_rad.z(), Vec3::UnitZ()).toRotationMatrix().transpose();
   const Vec3 v = Rz_t * truth.v_world_mps;
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "%.2f s\n%s%s\n%+.2f  %+.2f m/s  %+.0f deg/s\n%+.2f  %+.2f m/s  %+.0f deg/s\n%.2f m\n%.0f us\n",
                 t_s, std::string(gait_name(tel.gait)).c_str(), tel.standing_up ? " (standing up)" : "", cmd.vx_mps,
-                cmd.vy_mps, cmd.yaw_rate_radps * kDeg, v.x(), v.y(), truth.omega_world_radps.z() * kDeg,
+                cmd.vy_mps, cmd.yaw_rate_radps * kRadToDeg, v.x(), v.y(), truth.omega_world_radps.z() * kRadToDeg,
                 truth.p_world_m.z(), last_mpc_solve_us);
   values = buf;
   for (int leg = 0; leg < kNumLegs; ++leg) {

@@ -7,12 +7,12 @@
 
 #include "cmpc/math/types.hpp"
 #include "cmpc/sim/mjcf_builder.hpp"
+#include "cmpc/math/units.hpp"
 
 namespace cmpc::sim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kFarX_m = 100.0;       // the terrain boxes span [-100 m, last feature + 100 m]
 constexpr double kPlateThickness_m = 0.05;
 constexpr double kRoughTaper_m = 0.25;
