@@ -109,14 +109,10 @@ QpStatus DualActiveSetSolver::prepare(const Eigen::Ref<const Eigen::MatrixXd>& H
   multiply_C(C);
   QpStatus status = QpStatus::kOptimal;
   row_norm_.head(m) = C.rowwise().norm();
-  for (int i = 0; i < m; ++i) {
-    equality_row_[i] = lb[i] == ub[i];
-    ignored_row_[i] = row_norm_[i] <= std::numeric_limits<double>::min();
-    if (lb[i] > ub[i]) status = QpStatus::kInfeasible;
-    // a zero row constrains nothing but must admit 0 between its bounds
-    if (ignored_row_[i] && (lb[i] > settings_.primal_tolerance || ub[i] < -settings_.primal_tolerance))
+  for (int i = 0; i < m; ++i)
+    if (!dual_steps::classify_row(lb[i], ub[i], row_norm_[i], settings_.primal_tolerance, &equality_row_[i],
+                                  &ignored_row_[i]))
       status = QpStatus::kInfeasible;
-  }
   return status;
 }
 
@@ -274,17 +270,8 @@ void DualActiveSetSolver::solve_equality_subproblem(const Eigen::Ref<const Eigen
 }
 
 int DualActiveSetSolver::most_negative_multiplier() const {
-  const double threshold = -settings_.dual_tolerance * std::max(1.0, u_.head(q_).lpNorm<Eigen::Infinity>());
-  int worst = -1;
-  double worst_value = threshold;
-  for (int j = 0; j < q_; ++j) {
-    if (equality_row_[active_row_[j]]) continue;
-    if (u_[j] < worst_value) {
-      worst_value = u_[j];
-      worst = j;
-    }
-  }
-  return worst;
+  return dual_steps::most_negative_multiplier(q_, u_.data(), u_.head(q_).lpNorm<Eigen::Infinity>(), active_row_.data(),
+                                              equality_row_.data(), settings_.dual_tolerance);
 }
 
 void DualActiveSetSolver::apply_warm_start(const Eigen::Ref<const Eigen::MatrixXd>& C,
@@ -295,9 +282,7 @@ void DualActiveSetSolver::apply_warm_start(const Eigen::Ref<const Eigen::MatrixX
   for (int pass = 0; pass < 2; ++pass) {  // equality rows first
     for (int i = 0; i < m_ && q_ < n_; ++i) {
       const std::int8_t side = warm_start[i];
-      if (side == kRowInactive || ignored_row_[i] || (pass == 0) != (equality_row_[i] != 0)) continue;
-      if ((side < 0 && !std::isfinite(lb[i])) || (side > 0 && !std::isfinite(ub[i]))) continue;
-      if (side != kRowAtLower && side != kRowAtUpper) continue;
+      if (!dual_steps::warm_start_row_usable(side, pass, equality_row_[i], ignored_row_[i], lb[i], ub[i])) continue;
       load_normal(C, i, side);
       compute_directions();
       if (normal_is_dependent()) continue;

@@ -37,6 +37,47 @@ inline int most_violated_row(int m, const double* cx, const double* row_norm, co
   return best;
 }
 
+/// Flags row i from its bounds and its norm |c_i|: equality (lb == ub) and ignored (a numerically
+/// zero row, which constrains nothing). False when the row makes the QP infeasible: lb > ub, or a
+/// zero row whose bounds do not admit 0 (within primal_tolerance).
+inline bool classify_row(double lb, double ub, double row_norm, double primal_tolerance, std::int8_t* equality,
+                         std::int8_t* ignored) {
+  *equality = lb == ub;
+  *ignored = row_norm <= std::numeric_limits<double>::min();
+  bool feasible = !(lb > ub);
+  // a zero row constrains nothing but must admit 0 between its bounds
+  if (*ignored && (lb > primal_tolerance || ub < -primal_tolerance)) feasible = false;
+  return feasible;
+}
+
+/// The working-set position (of the first q) whose inequality multiplier is most negative below
+/// -dual_tolerance * max(1, max |lam|), or -1 when none is: the row to drop. Equality rows
+/// (equality_row of their row active_row[j]) are never dropped.
+inline int most_negative_multiplier(int q, const double* lam, double max_abs_lam, const int* active_row,
+                                    const std::int8_t* equality_row, double dual_tolerance) {
+  const double threshold = -dual_tolerance * std::max(1.0, max_abs_lam);
+  int worst = -1;
+  double worst_value = threshold;
+  for (int j = 0; j < q; ++j) {
+    if (equality_row[active_row[j]]) continue;
+    if (lam[j] < worst_value) {
+      worst_value = lam[j];
+      worst = j;
+    }
+  }
+  return worst;
+}
+
+/// Whether a warm start's entry `side` for a row can seed the working set in pass `pass` (0:
+/// equality rows, 1: the others): a bound side (kRowAtLower or kRowAtUpper) of a row that is not
+/// ignored, whose bound on that side is finite.
+inline bool warm_start_row_usable(std::int8_t side, int pass, std::int8_t equality, std::int8_t ignored, double lb,
+                                  double ub) {
+  if (side == kRowInactive || ignored || (pass == 0) != (equality != 0)) return false;
+  if ((side < 0 && !std::isfinite(lb)) || (side > 0 && !std::isfinite(ub))) return false;
+  return side == kRowAtLower || side == kRowAtUpper;
+}
+
 /// Goldfarb-Idnani's dual step limit t1: how far the multipliers lam of the first q working-set
 /// positions can move along -r before one reaches zero, and which position that is (-1 and
 /// +inf when none blocks). Entries of r below ratio_tolerance * max(1, max |r|) count as zero;
