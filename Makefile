@@ -45,10 +45,12 @@ demo: build
 bench: build
 	$(BUILD_DIR)/cmpc bench
 
-# ASan + UBSan: the unit tests, a short trot and the forced-fault CLI test.
+# ASan + UBSan: the unit tests (the controller library's and the simulation's), a short trot and the
+# forced-fault CLI test.
 sanitize: deps
 	cmake -S . -B $(SANITIZE_DIR) $(DEBUG_O1) -DCMPC_SANITIZE=ON
-	cmake --build $(SANITIZE_DIR) -j $(JOBS) --target cmpc cmpc_tests
+	cmake --build $(SANITIZE_DIR) -j $(JOBS) --target cmpc cmpc_core_tests cmpc_tests
+	$(SANITIZE_DIR)/cmpc_core_tests --gtest_brief=1
 	$(SANITIZE_DIR)/cmpc_tests --gtest_brief=1 --gtest_filter='-Render.*'
 	@# Mesa's EGL/OSMesa stack (dlopen'ed, then unloaded) leaks a few strdup/calloc blocks at exit
 	@# that LeakSanitizer can only attribute to <unknown module>: the render tests run without it.
