@@ -12,7 +12,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <variant>
@@ -53,9 +55,29 @@ struct CustomField {
   const char* form;  ///< the expected form, for documentation
 };
 
+/// A field whose value is one of a few names (an enum by name): `set` stores the index of the
+/// name read. Errors: "unknown <what> 'x'; expected a or b" ("expected one of: a, b, c" for more
+/// than two, "expected: a" for one). Not compared by differing_fields.
+template <class S>
+struct Choice {
+  std::vector<const char*> names;
+  void (*set)(S& out, std::size_t index);
+  const char* what;  ///< "gait", "terrain type": names the value in messages
+};
+
+/// A [min, max] pair (min <= max; each element within the field's range).
+using Pair = std::array<double, 2>;
+
 template <class S>
 using FieldMember =
-    std::variant<double S::*, int S::*, long S::*, bool S::*, Vec3 S::*, std::array<double, 4> S::*, CustomField<S>>;
+    std::variant<double S::*, int S::*, long S::*, std::uint64_t S::*, bool S::*, Vec3 S::*, std::array<double, 4> S::*,
+                 Pair S::*, std::string S::*, std::optional<double> S::*, std::optional<int> S::*,
+                 std::optional<bool> S::*, std::optional<Pair> S::*, CustomField<S>, Choice<S>>;
+
+/// Whether a file must hold the key. An absent optional key leaves the member as it was (its
+/// default, or std::nullopt); std::optional members are always optional.
+enum class Presence { kRequired, kOptional };
+inline constexpr Presence kOptional = Presence::kOptional;
 
 template <class S>
 struct Field {
@@ -64,6 +86,7 @@ struct Field {
   const char* unit;  ///< "" for dimensionless
   Range range;       ///< numbers and list elements; integers too
   const char* doc;
+  Presence presence = Presence::kRequired;
 };
 
 template <class S>
@@ -77,12 +100,26 @@ struct FieldDoc {
   std::string doc;
 };
 
-// The readers of one value (every error names section.field(key) and the expected form).
+/// Whether m holds key (with a non-null value).
+bool has_key(const YamlMap& m, const std::string& key);
+
+// The readers of one value (every error names section.field(key) and the expected form; a
+// missing key is an error).
 double read_number(const YamlMap& m, const std::string& key, const Range& range, const char* unit);
 long read_integer(const YamlMap& m, const std::string& key, const Range& range);
+/// An integer within range and within the values of an int (messages state `range` as given).
+int read_int(const YamlMap& m, const std::string& key, const Range& range);
 bool read_flag(const YamlMap& m, const std::string& key);
 Vec3 read_three(const YamlMap& m, const std::string& key, const Range& range, const char* unit);
 std::array<double, 4> read_four(const YamlMap& m, const std::string& key, const Range& range, const char* unit);
+/// A [min, max] pair: "expected [min, max] with min <= max" unless v[0] <= v[1].
+Pair read_pair(const YamlMap& m, const std::string& key, const Range& range, const char* unit);
+std::string read_string(const YamlMap& m, const std::string& key);
+/// The index in `names` of the key's name.
+std::size_t read_choice(const YamlMap& m, const std::string& key, const std::vector<const char*>& names,
+                        const char* what);
+/// "a", "a or b", "one of: a, b, c".
+std::string choice_text(const std::vector<const char*>& names);
 
 /// `range` within the values of an int.
 inline Range int_range(Range range) {
@@ -98,33 +135,119 @@ std::vector<std::string> keys_of(const FieldTable<S>& table) {
   return keys;
 }
 
-/// Reads every field of `table` from `m` (each one required: the file holds every value) into
-/// `out`. Does not check for unknown keys (a section may hold the fields of several tables):
-/// the caller calls m.check_keys.
+namespace detail {
+
+template <class T>
+struct Tag {};
+inline double read_value(Tag<double>, const YamlMap& m, const std::string& k, const Range& r, const char* u) {
+  return read_number(m, k, r, u);
+}
+inline int read_value(Tag<int>, const YamlMap& m, const std::string& k, const Range& r, const char*) {
+  return read_int(m, k, r);
+}
+inline long read_value(Tag<long>, const YamlMap& m, const std::string& k, const Range& r, const char*) {
+  return read_integer(m, k, r);
+}
+inline std::uint64_t read_value(Tag<std::uint64_t>, const YamlMap& m, const std::string& k, const Range& r,
+                                const char*) {
+  return static_cast<std::uint64_t>(read_integer(m, k, r));
+}
+inline bool read_value(Tag<bool>, const YamlMap& m, const std::string& k, const Range&, const char*) {
+  return read_flag(m, k);
+}
+inline Vec3 read_value(Tag<Vec3>, const YamlMap& m, const std::string& k, const Range& r, const char* u) {
+  return read_three(m, k, r, u);
+}
+inline std::array<double, 4> read_value(Tag<std::array<double, 4>>, const YamlMap& m, const std::string& k,
+                                        const Range& r, const char* u) {
+  return read_four(m, k, r, u);
+}
+inline Pair read_value(Tag<Pair>, const YamlMap& m, const std::string& k, const Range& r, const char* u) {
+  return read_pair(m, k, r, u);
+}
+inline std::string read_value(Tag<std::string>, const YamlMap& m, const std::string& k, const Range&, const char*) {
+  return read_string(m, k);
+}
+template <class T>
+T read_value(Tag<std::optional<T>>, const YamlMap& m, const std::string& k, const Range& r, const char* u) {
+  return read_value(Tag<T>{}, m, k, r, u);
+}
+
+inline std::string form_of(Tag<double>, const Range& r) { return "a number " + r.text(); }
+inline std::string form_of(Tag<int>, const Range& r) { return "an integer " + r.text(); }
+inline std::string form_of(Tag<long>, const Range& r) { return "an integer " + r.text(); }
+inline std::string form_of(Tag<std::uint64_t>, const Range& r) { return "an integer " + r.text(); }
+inline std::string form_of(Tag<bool>, const Range&) { return "true or false"; }
+inline std::string form_of(Tag<Vec3>, const Range& r) { return "a list of 3 numbers " + r.text(); }
+inline std::string form_of(Tag<std::array<double, 4>>, const Range& r) { return "a list of 4 numbers " + r.text(); }
+inline std::string form_of(Tag<Pair>, const Range& r) {
+  const bool any = !std::isfinite(r.lo) && !std::isfinite(r.hi);
+  return any ? "[min, max], min <= max" : "[min, max], min <= max, each " + r.text();
+}
+inline std::string form_of(Tag<std::string>, const Range&) { return "a string"; }
+template <class T>
+std::string form_of(Tag<std::optional<T>>, const Range& r) {
+  return form_of(Tag<T>{}, r);
+}
+
+template <class M>
+struct MemberType;
+template <class S, class T>
+struct MemberType<T S::*> {
+  using type = T;
+};
+template <class T>
+struct IsOptional : std::false_type {};
+template <class T>
+struct IsOptional<std::optional<T>> : std::true_type {};
+
+}  // namespace detail
+
+/// Whether the file may leave the field out.
+template <class S>
+bool is_optional(const Field<S>& f) {
+  return f.presence == Presence::kOptional || std::visit(
+                                                  [](const auto& m) {
+                                                    using M = std::decay_t<decltype(m)>;
+                                                    if constexpr (std::is_member_object_pointer_v<M>)
+                                                      return detail::IsOptional<typename detail::MemberType<M>::type>::value;
+                                                    else return false;
+                                                  },
+                                                  f.member);
+}
+
+/// Reads every field of `table` from `m` into `out`: a required field must be there, an optional
+/// one absent leaves its member as it was. Does not check for unknown keys (a section may hold
+/// the fields of several tables): the caller calls m.check_keys.
 template <class S>
 void read_fields(const YamlMap& m, const FieldTable<S>& table, S& out) {
   for (const Field<S>& f : table) {
     const std::string key = f.key;
-    if (const auto* d = std::get_if<double S::*>(&f.member)) out.*(*d) = read_number(m, key, f.range, f.unit);
-    else if (const auto* i = std::get_if<int S::*>(&f.member)) out.*(*i) = static_cast<int>(read_integer(m, key, int_range(f.range)));
-    else if (const auto* l = std::get_if<long S::*>(&f.member)) out.*(*l) = read_integer(m, key, f.range);
-    else if (const auto* b = std::get_if<bool S::*>(&f.member)) out.*(*b) = read_flag(m, key);
-    else if (const auto* v = std::get_if<Vec3 S::*>(&f.member)) out.*(*v) = read_three(m, key, f.range, f.unit);
-    else if (const auto* a = std::get_if<std::array<double, 4> S::*>(&f.member)) out.*(*a) = read_four(m, key, f.range, f.unit);
-    else std::get<CustomField<S>>(f.member).read(m, key, out);
+    if (is_optional(f) && !has_key(m, key)) continue;
+    std::visit(
+        [&](const auto& member) {
+          using M = std::decay_t<decltype(member)>;
+          if constexpr (std::is_same_v<M, CustomField<S>>) member.read(m, key, out);
+          else if constexpr (std::is_same_v<M, Choice<S>>) member.set(out, read_choice(m, key, member.names, member.what));
+          else out.*member = detail::read_value(detail::Tag<typename detail::MemberType<M>::type>{}, m, key, f.range, f.unit);
+        },
+        f.member);
   }
 }
 
-/// The expected form of a field, as the reader's messages state it.
+/// The expected form of a field, as the reader's messages state it ("(optional)" appended for
+/// a field the file may leave out).
 template <class S>
 std::string field_form(const Field<S>& f) {
-  if (std::holds_alternative<double S::*>(f.member)) return "a number " + f.range.text();
-  if (std::holds_alternative<int S::*>(f.member) || std::holds_alternative<long S::*>(f.member))
-    return "an integer " + f.range.text();
-  if (std::holds_alternative<bool S::*>(f.member)) return "true or false";
-  if (std::holds_alternative<Vec3 S::*>(f.member)) return "a list of 3 numbers " + f.range.text();
-  if (std::holds_alternative<std::array<double, 4> S::*>(f.member)) return "a list of 4 numbers " + f.range.text();
-  return std::get<CustomField<S>>(f.member).form;
+  const std::string form = std::visit(
+      [&](const auto& m) -> std::string {
+        using M = std::decay_t<decltype(m)>;
+        if constexpr (std::is_same_v<M, CustomField<S>>) return m.form;
+        else if constexpr (std::is_same_v<M, Choice<S>>) return choice_text(m.names);
+        else return detail::form_of(detail::Tag<typename detail::MemberType<M>::type>{}, f.range);
+      },
+      f.member);
+  return is_optional(f) ? form + " (optional)" : form;
 }
 
 /// Every field of `table` under `prefix` ("mpc" -> "mpc.alpha"), in table order.
@@ -134,7 +257,8 @@ void document_fields(const FieldTable<S>& table, const std::string& prefix, std:
     out.push_back({prefix.empty() ? std::string(f.key) : prefix + "." + f.key, field_form(f), f.unit, f.doc});
 }
 
-/// The keys of the fields where a and b differ (fields without a C++ default are not compared).
+/// The keys of the fields where a and b differ (fields without a C++ default and choices are not
+/// compared).
 template <class S>
 std::vector<std::string> differing_fields(const FieldTable<S>& table, const S& a, const S& b) {
   std::vector<std::string> out;
@@ -143,6 +267,7 @@ std::vector<std::string> differing_fields(const FieldTable<S>& table, const S& a
         [&](const auto& m) {
           using M = std::decay_t<decltype(m)>;
           if constexpr (std::is_same_v<M, CustomField<S>>) return m.same == nullptr || m.same(a, b);
+          else if constexpr (std::is_same_v<M, Choice<S>>) return true;
           else return a.*m == b.*m;
         },
         f.member);
