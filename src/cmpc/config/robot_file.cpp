@@ -7,52 +7,133 @@ namespace cmpc {
 
 namespace {
 
-Inertial read_inertial(const YamlMap& m) {
-  m.check_keys({"mass_kg", "com_m", "inertia_kgm2"});
-  Inertial in;
-  in.mass_kg = m.number_at_least("mass_kg", 0.0, true);
-  in.com_m = m.vec3("com_m");
-  const Vec3 I = m.vec3("inertia_kgm2");
-  if ((I.array() <= 0.0).any()) m.fail("inertia_kgm2", "expected three positive numbers");
-  in.inertia_kgm2 = I.asDiagonal();
-  return in;
-}
+using config::above;
+using config::at_least;
+using config::kOptional;
+using config::Pair;
 
-Vec3 positive_vec3(const YamlMap& m, const std::string& key) {
-  const Vec3 v = m.vec3(key);
-  if ((v.array() <= 0.0).any()) m.fail(key, "expected three positive numbers");
-  return v;
-}
-
-// The sections whose keys map one to one onto members (the rest derive geometry: read by hand).
+// Every section is read through a table (key, member, unit, range, doc). Sections whose keys do
+// not map one to one onto RobotModel members (the leg geometry is mirrored per leg, the joint
+// ranges and stances split into per-joint and per-leg values) are read into the file-shaped
+// structs below, then placed by short code.
 using R = RobotModel;
+const config::FieldTable<R> kTop = {
+    {"name", &R::name, "", {}, "robot name"},
+    {"gravity_mps2", &R::gravity_mps2, "m/s^2", at_least(0), "gravity magnitude"},
+};
 const config::FieldTable<R> kTrunk = {
-    {"mass_kg", &R::trunk_mass_kg, "kg", config::above(0), "trunk mass"},
-    {"size_m", &R::trunk_size_m, "m", config::above(0), "full box extents [x, y, z]"},
-    {"inertia_kgm2", &R::trunk_inertia_kgm2, "kg m^2", config::above(0), "diagonal inertia about the COM"},
+    {"mass_kg", &R::trunk_mass_kg, "kg", above(0), "trunk mass"},
+    {"size_m", &R::trunk_size_m, "m", above(0), "full box extents [x, y, z]"},
+    {"inertia_kgm2", &R::trunk_inertia_kgm2, "kg m^2", above(0), "diagonal inertia about the COM"},
+};
+
+/// `leg:` as the file holds it (the left front leg; the others mirror it).
+struct LegFile {
+  Vec3 abad_axis_m = Vec3::Zero();
+};
+const config::FieldTable<LegFile> kLegAxis = {
+    {"abad_axis_m", &LegFile::abad_axis_m, "m", {}, "left front ab/ad axis origin, body frame (x > 0, y > 0)"},
+};
+const config::FieldTable<R> kLegLengths = {
+    {"abad_link_m", &R::abad_link_m, "m", at_least(0), "ab/ad axis -> hip axis"},
+    {"thigh_m", &R::thigh_m, "m", above(0), "hip -> knee"},
+    {"shank_m", &R::shank_m, "m", above(0), "knee -> foot centre"},
+};
+/// One link's inertial (`leg.links.<link>`), the inertia as its diagonal.
+struct InertialFile {
+  double mass_kg = 0.0;
+  Vec3 com_m = Vec3::Zero();
+  Vec3 inertia_kgm2 = Vec3::Zero();
+};
+const config::FieldTable<InertialFile> kInertial = {
+    {"mass_kg", &InertialFile::mass_kg, "kg", above(0), "link mass"},
+    {"com_m", &InertialFile::com_m, "m", {}, "centre of mass in the link frame (left leg)"},
+    {"inertia_kgm2", &InertialFile::inertia_kgm2, "kg m^2", above(0), "diagonal inertia about the COM"},
+};
+const config::FieldTable<R> kRotor = {
+    {"mass_kg", &R::rotor_mass_kg, "kg", at_least(0), "rotor mass (each joint)"},
+    {"inertia_spin_kgm2", &R::rotor_inertia_spin_kgm2, "kg m^2", above(0), "inertia about the spin axis"},
+    {"inertia_transverse_kgm2", &R::rotor_inertia_transverse_kgm2, "kg m^2", above(0), "inertia across the spin axis"},
+};
+const config::FieldTable<R> kJoints = {
+    {"gear_ratio", &R::gear_ratio, "", above(0), "[ab/ad, hip, knee] gear ratios"},
+    {"armature_kgm2", &R::armature_kgm2, "kg m^2", at_least(0), "[ab/ad, hip, knee] reflected rotor inertia"},
+    {"damping_Nms_per_rad", &R::damping_Nms_per_rad, "N m s/rad", at_least(0), "joint viscous damping"},
+    {"friction_loss_Nm", &R::friction_loss_Nm, "N m", at_least(0), "joint dry friction"},
+};
+/// `joints.range_rad`: [min, max] per joint (min < max).
+struct JointRangeFile {
+  Pair abad{}, hip{}, knee{};
+};
+const config::FieldTable<JointRangeFile> kJointRange = {
+    {"abad", &JointRangeFile::abad, "rad", {}, "ab/ad joint range [min, max], min < max"},
+    {"hip", &JointRangeFile::hip, "rad", {}, "hip joint range [min, max], min < max"},
+    {"knee", &JointRangeFile::knee, "rad", {}, "knee joint range [min, max], min < max"},
 };
 const config::FieldTable<R> kMotor = {
-    {"torque_constant_Nm_per_A", &R::torque_constant_Nm_per_A, "N m/A", config::above(0), "motor torque constant"},
-    {"resistance_ohm", &R::resistance_ohm, "ohm", config::above(0), "winding resistance"},
-    {"bus_voltage_V", &R::bus_voltage_V, "V", config::above(0), "supply voltage"},
-    {"motor_torque_max_Nm", &R::motor_torque_max_Nm, "N m", config::above(0), "motor-side torque limit"},
-    {"joint_torque_limit_Nm", &R::joint_torque_limit_Nm, "N m", config::above(0), "joint-side torque limit"},
-    {"joint_velocity_limit_radps", &R::joint_velocity_limit_radps, "rad/s", config::above(0), "joint speed limit"},
+    {"torque_constant_Nm_per_A", &R::torque_constant_Nm_per_A, "N m/A", above(0), "motor torque constant"},
+    {"resistance_ohm", &R::resistance_ohm, "ohm", above(0), "winding resistance"},
+    {"bus_voltage_V", &R::bus_voltage_V, "V", above(0), "supply voltage"},
+    {"motor_torque_max_Nm", &R::motor_torque_max_Nm, "N m", above(0), "motor-side torque limit"},
+    {"joint_torque_limit_Nm", &R::joint_torque_limit_Nm, "N m", above(0), "joint-side torque limit"},
+    {"joint_velocity_limit_radps", &R::joint_velocity_limit_radps, "rad/s", above(0), "joint speed limit"},
 };
 const config::FieldTable<R> kFoot = {
-    {"radius_m", &R::foot_radius_m, "m", config::above(0), "foot sphere radius"},
-    {"friction", &R::foot_friction, "", config::above(0), "foot friction coefficient"},
+    {"radius_m", &R::foot_radius_m, "m", above(0), "foot sphere radius"},
+    {"friction", &R::foot_friction, "", above(0), "foot friction coefficient"},
+};
+/// `nominal_stance` and `lying` as the file holds them (the left front foot; the others mirror it).
+struct StanceFile {
+  double foot_x_m = 0.0, foot_y_m = 0.0, foot_z_m = 0.0;
+};
+const config::FieldTable<R> kNominalBody = {
+    {"body_height_m", &R::nominal_body_height_m, "m", above(0), "trunk COM height when standing"},
+};
+const config::FieldTable<StanceFile> kNominalFeet = {
+    {"foot_x_m", &StanceFile::foot_x_m, "m", at_least(0), "|x| of the feet in the body frame when standing"},
+    {"foot_y_m", &StanceFile::foot_y_m, "m", at_least(0), "|y| of the feet in the body frame"},
+};
+const config::FieldTable<R> kLyingBody = {
+    {"trunk_height_m", &R::lying_trunk_height_m, "m", above(0), "trunk COM height when lying"},
+};
+const config::FieldTable<StanceFile> kLyingFeet = {
+    {"foot_z_m", &StanceFile::foot_z_m, "m", {}, "foot z in the body frame when lying"},
 };
 using N = SensorNoiseParams;
 const config::FieldTable<N> kSensors = {
-    {"encoder_position_noise_rad", &N::encoder_position_noise_rad, "rad", config::at_least(0), "white noise, std dev"},
-    {"encoder_velocity_noise_radps", &N::encoder_velocity_noise_radps, "rad/s", config::at_least(0), "white noise"},
-    {"gyro_noise_radps", &N::gyro_noise_radps, "rad/s", config::at_least(0), "white noise"},
+    {"encoder_position_noise_rad", &N::encoder_position_noise_rad, "rad", at_least(0), "white noise, std dev"},
+    {"encoder_velocity_noise_radps", &N::encoder_velocity_noise_radps, "rad/s", at_least(0), "white noise"},
+    {"gyro_noise_radps", &N::gyro_noise_radps, "rad/s", at_least(0), "white noise"},
     {"gyro_bias_radps", &N::gyro_bias_radps, "rad/s", {}, "constant bias"},
-    {"accel_noise_mps2", &N::accel_noise_mps2, "m/s^2", config::at_least(0), "white noise"},
+    {"accel_noise_mps2", &N::accel_noise_mps2, "m/s^2", at_least(0), "white noise"},
     {"accel_bias_mps2", &N::accel_bias_mps2, "m/s^2", {}, "constant bias"},
-    {"orientation_noise_rad", &N::orientation_noise_rad, "rad", config::at_least(0), "white noise of the IMU attitude"},
+    {"orientation_noise_rad", &N::orientation_noise_rad, "rad", at_least(0), "white noise of the IMU attitude"},
 };
+using P = SimulationParams;
+constexpr const char* kCones[] = {"elliptic", "pyramidal"};
+constexpr const char* kSolvers[] = {"Newton", "CG", "PGS"};
+const config::FieldTable<P> kSimulation = {
+    {"timestep_s", &P::timestep_s, "s", config::Range{0.0, 0.001, true, false},
+     "MuJoCo step, at most the controller tick"},
+    {"cone",
+     config::Choice<P>{{kCones[0], kCones[1]}, [](P& p, std::size_t i) { p.cone = kCones[i]; }, "friction cone"}, "",
+     {}, "MuJoCo friction cone", kOptional},
+    {"solver",
+     config::Choice<P>{{kSolvers[0], kSolvers[1], kSolvers[2]}, [](P& p, std::size_t i) { p.solver = kSolvers[i]; },
+                       "solver"},
+     "", {}, "MuJoCo constraint solver", kOptional},
+    {"iterations", &P::iterations, "", {}, "solver iterations", kOptional},
+    {"nconmax", &P::nconmax, "", {}, "contact buffer size", kOptional},
+    {"njmax", &P::njmax, "", {}, "constraint buffer size", kOptional},
+};
+
+/// The keys of several tables read from one section.
+template <class... T>
+std::vector<std::string> keys_of_all(const T&... tables) {
+  std::vector<std::string> keys;
+  for (const std::vector<std::string>& k : {config::keys_of(tables)...}) keys.insert(keys.end(), k.begin(), k.end());
+  return keys;
+}
 
 template <class S>
 void read_section(const YamlMap& m, const config::FieldTable<S>& table, S& out) {
@@ -60,82 +141,75 @@ void read_section(const YamlMap& m, const config::FieldTable<S>& table, S& out) 
   config::read_fields(m, table, out);
 }
 
+Inertial read_inertial(const YamlMap& m) {
+  InertialFile f;
+  read_section(m, kInertial, f);
+  Inertial in;
+  in.mass_kg = f.mass_kg;
+  in.com_m = f.com_m;
+  in.inertia_kgm2 = f.inertia_kgm2.asDiagonal();
+  return in;
+}
+
 void read_leg(const YamlMap& l, RobotModel& r) {
-  l.check_keys({"abad_axis_m", "abad_link_m", "thigh_m", "shank_m", "links", "rotor"});
-  const Vec3 abad = l.vec3("abad_axis_m");
+  std::vector<std::string> keys = keys_of_all(kLegAxis, kLegLengths);
+  keys.insert(keys.end(), {"links", "rotor"});
+  l.check_keys(keys);
+  LegFile leg_file;
+  config::read_fields(l, kLegAxis, leg_file);
+  const Vec3& abad = leg_file.abad_axis_m;
   if (abad.x() <= 0.0 || abad.y() <= 0.0) l.fail("abad_axis_m", "expected |x| > 0 and y > 0 (left leg)");
   for (int leg = 0; leg < kNumLegs; ++leg)
     r.p_abad_body_m[leg] = Vec3(leg_front_sign(leg) * abad.x(), leg_side_sign(leg) * abad.y(), abad.z());
-  r.abad_link_m = l.number_at_least("abad_link_m", 0.0, false);
-  r.thigh_m = l.number_at_least("thigh_m", 0.0, true);
-  r.shank_m = l.number_at_least("shank_m", 0.0, true);
+  config::read_fields(l, kLegLengths, r);
   const YamlMap links = l.map("links");
   links.check_keys({"abad", "thigh", "shank"});
   r.link_left[kAbad] = read_inertial(links.map("abad"));
   r.link_left[kHip] = read_inertial(links.map("thigh"));
   r.link_left[kKnee] = read_inertial(links.map("shank"));
-  const YamlMap rotor = l.map("rotor");
-  rotor.check_keys({"mass_kg", "inertia_spin_kgm2", "inertia_transverse_kgm2"});
-  r.rotor_mass_kg = rotor.number_at_least("mass_kg", 0.0, false);
-  r.rotor_inertia_spin_kgm2 = rotor.number_at_least("inertia_spin_kgm2", 0.0, true);
-  r.rotor_inertia_transverse_kgm2 = rotor.number_at_least("inertia_transverse_kgm2", 0.0, true);
+  read_section(l.map("rotor"), kRotor, r);
 }
 
 void read_joints(const YamlMap& j, RobotModel& r) {
-  j.check_keys({"gear_ratio", "armature_kgm2", "damping_Nms_per_rad", "friction_loss_Nm", "range_rad"});
-  r.gear_ratio = positive_vec3(j, "gear_ratio");
-  r.armature_kgm2 = j.vec3("armature_kgm2");
-  if ((r.armature_kgm2.array() < 0.0).any()) j.fail("armature_kgm2", "expected three numbers >= 0");
-  r.damping_Nms_per_rad = j.number_at_least("damping_Nms_per_rad", 0.0, false);
-  r.friction_loss_Nm = j.number_at_least("friction_loss_Nm", 0.0, false);
+  std::vector<std::string> keys = config::keys_of(kJoints);
+  keys.emplace_back("range_rad");
+  j.check_keys(keys);
+  config::read_fields(j, kJoints, r);
   const YamlMap range = j.map("range_rad");
-  range.check_keys({"abad", "hip", "knee"});
-  const char* names[3] = {"abad", "hip", "knee"};
+  JointRangeFile f;
+  read_section(range, kJointRange, f);
+  const Pair limits[3] = {f.abad, f.hip, f.knee};
   for (int k = 0; k < 3; ++k) {
-    const std::vector<double> lim = range.numbers(names[k], 2);
-    if (!(lim[0] < lim[1])) range.fail(names[k], "expected [min, max] with min < max");
-    r.q_min_rad[k] = lim[0];
-    r.q_max_rad[k] = lim[1];
+    if (!(limits[k][0] < limits[k][1])) range.fail(kJointRange[k].key, "expected [min, max] with min < max");
+    r.q_min_rad[k] = limits[k][0];
+    r.q_max_rad[k] = limits[k][1];
   }
 }
 
 void read_stances(const YamlMap& nominal, const YamlMap& lying, RobotModel& r) {
-  nominal.check_keys({"body_height_m", "foot_x_m", "foot_y_m"});
-  r.nominal_body_height_m = nominal.number_at_least("body_height_m", 0.0, true);
-  const double fx = nominal.number_at_least("foot_x_m", 0.0, false);
-  const double fy = nominal.number_at_least("foot_y_m", 0.0, false);
+  StanceFile f;
+  nominal.check_keys(keys_of_all(kNominalBody, kNominalFeet));
+  config::read_fields(nominal, kNominalBody, r);
+  config::read_fields(nominal, kNominalFeet, f);
+  lying.check_keys(keys_of_all(kLyingBody, kLyingFeet));
+  config::read_fields(lying, kLyingBody, r);
+  config::read_fields(lying, kLyingFeet, f);
   const double z = -(r.nominal_body_height_m - r.foot_radius_m);
-  lying.check_keys({"trunk_height_m", "foot_z_m"});
-  r.lying_trunk_height_m = lying.number_at_least("trunk_height_m", 0.0, true);
-  const double lz = lying.number("foot_z_m");
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const double sx = leg_front_sign(leg), sy = leg_side_sign(leg);
-    r.p_foot_nominal_body_m[leg] = Vec3(sx * fx, sy * fy, z);
-    r.p_foot_lying_body_m[leg] = Vec3(sx * fx, sy * fy, lz);
+    r.p_foot_nominal_body_m[leg] = Vec3(sx * f.foot_x_m, sy * f.foot_y_m, z);
+    r.p_foot_lying_body_m[leg] = Vec3(sx * f.foot_x_m, sy * f.foot_y_m, f.foot_z_m);
   }
-}
-
-void read_simulation(const YamlMap& s, SimulationParams& p) {
-  s.check_keys({"timestep_s", "cone", "solver", "iterations", "nconmax", "njmax"});
-  p.timestep_s = s.number_at_least("timestep_s", 0.0, true);
-  if (p.timestep_s > 0.001) s.fail("timestep_s", "expected at most 0.001 (the controller tick)");
-  p.cone = s.string("cone", p.cone);
-  if (p.cone != "elliptic" && p.cone != "pyramidal") s.fail("cone", "expected elliptic or pyramidal");
-  p.solver = s.string("solver", p.solver);
-  if (p.solver != "Newton" && p.solver != "CG" && p.solver != "PGS") s.fail("solver", "expected Newton, CG or PGS");
-  p.iterations = s.integer("iterations", p.iterations);
-  p.nconmax = s.integer("nconmax", p.nconmax);
-  p.njmax = s.integer("njmax", p.njmax);
 }
 
 RobotModel load_robot_model_checked(const std::string& yaml_path) {
   const YamlMap root(load_yaml_file(yaml_path), yaml_path, "");
-  root.check_keys({"name", "gravity_mps2", "trunk", "leg", "joints", "motor", "foot", "nominal_stance", "lying",
-                   "sensors", "simulation"});
+  std::vector<std::string> keys = config::keys_of(kTop);
+  keys.insert(keys.end(), {"trunk", "leg", "joints", "motor", "foot", "nominal_stance", "lying", "sensors", "simulation"});
+  root.check_keys(keys);
   RobotModel r;
   r.source_path = yaml_path;
-  r.name = root.string("name");
-  r.gravity_mps2 = root.number_at_least("gravity_mps2", 0.0, false);
+  config::read_fields(root, kTop, r);
   read_section(root.map("trunk"), kTrunk, r);
   read_leg(root.map("leg"), r);
   read_joints(root.map("joints"), r);
@@ -143,12 +217,33 @@ RobotModel load_robot_model_checked(const std::string& yaml_path) {
   read_section(root.map("foot"), kFoot, r);
   read_stances(root.map("nominal_stance"), root.map("lying"), r);
   read_section(root.map("sensors"), kSensors, r.sensors);
-  if (root.has("simulation")) read_simulation(root.map("simulation"), r.simulation);
+  if (root.has("simulation")) read_section(root.map("simulation"), kSimulation, r.simulation);
   for (int leg = 0; leg < kNumLegs; ++leg) r.link_inertial[leg] = leg_link_inertials(r, leg);
   return r;
 }
 
 }  // namespace
+
+std::vector<config::FieldDoc> robot_field_docs() {
+  std::vector<config::FieldDoc> d;
+  config::document_fields(kTop, "", d);
+  config::document_fields(kTrunk, "trunk", d);
+  config::document_fields(kLegAxis, "leg", d);
+  config::document_fields(kLegLengths, "leg", d);
+  for (const char* link : {"abad", "thigh", "shank"}) config::document_fields(kInertial, std::string("leg.links.") + link, d);
+  config::document_fields(kRotor, "leg.rotor", d);
+  config::document_fields(kJoints, "joints", d);
+  config::document_fields(kJointRange, "joints.range_rad", d);
+  config::document_fields(kMotor, "motor", d);
+  config::document_fields(kFoot, "foot", d);
+  config::document_fields(kNominalBody, "nominal_stance", d);
+  config::document_fields(kNominalFeet, "nominal_stance", d);
+  config::document_fields(kLyingBody, "lying", d);
+  config::document_fields(kLyingFeet, "lying", d);
+  config::document_fields(kSensors, "sensors", d);
+  config::document_fields(kSimulation, "simulation", d);
+  return d;
+}
 
 RobotModel load_robot_model(const std::string& yaml_path) {
   try {
