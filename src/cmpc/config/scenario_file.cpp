@@ -2,8 +2,10 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <iterator>
 #include <regex>
 
+#include "cmpc/config/field_table.hpp"
 #include "cmpc/config/reader.hpp"
 
 namespace cmpc::scenario {
@@ -19,25 +21,201 @@ namespace {
 
 std::string index_path(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
-Range read_range(const YamlMap& m, const std::string& key) {
-  const std::vector<double> v = m.numbers(key, 2);
-  if (v[0] > v[1]) m.fail(key, "expected [min, max] with min <= max");
-  return {v[0], v[1]};
+using config::above;
+using config::at_least;
+using config::Choice;
+using config::closed;
+using config::FieldTable;
+using config::kOptional;
+
+/// The sections of a scenario file, one table each (key, member, unit, range, doc). What the
+/// tables cannot say stays as short code after the read: the name's characters, to_s > from_s,
+/// x0 < x1 in a region, a feature's type choosing its table, commands in time order.
+
+std::vector<const char*> gait_names() {
+  std::vector<const char*> names;
+  for (std::string_view n : kGaitNames) names.push_back(n.data());  // string literals: terminated
+  return names;
 }
 
-std::optional<Range> optional_range(const YamlMap& m, const std::string& key) {
-  if (!m.has(key)) return std::nullopt;
-  return read_range(m, key);
+constexpr const char* kEstimatorNames[] = {"kalman", "ground_truth"};
+const config::Range kSeedRange = closed(0, 2e9);
+
+const FieldTable<Scenario>& top_level_fields() {
+  using S = Scenario;
+  static const FieldTable<S> t = {
+      {"name", &S::name, "", {}, "the run's folder name: letters, digits, '_', '-', '.'"},
+      {"description", &S::description, "", {}, "free text", kOptional},
+      {"robot", &S::robot, "", {}, "robots/<robot>.yaml, or a path ending in .yaml (relative to the file); default cheetah3",
+       kOptional},
+      {"duration_s", &S::duration_s, "s", config::Range{0.0, 3600.0, true, false}, "simulated time"},
+      {"seed", &S::seed, "", kSeedRange, "random seed (sensor noise, terrain); default 1", kOptional},
+      {"estimator",
+       Choice<S>{std::vector<const char*>(std::begin(kEstimatorNames), std::end(kEstimatorNames)),
+                 [](S& s, std::size_t i) { s.estimator = *parse_estimator(kEstimatorNames[i]); }, "estimator"},
+       "", {}, "state estimator; default kalman", kOptional},
+      {"initial", Choice<S>{{"lying", "standing"}, [](S& s, std::size_t i) { s.initial_lying = i == 0; }, "initial pose"},
+       "", {}, "start pose; default lying", kOptional},
+  };
+  return t;
+}
+/// The top-level keys that are sections (read by their own tables), in the file's order.
+const std::vector<std::string> kSections = {"robot_overrides", "controller_overrides", "terrain", "commands",
+                                            "disturbances", "expect"};
+
+const FieldTable<RobotOverrides>& robot_override_fields() {
+  using S = RobotOverrides;
+  static const FieldTable<S> t = {
+      {"payload_kg", &S::payload_kg, "kg", at_least(0), "extra mass on the trunk", kOptional},
+      {"payload_offset_body_m", &S::payload_offset_body_m, "m", {}, "payload position, body frame", kOptional},
+      {"joint_velocity_limit_rad_s", &S::joint_velocity_limit_radps, "rad/s", above(0),
+       "joint speed limit instead of the robot file's"},
+      {"torque_limit_Nm", &S::torque_limit_Nm, "N m", above(0), "joint torque limit instead of the robot file's"},
+      {"sensor_noise_scale", &S::sensor_noise_scale, "", at_least(0), "sensor noise multiplier (0: perfect sensors)",
+       kOptional},
+  };
+  return t;
 }
 
-std::optional<double> optional_number(const YamlMap& m, const std::string& key) {
-  if (!m.has(key)) return std::nullopt;
-  return m.number(key);
+const FieldTable<sim::TerrainSpec>& terrain_fields() {
+  static const FieldTable<sim::TerrainSpec> t = {
+      {"friction", &sim::TerrainSpec::friction, "", above(0), "ground friction coefficient", kOptional},
+  };
+  return t;
 }
 
-std::optional<double> optional_positive(const YamlMap& m, const std::string& key) {
-  if (!m.has(key)) return std::nullopt;
-  return m.number_at_least(key, 0.0, true);
+using F = sim::TerrainFeature;
+constexpr const char* kFeatureNames[] = {"slope", "stairs", "debris", "rough"};
+constexpr sim::TerrainFeatureType kFeatureTypes[] = {sim::TerrainFeatureType::kSlope, sim::TerrainFeatureType::kStairs,
+                                                     sim::TerrainFeatureType::kDebris, sim::TerrainFeatureType::kRough};
+
+const FieldTable<F>& feature_type_field() {
+  static const FieldTable<F> t = {
+      {"type",
+       Choice<F>{std::vector<const char*>(std::begin(kFeatureNames), std::end(kFeatureNames)),
+                 [](F& f, std::size_t i) { f.type = kFeatureTypes[i]; }, "terrain type"},
+       "", {}, "the feature's kind: decides its other keys"},
+  };
+  return t;
+}
+
+/// The keys of each feature type, in kFeatureNames order.
+const std::array<FieldTable<F>, 4>& feature_fields() {
+  static const std::array<FieldTable<F>, 4> t = {
+      FieldTable<F>{
+          {"angle_deg", &F::angle_deg, "deg", config::Range{-60.0, 60.0, true, true}, "incline (positive: uphill in +x)"},
+          {"start_x_m", &F::start_x_m, "m", {}, "where the incline starts"},
+          {"length_m", &F::length_m, "m", above(0), "length along x"},
+          {"width_m", &F::width_m, "m", above(0), "width along y", kOptional},
+      },
+      FieldTable<F>{
+          {"steps", &F::steps, "", at_least(1), "number of steps"},
+          {"rise_m", &F::rise_m, "m", above(0), "step height"},
+          {"run_m", &F::run_m, "m", above(0), "step depth"},
+          {"start_x_m", &F::start_x_m, "m", {}, "where the first step starts"},
+          {"width_m", &F::width_m, "m", above(0), "width along y", kOptional},
+          {"descend", &F::descend, "", {}, "stairs down instead of up", kOptional},
+          {"landing_m", &F::landing_m, "m", above(0), "landing length at the top", kOptional},
+      },
+      FieldTable<F>{
+          {"count", &F::count, "", closed(0, 2000), "number of boxes", kOptional},
+          {"size_m", &F::size_m, "m", above(0), "box edge length [min, max]"},
+          {"region_m", &F::region_m, "m", {}, "[x0, x1, y0, y1], x0 < x1, y0 < y1"},
+          {"seed", &F::seed, "", kSeedRange, "placement seed; default from the scenario's seed", kOptional},
+          {"loose", &F::loose, "", {}, "free boxes instead of fixed ones", kOptional},
+      },
+      FieldTable<F>{
+          {"amplitude_m", &F::amplitude_m, "m", above(0), "height range of the heightfield"},
+          {"region_m", &F::region_m, "m", {}, "[x0, x1, y0, y1], x0 < x1, y0 < y1"},
+          {"seed", &F::seed, "", kSeedRange, "height seed; default from the scenario's seed", kOptional},
+          {"cell_m", &F::cell_m, "m", at_least(0.005), "heightfield grid spacing", kOptional},
+          {"feature_m", &F::feature_m, "m", at_least(0.01), "spacing of the random control points", kOptional},
+      },
+  };
+  return t;
+}
+
+const FieldTable<CommandEntry>& command_fields() {
+  using S = CommandEntry;
+  static const FieldTable<S> t = {
+      {"t_s", &S::t_s, "s", at_least(0), "when the entry takes effect (entries in time order)"},
+      {"gait", Choice<S>{gait_names(), [](S& c, std::size_t i) { c.gait = static_cast<GaitId>(i); }, "gait"}, "", {},
+       "gait by name (config/gaits.yaml)", kOptional},
+      {"vx_mps", &S::vx_mps, "m/s", {}, "forward speed, heading frame"},
+      {"vy_mps", &S::vy_mps, "m/s", {}, "lateral speed, heading frame"},
+      {"yaw_rate_dps", &S::yaw_rate_dps, "deg/s", {}, "turn rate"},
+      {"body_height_m", &S::body_height_m, "m", above(0), "trunk height"},
+      {"swing_height_m", &S::swing_height_m, "m", at_least(0), "foot lift"},
+      {"stance_width_m", &S::stance_width_m, "m", at_least(0), "lateral foot spacing"},
+      {"ramp_s", &S::ramp_s, "s", at_least(0), "linear ramp from the previous values; default 0", kOptional},
+  };
+  return t;
+}
+
+const FieldTable<Disturbance>& disturbance_fields() {
+  using S = Disturbance;
+  static const FieldTable<S> t = {
+      {"t_s", &S::t_s, "s", at_least(0), "start time"},
+      {"type", Choice<S>{{"push"}, [](S&, std::size_t) {}, "disturbance type"}, "", {}, "the kind of disturbance"},
+      {"force_N", &S::force_N, "N", {}, "force on the trunk"},
+      {"duration_s", &S::duration_s, "s", above(0), "how long the force acts"},
+      {"point_body_m", &S::point_body_m, "m", {}, "application point, body frame; default the COM", kOptional},
+      {"frame", Choice<S>{{"world", "body"}, [](S& d, std::size_t i) { d.force_in_body_frame = i == 1; }, "frame"}, "",
+       {}, "frame of force_N; default world", kOptional},
+  };
+  return t;
+}
+
+const FieldTable<WindowExpect>& window_fields() {
+  using S = WindowExpect;
+  static const FieldTable<S> t = {
+      {"from_s", &S::from_s, "s", at_least(0), "window start"},
+      {"to_s", &S::to_s, "s", {}, "window end, > from_s"},
+      {"vx_mps", &S::vx_mps, "m/s", {}, "mean forward speed, heading frame"},
+      {"vy_mps", &S::vy_mps, "m/s", {}, "mean lateral speed, heading frame"},
+      {"yaw_rate_dps", &S::yaw_rate_dps, "deg/s", {}, "mean turn rate"},
+      {"z_m", &S::z_m, "m", {}, "mean trunk COM height, world"},
+      {"height_m", &S::height_m, "m", {}, "mean trunk COM height above the terrain under it"},
+      {"roll_deg", &S::roll_deg, "deg", {}, "mean roll"},
+      {"pitch_deg", &S::pitch_deg, "deg", {}, "mean pitch"},
+      {"max_abs_roll_deg", &S::max_abs_roll_deg, "deg", above(0), "largest |roll| in the window"},
+      {"max_abs_pitch_deg", &S::max_abs_pitch_deg, "deg", above(0), "largest |pitch| in the window"},
+  };
+  return t;
+}
+
+const FieldTable<Expectations>& expect_fields() {
+  using S = Expectations;
+  static const FieldTable<S> t = {
+      {"no_fall", &S::no_fall, "", {}, "the trunk must not fall"},
+      {"max_abs_roll_deg", &S::max_abs_roll_deg, "deg", above(0), "largest |roll| over the run"},
+      {"max_abs_pitch_deg", &S::max_abs_pitch_deg, "deg", above(0), "largest |pitch| over the run"},
+      {"min_x_m", &S::min_x_m, "m", {}, "final trunk x at least"},
+      {"max_x_m", &S::max_x_m, "m", {}, "final trunk x at most"},
+      {"min_y_m", &S::min_y_m, "m", {}, "final trunk y at least"},
+      {"max_y_m", &S::max_y_m, "m", {}, "final trunk y at most"},
+      {"min_z_m", &S::min_z_m, "m", {}, "final trunk z at least"},
+      {"max_z_m", &S::max_z_m, "m", {}, "final trunk z at most"},
+      {"final_yaw_deg", &S::final_yaw_deg, "deg", {}, "final yaw"},
+      {"max_mpc_failures", &S::max_mpc_failures, "", at_least(0), "MPC solves allowed to fail"},
+  };
+  return t;
+}
+
+/// The keys of `table` followed by `more` (the section's subsections), for check_keys.
+template <class S>
+std::vector<std::string> keys_and(const FieldTable<S>& table, const std::vector<std::string>& more) {
+  std::vector<std::string> keys = config::keys_of(table);
+  keys.insert(keys.end(), more.begin(), more.end());
+  return keys;
+}
+
+/// Reads a section that holds exactly the keys of `table`.
+template <class S>
+S read_section(const YamlMap& m, const FieldTable<S>& table, S out = {}) {
+  m.check_keys(config::keys_of(table));
+  config::read_fields(m, table, out);
+  return out;
 }
 
 /// A YAML list (or nothing) at key; returns its entries.
@@ -50,65 +228,30 @@ std::vector<YAML::Node> read_list(const YamlMap& m, const std::string& key) {
   return out;
 }
 
-std::array<double, 4> read_region(const YamlMap& m) {
-  const std::vector<double> r = m.numbers("region_m", 4);
+void check_region(const YamlMap& m, const F& f) {
+  const auto& r = f.region_m;
   if (!(r[0] < r[1]) || !(r[2] < r[3])) m.fail("region_m", "expected [x0, x1, y0, y1] with x0 < x1 and y0 < y1");
-  return {r[0], r[1], r[2], r[3]};
 }
 
 sim::TerrainFeature read_feature(const YamlMap& m, std::uint64_t default_seed) {
   sim::TerrainFeature f;
-  const std::string type = m.string("type");
   f.seed = default_seed;
-  if (type == "slope") {
-    m.check_keys({"type", "angle_deg", "start_x_m", "length_m", "width_m"});
-    f.type = sim::TerrainFeatureType::kSlope;
-    f.angle_deg = m.number("angle_deg");
-    if (std::abs(f.angle_deg) >= 60.0) m.fail("angle_deg", "expected an angle between -60 and 60 degrees");
-    f.start_x_m = m.number("start_x_m");
-    f.length_m = m.number_at_least("length_m", 0.0, true);
-  } else if (type == "stairs") {
-    m.check_keys({"type", "steps", "rise_m", "run_m", "start_x_m", "width_m", "descend", "landing_m"});
-    f.type = sim::TerrainFeatureType::kStairs;
-    f.steps = m.integer("steps", 0);
-    if (f.steps < 1) m.fail("steps", "expected an integer >= 1");
-    f.rise_m = m.number_at_least("rise_m", 0.0, true);
-    f.run_m = m.number_at_least("run_m", 0.0, true);
-    f.start_x_m = m.number("start_x_m");
-    f.descend = m.boolean("descend", false);
-    f.landing_m = m.number_at_least("landing_m", 0.0, true, 1.0);
-  } else if (type == "debris") {
-    m.check_keys({"type", "count", "size_m", "region_m", "seed", "loose"});
-    f.type = sim::TerrainFeatureType::kDebris;
-    f.count = m.integer("count", 0);
-    if (f.count < 0 || f.count > 2000) m.fail("count", "expected an integer in [0, 2000]");
-    const std::vector<double> size = m.numbers("size_m", 2);
-    if (!(size[0] > 0.0) || size[0] > size[1]) m.fail("size_m", "expected [min, max] with 0 < min <= max");
-    f.size_m = {size[0], size[1]};
-    f.region_m = read_region(m);
-    f.seed = static_cast<std::uint64_t>(m.integer("seed", static_cast<int>(default_seed)));
-    f.loose = m.boolean("loose", false);
-  } else if (type == "rough") {
-    m.check_keys({"type", "amplitude_m", "region_m", "seed", "cell_m", "feature_m"});
-    f.type = sim::TerrainFeatureType::kRough;
-    f.amplitude_m = m.number_at_least("amplitude_m", 0.0, true);
-    f.region_m = read_region(m);
-    f.seed = static_cast<std::uint64_t>(m.integer("seed", static_cast<int>(default_seed)));
-    f.cell_m = m.number_at_least("cell_m", 0.005, false, f.cell_m);
-    f.feature_m = m.number_at_least("feature_m", 0.01, false, f.feature_m);
+  config::read_fields(m, feature_type_field(), f);
+  const FieldTable<F>& table = feature_fields()[static_cast<std::size_t>(f.type)];
+  m.check_keys(keys_and(feature_type_field(), config::keys_of(table)));
+  config::read_fields(m, table, f);
+  if (f.type == sim::TerrainFeatureType::kDebris || f.type == sim::TerrainFeatureType::kRough) check_region(m, f);
+  if (f.type == sim::TerrainFeatureType::kRough) {
     const double cells = (f.region_m[1] - f.region_m[0]) * (f.region_m[3] - f.region_m[2]) / (f.cell_m * f.cell_m);
     if (cells > 4e6) m.fail("region_m", "expected a region of at most 4 million heightfield cells (raise cell_m)");
-  } else {
-    m.fail("type", "unknown terrain type '" + type + "'; expected one of: slope, stairs, debris, rough");
   }
-  if (m.has("width_m")) f.width_m = m.number_at_least("width_m", 0.0, true);
   return f;
 }
 
 sim::TerrainSpec read_terrain(const YamlMap& t, std::uint64_t seed) {
-  t.check_keys({"friction", "features"});
+  t.check_keys(keys_and(terrain_fields(), {"features"}));
   sim::TerrainSpec spec;
-  spec.friction = t.number_at_least("friction", 0.0, true, spec.friction);
+  config::read_fields(t, terrain_fields(), spec);
   const std::vector<YAML::Node> features = read_list(t, "features");
   for (std::size_t i = 0; i < features.size(); ++i)
     spec.features.push_back(
@@ -116,101 +259,20 @@ sim::TerrainSpec read_terrain(const YamlMap& t, std::uint64_t seed) {
   return spec;
 }
 
-CommandEntry read_command(const YamlMap& m) {
-  m.check_keys({"t_s", "gait", "vx_mps", "vy_mps", "yaw_rate_dps", "body_height_m", "swing_height_m",
-                "stance_width_m", "ramp_s"});
-  CommandEntry c;
-  c.t_s = m.number_at_least("t_s", 0.0, false);
-  if (m.has("gait")) {
-    const std::string name = m.string("gait");
-    c.gait = parse_gait(name);
-    if (!c.gait) {
-      std::string list;
-      for (auto n : kGaitNames) {
-        if (!list.empty()) list += ", ";
-        list += n;
-      }
-      m.fail("gait", "unknown gait '" + name + "'; expected one of: " + list);
-    }
-  }
-  c.vx_mps = optional_number(m, "vx_mps");
-  c.vy_mps = optional_number(m, "vy_mps");
-  c.yaw_rate_dps = optional_number(m, "yaw_rate_dps");
-  c.body_height_m = optional_positive(m, "body_height_m");
-  if (m.has("swing_height_m")) c.swing_height_m = m.number_at_least("swing_height_m", 0.0, false);
-  if (m.has("stance_width_m")) c.stance_width_m = m.number_at_least("stance_width_m", 0.0, false);
-  c.ramp_s = m.number_at_least("ramp_s", 0.0, false, 0.0);
-  return c;
-}
-
-Disturbance read_disturbance(const YamlMap& m) {
-  m.check_keys({"t_s", "type", "force_N", "duration_s", "point_body_m", "frame"});
-  const std::string type = m.string("type");
-  if (type != "push") m.fail("type", "unknown disturbance type '" + type + "'; expected: push");
-  Disturbance d;
-  d.t_s = m.number_at_least("t_s", 0.0, false);
-  d.force_N = m.vec3("force_N");
-  d.duration_s = m.number_at_least("duration_s", 0.0, true);
-  d.point_body_m = m.vec3("point_body_m", Vec3::Zero());
-  const std::string frame = m.string("frame", "world");
-  if (frame != "world" && frame != "body") m.fail("frame", "expected world or body");
-  d.force_in_body_frame = frame == "body";
-  return d;
-}
-
 WindowExpect read_window(const YamlMap& m) {
-  m.check_keys({"from_s", "to_s", "vx_mps", "vy_mps", "yaw_rate_dps", "z_m", "height_m", "roll_deg", "pitch_deg",
-                "max_abs_roll_deg", "max_abs_pitch_deg"});
-  WindowExpect w;
-  w.from_s = m.number_at_least("from_s", 0.0, false);
-  w.to_s = m.number("to_s");
+  const WindowExpect w = read_section(m, window_fields());
   if (!(w.to_s > w.from_s)) m.fail("to_s", "expected to_s > from_s");
-  w.vx_mps = optional_range(m, "vx_mps");
-  w.vy_mps = optional_range(m, "vy_mps");
-  w.yaw_rate_dps = optional_range(m, "yaw_rate_dps");
-  w.z_m = optional_range(m, "z_m");
-  w.height_m = optional_range(m, "height_m");
-  w.roll_deg = optional_range(m, "roll_deg");
-  w.pitch_deg = optional_range(m, "pitch_deg");
-  w.max_abs_roll_deg = optional_positive(m, "max_abs_roll_deg");
-  w.max_abs_pitch_deg = optional_positive(m, "max_abs_pitch_deg");
   return w;
 }
 
 Expectations read_expect(const YamlMap& m) {
-  m.check_keys({"no_fall", "max_abs_roll_deg", "max_abs_pitch_deg", "windows", "min_x_m", "max_x_m", "min_y_m",
-                "max_y_m", "min_z_m", "max_z_m", "final_yaw_deg", "max_mpc_failures"});
+  m.check_keys(keys_and(expect_fields(), {"windows"}));
   Expectations e;
-  if (m.has("no_fall")) e.no_fall = m.boolean("no_fall", true);
-  e.max_abs_roll_deg = optional_positive(m, "max_abs_roll_deg");
-  e.max_abs_pitch_deg = optional_positive(m, "max_abs_pitch_deg");
+  config::read_fields(m, expect_fields(), e);
   const std::vector<YAML::Node> windows = read_list(m, "windows");
   for (std::size_t i = 0; i < windows.size(); ++i)
     e.windows.push_back(read_window(YamlMap(windows[i], m.file(), index_path(m.field("windows"), i))));
-  e.min_x_m = optional_number(m, "min_x_m");
-  e.max_x_m = optional_number(m, "max_x_m");
-  e.min_y_m = optional_number(m, "min_y_m");
-  e.max_y_m = optional_number(m, "max_y_m");
-  e.min_z_m = optional_number(m, "min_z_m");
-  e.max_z_m = optional_number(m, "max_z_m");
-  e.final_yaw_deg = optional_range(m, "final_yaw_deg");
-  if (m.has("max_mpc_failures")) {
-    e.max_mpc_failures = m.integer("max_mpc_failures", 0);
-    if (*e.max_mpc_failures < 0) m.fail("max_mpc_failures", "expected an integer >= 0");
-  }
   return e;
-}
-
-RobotOverrides read_robot_overrides(const YamlMap& m) {
-  m.check_keys({"payload_kg", "payload_offset_body_m", "joint_velocity_limit_rad_s", "torque_limit_Nm",
-                "sensor_noise_scale"});
-  RobotOverrides r;
-  r.payload_kg = m.number_at_least("payload_kg", 0.0, false, 0.0);
-  r.payload_offset_body_m = m.vec3("payload_offset_body_m", Vec3::Zero());
-  if (m.has("joint_velocity_limit_rad_s")) r.joint_velocity_limit_radps = m.number_at_least("joint_velocity_limit_rad_s", 0.0, true);
-  if (m.has("torque_limit_Nm")) r.torque_limit_Nm = m.number_at_least("torque_limit_Nm", 0.0, true);
-  r.sensor_noise_scale = m.number_at_least("sensor_noise_scale", 0.0, false, 1.0);
-  return r;
 }
 
 /// controller_overrides -> dotted keys; values are scalars' text or "[a, b, ...]" for lists.
@@ -303,27 +365,13 @@ void apply_assignment(YAML::Node root, const std::string& file, const std::strin
 }
 
 void read_top_level(const YamlMap& root, Scenario& s) {
-  root.check_keys({"name", "description", "robot", "duration_s", "seed", "estimator", "robot_overrides",
-                   "controller_overrides", "terrain", "initial", "commands", "disturbances", "expect"});
-  s.name = root.string("name");
+  root.check_keys(keys_and(top_level_fields(), kSections));
+  s.robot = "cheetah3";
+  config::read_fields(root, top_level_fields(), s);
   static const std::regex name_ok("[A-Za-z0-9_.-]+");
   if (!std::regex_match(s.name, name_ok) || s.name == "." || s.name == "..")
     root.fail("name", "expected a folder-safe name (letters, digits, '_', '-', '.')");
-  s.description = root.string("description", "");
-  s.robot = root.string("robot", "cheetah3");
   s.robot_path = resolve_robot(root, s.robot);
-  s.duration_s = root.number_at_least("duration_s", 0.0, true);
-  if (s.duration_s > 3600.0) root.fail("duration_s", "expected at most 3600 s");
-  const int seed = root.integer("seed", 1);
-  if (seed < 0) root.fail("seed", "expected an integer >= 0");
-  s.seed = static_cast<std::uint64_t>(seed);
-  const std::string estimator = root.string("estimator", "kalman");
-  const auto est = parse_estimator(estimator);
-  if (!est) root.fail("estimator", "unknown estimator '" + estimator + "'; expected kalman or ground_truth");
-  s.estimator = *est;
-  const std::string initial = root.string("initial", "lying");
-  if (initial != "lying" && initial != "standing") root.fail("initial", "expected lying or standing");
-  s.initial_lying = initial == "lying";
 }
 
 Scenario load_scenario_checked(const std::string& path, const std::vector<std::string>& assignments) {
@@ -334,7 +382,7 @@ Scenario load_scenario_checked(const std::string& path, const std::vector<std::s
   Scenario s;
   s.file = path;
   read_top_level(root, s);
-  if (root.has("robot_overrides")) s.robot_overrides = read_robot_overrides(root.map("robot_overrides"));
+  if (root.has("robot_overrides")) s.robot_overrides = read_section(root.map("robot_overrides"), robot_override_fields());
   if (root.has("controller_overrides")) {
     const YamlMap co = root.map("controller_overrides");
     flatten(co.node(), "", path, s.controller_overrides);
@@ -343,18 +391,36 @@ Scenario load_scenario_checked(const std::string& path, const std::vector<std::s
   const std::vector<YAML::Node> commands = read_list(root, "commands");
   for (std::size_t i = 0; i < commands.size(); ++i) {
     const YamlMap m(commands[i], path, index_path("commands", i));
-    s.commands.push_back(read_command(m));
+    s.commands.push_back(read_section(m, command_fields()));
     if (i > 0 && s.commands[i].t_s < s.commands[i - 1].t_s)
       m.fail("t_s", "expected commands in time order (t_s >= the previous entry's)");
   }
   const std::vector<YAML::Node> disturbances = read_list(root, "disturbances");
   for (std::size_t i = 0; i < disturbances.size(); ++i)
-    s.disturbances.push_back(read_disturbance(YamlMap(disturbances[i], path, index_path("disturbances", i))));
+    s.disturbances.push_back(
+        read_section(YamlMap(disturbances[i], path, index_path("disturbances", i)), disturbance_fields()));
   if (root.has("expect")) s.expect = read_expect(root.map("expect"));
   return s;
 }
 
 }  // namespace
+
+std::vector<config::FieldDoc> scenario_field_docs() {
+  std::vector<config::FieldDoc> d;
+  config::document_fields(top_level_fields(), "", d);
+  config::document_fields(robot_override_fields(), "robot_overrides", d);
+  d.push_back({"controller_overrides.<key>", "a value of that key (optional)", "",
+               "overrides a key of config/controller.yaml (dotted, as `cmpc config` lists them)"});
+  config::document_fields(terrain_fields(), "terrain", d);
+  config::document_fields(feature_type_field(), "terrain.features[]", d);
+  for (std::size_t i = 0; i < feature_fields().size(); ++i)
+    config::document_fields(feature_fields()[i], std::string("terrain.features[") + kFeatureNames[i] + "]", d);
+  config::document_fields(command_fields(), "commands[]", d);
+  config::document_fields(disturbance_fields(), "disturbances[]", d);
+  config::document_fields(expect_fields(), "expect", d);
+  config::document_fields(window_fields(), "expect.windows[]", d);
+  return d;
+}
 
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& assignments) {
   try {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cmpc/config/field_table.hpp"
 #include "cmpc/scenario/scenario.hpp"
 
 namespace cmpc::scenario {
@@ -20,5 +21,11 @@ std::string repo_root();
 /// parsed as YAML, e.g. "duration_s=3", "commands[1].vx_mps=0.5", "terrain.friction=0.4"), then
 /// validates. Throws YamlError on bad input.
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& assignments = {});
+
+/// Every key of a scenario file with its expected form, unit and doc, from the tables that read
+/// it (`cmpc config --scenario`): dotted paths, "[]" for the entries of a list
+/// ("commands[].vx_mps"), "[type]" for a terrain feature's type-specific keys
+/// ("terrain.features[stairs].rise_m").
+std::vector<config::FieldDoc> scenario_field_docs();
 
 }  // namespace cmpc::scenario

@@ -1,4 +1,4 @@
 # field: duration_s
-# message: expected a number > 0, got -1
+# message: expected a number in (0, 3600] (s), got -1
 name: bad
 duration_s: -1
