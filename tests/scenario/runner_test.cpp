@@ -52,7 +52,10 @@ TEST(Runner, StandsUpAndPasses) {
   EXPECT_FALSE(r.fell);
   EXPECT_TRUE(r.passed);
   EXPECT_NEAR(r.final_state.p_world_m.z(), 0.45, 0.01);
-  EXPECT_GT(r.realtime_factor, 1.0);
+  // the real-time factor is reported (how fast the machine ran it is a benchmark's business, not a
+  // pass/fail test's: under a sanitizer on a loaded machine it is below 1)
+  EXPECT_GT(r.wall_time_s, 0.0);
+  EXPECT_DOUBLE_EQ(r.realtime_factor, r.sim_time_s / r.wall_time_s);
   EXPECT_NEAR(r.sim_time_s, 2.5, 1e-9);
   ASSERT_EQ(r.windows.size(), 1u);
   EXPECT_GT(r.windows[0].samples, 0);
