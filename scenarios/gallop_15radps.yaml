@@ -6,7 +6,7 @@ seed: 1
 estimator: kalman
 initial: lying
 robot_overrides:
-  joint_velocity_limit_rad_s: 15
+  joint_velocity_limit_radps: 15
 commands:
   - {t_s: 0.0, gait: stand}
   - {t_s: 2.0, gait: gallop}

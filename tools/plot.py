@@ -329,8 +329,8 @@ def main(argv):
     name = summary.get("scenario") or os.path.basename(os.path.normpath(a.dir))
     limits = summary.get("limits") or {}
     file_torque, file_speed = robot_file_limits()
-    torque = a.torque_limit or limits.get("joint_torque_Nm") or file_torque
-    speed = a.speed_limit or limits.get("joint_velocity_radps") or file_speed
+    torque = a.torque_limit or limits.get("joint_torque_limit_Nm") or limits.get("joint_torque_Nm") or file_torque
+    speed = a.speed_limit or limits.get("joint_velocity_limit_radps") or limits.get("joint_velocity_radps") or file_speed
     out = a.out or os.path.join(a.dir, "plots")
     os.makedirs(out, exist_ok=True)
     plt.rcParams.update({"axes.titlesize": 10, "axes.labelsize": 10})

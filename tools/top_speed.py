@@ -10,7 +10,7 @@ last 2 s. A speed is held when the robot did not fall, |roll| and |pitch| stayed
 and the window's mean speed is within 10% of the command. The gait's top speed is the highest
 speed held; the sweep of a gait stops at its first fall (a speed tracked outside 10% without a
 fall does not stop it: bound and gallop track loosely at walking speeds). Extra
---set assignments go to every run (e.g. --set robot_overrides.joint_velocity_limit_rad_s=30
+--set assignments go to every run (e.g. --set robot_overrides.joint_velocity_limit_radps=30
 or --set estimator=ground_truth). Runs are deterministic, so the table is reproducible.
 """
 import argparse

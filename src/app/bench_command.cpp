@@ -85,6 +85,15 @@ struct BenchOptions {
 
 int run_bench(const BenchOptions& opt) {
   std::vector<std::string> names = opt.case_name == "all" ? mpc_case_names() : std::vector<std::string>{opt.case_name};
+  std::vector<MpcCase> cases;  // every case loaded (and checked) before anything is printed
+  for (const std::string& name : names) {
+    try {
+      cases.push_back(load_mpc_case(name, opt.horizon));
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "cmpc bench: %s\n", e.what());
+      return kExitBadInput;
+    }
+  }
   nlohmann::json report = {{"cases", nlohmann::json::array()}};
   const double us_per_step = chain_us_per_step();
   std::printf("machine speed: %.3f ns per step of a dependent multiply-add chain (compare runs at similar figures)\n",
@@ -92,14 +101,9 @@ int run_bench(const BenchOptions& opt) {
   report["machine_ns_per_chain_step"] = 1e3 * us_per_step;
   std::printf("%-8s %3s %5s %5s %6s %5s | %24s | %24s | %24s | %16s\n", "case", "k", "vars", "rows", "active", "iter",
               "build us (med/p90/p99)", "solve us (med/p90/p99)", "total us (med/p90/p99)", "machine (med/p99)");
-  for (const std::string& name : names) {
-    MpcCase c;
-    try {
-      c = load_mpc_case(name, opt.horizon);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "cmpc bench: %s\n", e.what());
-      return kExitBadInput;
-    }
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::string& name = names[i];
+    const MpcCase& c = cases[i];
     MpcParams params = c.params;
     params.warm_start = !opt.cold;
     if (!opt.solver.empty()) parse_qp_solver_name(opt.solver, &params.solver);  // checked by CLI11
@@ -148,7 +152,8 @@ int run_bench(const BenchOptions& opt) {
 void add_bench_command(CLI::App& app, int* exit_code) {
   auto opt = std::make_shared<BenchOptions>();
   CLI::App* cmd = app.add_subcommand("bench", "Time the MPC update (build + solve) on the canonical cases");
-  cmd->add_option("--case", opt->case_name, "case name in bench/cases, or all")->capture_default_str();
+  cmd->add_option("--case", opt->case_name, "case name in bench/cases (" + case_names_text() + "), or all")
+      ->capture_default_str();
   cmd->add_option("--horizon", opt->horizon, "override the horizon (steps)")->check(CLI::Range(1, kMaxHorizon));
   cmd->add_option("--repeat", opt->repeat, "timed updates per case")->capture_default_str()->check(CLI::Range(1, 10000000));
   cmd->add_flag("--cold", opt->cold, "start every QP cold (no warm start)");

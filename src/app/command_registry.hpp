@@ -3,6 +3,7 @@
 // tool grows without a central list:
 //   static const bool kRegistered = cmpc::app::register_command(&add_bench_command);
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,26 @@ namespace cmpc::app {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailed = 1;
 inline constexpr int kExitBadInput = 2;
+
+/// ">= 0" for a numeric option (CLI::NonNegativeNumber's message prints the whole double range,
+/// 300 digits): "--seed: expected a number >= 0, got -1".
+inline const CLI::Validator kNonNegative(
+    [](std::string& text) -> std::string {
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      if (end == text.c_str() || *end != '\0' || !(v >= 0)) return "expected a number >= 0, got " + text;
+      return {};
+    },
+    ">= 0", "NONNEGATIVE");
+/// "> 0", the same way.
+inline const CLI::Validator kPositive(
+    [](std::string& text) -> std::string {
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      if (end == text.c_str() || *end != '\0' || !(v > 0)) return "expected a number > 0, got " + text;
+      return {};
+    },
+    "> 0", "POSITIVE");
 
 /// Adds a subcommand to `app`; the subcommand's callback stores its exit code in *exit_code.
 using CommandAdder = void (*)(CLI::App& app, int* exit_code);

@@ -5,6 +5,7 @@
 
 #include "cmpc/config/controller_file.hpp"
 #include "cmpc/config/mpc_case_file.hpp"
+#include "cmpc/config/yaml_error.hpp"
 #include "cmpc/config/robot_file.hpp"
 #include "cmpc/math/rotation.hpp"
 #include "cmpc/plan/mpc_problem.hpp"
@@ -21,15 +22,29 @@ const std::string kSourceDir = CMPC_SOURCE_DIR;
 
 std::vector<std::string> mpc_case_names() {
   std::vector<std::string> names;
-  for (const auto& e : std::filesystem::directory_iterator(kSourceDir + "/bench/cases"))
-    if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(kSourceDir + "/bench/cases", ec), end; !ec && it != end; it.increment(ec))
+    if (it->path().extension() == ".yaml") names.push_back(it->path().stem().string());
   std::sort(names.begin(), names.end());
   return names;
+}
+
+std::string case_names_text() {
+  std::string text;
+  const std::vector<std::string> names = mpc_case_names();
+  for (std::size_t i = 0; i < names.size(); ++i) text += (i ? (i + 1 == names.size() ? " or " : ", ") : "") + names[i];
+  return text.empty() ? std::string("(no cases in bench/cases)") : text;
 }
 
 MpcCase load_mpc_case(const std::string& name_or_path, int horizon_override) {
   const bool is_path = name_or_path.size() > 5 && name_or_path.substr(name_or_path.size() - 5) == ".yaml";
   const std::string path = is_path ? name_or_path : kSourceDir + "/bench/cases/" + name_or_path + ".yaml";
+  if (!is_path) {
+    const std::vector<std::string> names = mpc_case_names();
+    if (std::find(names.begin(), names.end(), name_or_path) == names.end())
+      throw YamlError(path, "", "no bench case `" + name_or_path + "`; expected " + case_names_text() +
+                                    ", or a case file ending in .yaml");
+  }
   const MpcCaseFile file = load_mpc_case_file(path);
   const ControllerConfig config = load_controller_config(kSourceDir + "/config");
   const RobotModel robot = load_robot_model(kSourceDir + "/robots/cheetah3.yaml");

@@ -17,10 +17,13 @@ struct MpcCase {
 };
 
 /// Loads bench/cases/<name>.yaml (or a path ending in .yaml). horizon_override > 0 replaces the
-/// gait's horizon. Throws YamlError naming the file, line and field (src/cmpc/config/mpc_case_file.hpp).
+/// gait's horizon. Throws YamlError naming the file, line and field (src/cmpc/config/mpc_case_file.hpp),
+/// or listing the valid names when `name_or_path` is neither a case name nor a .yaml path.
 MpcCase load_mpc_case(const std::string& name_or_path, int horizon_override = 0);
 
 /// Names of every case in bench/cases, sorted.
 std::vector<std::string> mpc_case_names();
+/// The same as text for help and errors: "bound, gallop, stand, stand16 or trot".
+std::string case_names_text();
 
 }  // namespace cmpc::app

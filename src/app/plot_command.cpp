@@ -96,9 +96,9 @@ void add_plot_command(CLI::App& app, int* exit_code) {
   plot->add_option("dir", a->dir, "a run's output folder (e.g. out/demo)")->required();
   plot->add_option("--out", a->options.out_dir, "where the PNGs go (default DIR/plots)");
   plot->add_option("--torque-limit", a->torque, "joint torque limit to draw [N m] (default: summary.json, "
-                                                 "else robots/cheetah3.yaml)")->check(CLI::PositiveNumber);
+                                                 "else robots/cheetah3.yaml)")->check(kPositive);
   plot->add_option("--speed-limit", a->speed, "joint speed limit to draw [rad/s] (default: summary.json, "
-                                               "else robots/cheetah3.yaml)")->check(CLI::PositiveNumber);
+                                               "else robots/cheetah3.yaml)")->check(kPositive);
   plot->footer(
       "Figures (DIR/plots/): velocity.png (paper Fig. 10), orientation.png (Figs. 6, 7), forces.png (Fig. 9),\n"
       "joints.png (Fig. 8), yaw_rate.png (Fig. 5), mpc_solve_times.png (Fig. 4), path.png.\n"

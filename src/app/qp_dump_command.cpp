@@ -51,7 +51,7 @@ void add_qp_dump_command(CLI::App& app, int* exit_code) {
   CLI::App* qp = subcommand_group(app, "qp", "QP tools: dump the MPC's condensed QP, solve any QP file");
   auto opt = std::make_shared<DumpOptions>();
   CLI::App* cmd = qp->add_subcommand("dump", "Write one condensed MPC QP (a bench/cases case) to a text file");
-  cmd->add_option("--case", opt->case_name, "case name in bench/cases (stand, trot, bound, gallop, stand16)")->required();
+  cmd->add_option("--case", opt->case_name, "case name in bench/cases (" + case_names_text() + ") or a case file")->required();
   cmd->add_option("--horizon", opt->horizon, "override the horizon (steps)")->check(CLI::Range(1, kMaxHorizon));
   cmd->add_option("--out", opt->out, "output file")->required();
   cmd->callback([opt, exit_code] { *exit_code = run_dump(*opt); });

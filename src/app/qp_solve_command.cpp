@@ -73,6 +73,9 @@ int run_qp_solve(const QpSolveOptions& options) {
   QpProblem qp;
   try {
     qp = read_qp(options.in_path);
+  } catch (const QpOpenError& e) {
+    std::fprintf(stderr, "cmpc qp solve: %s\n", e.what());
+    return kExitBadInput;
   } catch (const QpFormatError& e) {
     std::fprintf(stderr, "cmpc qp solve: malformed QP file: %s\n", e.what());
     return kExitBadInput;
@@ -113,7 +116,7 @@ void add_qp_solve_command(CLI::App& app, int* exit_code) {
       ->capture_default_str()
       ->check(CLI::IsMember({"least_distance", "active_set", "ipm"}));
   cmd->add_option("--max-iterations", options->max_iterations, "iteration cap (default: the solver's)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   cmd->callback([options, exit_code] { *exit_code = run_qp_solve(*options); });
 }
 

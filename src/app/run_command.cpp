@@ -26,6 +26,7 @@ namespace {
 struct RunArgs {
   std::string scenario;
   std::string out_dir;
+  std::string out_root = "out";   ///< without --out: out_root/<scenario name>
   long long seed = -1;
   std::vector<std::string> sets;
   double log_hz = 1000.0;
@@ -60,7 +61,7 @@ int run_one(const RunArgs& a, bool print, scenario::RunMetrics* result_out = nul
     }
     scenario::RunResult r = scenario::run_scenario(sc, opt);
     if (video) video->finish();
-    const std::string out_dir = a.out_dir.empty() ? "out/" + sc.name : a.out_dir;
+    const std::string out_dir = a.out_dir.empty() ? a.out_root + "/" + sc.name : a.out_dir;
     scenario::write_run_outputs(r, out_dir);
     if (print) std::cout << scenario::format_human_summary(r.metrics, out_dir) << std::flush;
     if (video && print)
@@ -99,7 +100,7 @@ void add_run(CLI::App& app, int* exit_code) {
   CLI::App* run = app.add_subcommand("run", "Run one scenario headless; writes DIR/log.csv and DIR/summary.json");
   run->add_option("scenario", args->scenario, "scenario file (YAML)")->required();
   run->add_option("--out", args->out_dir, "output folder (default out/<name>)");
-  run->add_option("--seed", args->seed, "override the scenario's seed")->check(CLI::NonNegativeNumber);
+  run->add_option("--seed", args->seed, "override the scenario's seed")->check(kNonNegative);
   run->add_option("--set", args->sets, "override a scenario field: KEY=VALUE (e.g. duration_s=3, "
                                        "commands[1].vx_mps=0.5); repeatable")->allow_extra_args(false);
   run->add_option("--log-hz", args->log_hz, "log.csv rows per second (default 1000: every tick)")
@@ -162,7 +163,16 @@ constexpr const char* kMarkdownHeader =
     "| max abs roll deg | max abs pitch deg | MPC solve us median / p99 | est. velocity RMS m/s | est. height RMS m |\n"
     "|---|---|---|---|---|---|---|---|---|---|---|\n";
 
-int run_suite(const std::string& dir, const std::string& markdown_path) {
+struct SuiteArgs {
+  std::string dir = "scenarios";
+  std::string markdown;
+  std::string out_root = "out";  ///< each scenario's outputs go to OUT/<name>/
+  bool plots = false;
+};
+
+int run_suite(const SuiteArgs& args) {
+  const std::string& dir = args.dir;
+  const std::string& markdown_path = args.markdown;
   namespace fs = std::filesystem;
   std::error_code ec;  // non-throwing forms: an unreadable or too long name is bad input, not a crash
   if (!fs::is_directory(dir, ec)) {
@@ -191,6 +201,8 @@ int run_suite(const std::string& dir, const std::string& markdown_path) {
     std::cout << "[" << i + 1 << "/" << files.size() << "] " << stem << " ..." << std::flush;
     RunArgs a;
     a.scenario = files[i];
+    a.out_root = args.out_root;
+    a.plots = args.plots;
     scenario::RunMetrics r;
     const int rc = run_one(a, false, &r);
     std::string failed;
@@ -224,15 +236,17 @@ int run_suite(const std::string& dir, const std::string& markdown_path) {
 }
 
 void add_suite(CLI::App& app, int* exit_code) {
-  auto dir = std::make_shared<std::string>("scenarios");
-  auto markdown = std::make_shared<std::string>();
+  auto args = std::make_shared<SuiteArgs>();
   CLI::App* suite = app.add_subcommand("suite", "Run every scenario file of a folder and print a table");
-  suite->add_option("dir", *dir, "folder of scenario files (default scenarios/)");
-  suite->add_option("--markdown", *markdown,
+  suite->add_option("dir", args->dir, "folder of scenario files (default scenarios/)");
+  suite->add_option("--markdown", args->markdown,
                     "also write a markdown table of the results (peak and mean speeds, max roll and pitch, MPC "
                     "solve median / p99, estimator errors)");
-  suite->footer("Outputs go to out/<name>/. Exit status: 0 all passed, 1 any failed, 2 no such folder.");
-  suite->callback([dir, markdown, exit_code] { *exit_code = run_suite(*dir, *markdown); });
+  suite->add_option("--out", args->out_root, "outputs go to DIR/<name>/, name the scenario's `name` (default out)");
+  suite->add_flag("--plots", args->plots, "also write each run's PNG figures to DIR/<name>/plots/");
+  suite->footer("Outputs go to out/<name>/ (or --out DIR/<name>/). Exit status: 0 all passed, 1 any "
+                "failed, 2 no such folder.");
+  suite->callback([args, exit_code] { *exit_code = run_suite(*args); });
 }
 
 void add_run_commands(CLI::App& app, int* exit_code) {

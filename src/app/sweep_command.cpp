@@ -285,15 +285,15 @@ void add_sweep(CLI::App& app, int* exit_code) {
   cmd->add_option("--jobs", a->jobs, "parallel runs (default: the number of cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("--out", a->out_dir, "write DIR/runs.csv, DIR/sweep.json and DIR/runs/<index>/ (summary, log)");
   cmd->add_option("--shard", a->shard, "run slice i of N (1 <= i <= N) of the sweep, e.g. for a job array");
-  cmd->add_option("--seed", a->seed, "base seed of the variants (default: the scenario's)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", a->seed, "base seed of the variants (default: the scenario's)")->check(kNonNegative);
   cmd->add_option("--set", a->sets, "override a scenario field for every run: KEY=VALUE (repeatable)")
       ->allow_extra_args(false);
   cmd->add_option("--push-window-s", a->push_window_s, "push time range FROM TO (default: settled gait to 1.5 s "
                                                        "before the end)")->expected(2);
   cmd->add_option("--push-speed-mps", a->push_speed_mps, "largest push: the impulse that gives the robot this speed")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
+      ->capture_default_str()->check(kNonNegative);
   cmd->add_option("--index", a->index, "run only variant K, with a full log (reproduces one run of the sweep)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   cmd->add_option("--worst", a->worst, "worst cases to print")->capture_default_str()->check(CLI::Range(0, 1000));
   cmd->add_option("--min-survival", a->min_survival, "exit 1 when the survival rate is below this fraction")
       ->check(CLI::Range(0.0, 1.0));

@@ -228,7 +228,7 @@ void add_view_command(CLI::App& app, int* exit_code) {
                                          "(default: flat ground, standing)");
   v->add_option("--log", a->log, "write what happened to FILE (CSV, 50 Hz of simulated time, key events)");
   v->add_option("--duration", a->duration_s, "quit after S seconds of simulated time (default: never)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   v->add_option("--size", a->size, "window size WxH (default 1280x720)");
   v->add_option("--msaa", a->msaa, "multisampling samples (default 4; 0 is faster on a software renderer)")
       ->check(CLI::Range(0, 16));

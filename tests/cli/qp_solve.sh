@@ -149,7 +149,7 @@ expect_text nan "malformed_not_a_number.txt:8: g, entry 2: 'zero' is not a numbe
 run missing 2 qp solve "$DATA/malformed_missing_block.txt"
 expect_text missing "malformed_missing_block.txt:13: unexpected end of file, expected 'ub'"
 run nofile 2 qp solve "$TMP/does_not_exist.txt"
-expect_text nofile "cannot open file"
+expect_text nofile "cannot open the file"
 run badsolver 2 qp solve "$DATA/optimal_small.txt" --solver simplex
 
 if [ "$failures" -ne 0 ]; then

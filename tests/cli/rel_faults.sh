@@ -14,7 +14,10 @@ python3=/usr/bin/python3
 get() { "$python3" -c "import json,sys; j=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))" "$@"; }
 [ "$(get "$out/ok/summary.json" "j['safety']['safe_mode']")" = "False" ] || { echo "FAIL: safe mode in a clean run"; fail=1; }
 [ "$(get "$out/ok/summary.json" "j['mpc']['qp_failures'] + j['mpc']['overruns']")" = "0" ] || { echo "FAIL: faults in a clean run"; fail=1; }
-"$cmpc" run "${base[@]}" --out "$out/overrun" --set controller_overrides.safety.mpc_time_budget_us=0.001 > /dev/null
+"$cmpc" run "${base[@]}" --out "$out/overrun" --set controller_overrides.safety.mpc_time_budget_us=0.001 > "$out/overrun.txt"
+# the console says when the safe mode latched and why
+grep -Eq '^  SAFE MODE latched at [0-9.]+ s \(mpc_fault\)' "$out/overrun.txt" ||
+  { echo "FAIL: the console does not show the safe mode"; cat "$out/overrun.txt"; fail=1; }
 [ "$(get "$out/overrun/summary.json" "j['safety']['safe_mode_reason']")" = "mpc_fault" ] || { echo "FAIL: overruns did not damp"; fail=1; }
 [ "$(get "$out/overrun/summary.json" "j['mpc']['overruns'] >= 5")" = "True" ] || { echo "FAIL: overruns not counted"; fail=1; }
 "$cmpc" run "${base[@]}" --out "$out/qp" --set controller_overrides.mpc.qp_max_iterations=1 \

@@ -40,5 +40,29 @@ check 2 'no such folder' suite "$long_name"
 check 2 'no such folder' plot "$long_name"
 check 2 '--out' sweep scenarios/stand.yaml --runs 1 --out "$out/$long_name"
 check 2 '' run
+# a value given with --set is named by its argument, not by a line of the file
+check 2 "scenarios/stand_up.yaml (--set 'commands[0].vx_mps=1e9'): field \`commands[0].vx_mps\`: expected a number in [-10, 10]" \
+  run scenarios/stand_up.yaml --out "$out/y" --set 'commands[0].vx_mps=1e9'
+check 2 '`robot_overrides.joint_torque_limit_Nm`: expected a number in (0, 5000]' \
+  run scenarios/stand_up.yaml --out "$out/y" --set robot_overrides.joint_torque_limit_Nm=1e6
+check 2 'has no entry [3] (it has 1; an index equal to that count appends one)' \
+  run scenarios/stand_up.yaml --out "$out/y" --set 'commands[3].vx_mps=1'
+# implausible robot parameters: a trunk mass in grams, or in tens of grams
+sed 's/^  mass_kg: 26.6$/  mass_kg: 26600/' robots/cheetah3.yaml > "$out/grams.yaml"
+check 2 'grams.yaml:15: field `trunk.mass_kg`: expected a number in [0.5, 500] (kg), got 26600' \
+  run scenarios/stand_up.yaml --out "$out/y" --set "robot=$out/grams.yaml"
+sed 's/^  mass_kg: 26.6$/  mass_kg: 0.0266/' robots/cheetah3.yaml > "$out/tiny.yaml"
+check 2 'field `trunk.mass_kg`: expected a number in [0.5, 500] (kg)' run scenarios/stand_up.yaml --out "$out/y" \
+  --set "robot=$out/tiny.yaml"
+# a negative seed: a short message, not the whole range of a double
+err="$("$cmpc" run scenarios/stand_up.yaml --seed -1 2>&1 >/dev/null)"; rc=$?
+[ "$rc" -eq 2 ] && [ "${#err}" -lt 160 ] && case "$err" in *"expected a number >= 0, got -1"*) true ;; *) false ;; esac ||
+  { echo "FAIL --seed -1: exit $rc, message: $err"; fail=1; }
+# bench and qp dump name the valid cases; bench prints nothing to stdout before the error
+check 2 'no bench case `trott`; expected bound, gallop, stand, stand16 or trot' bench --case trott
+[ -z "$("$cmpc" bench --case trott 2>/dev/null)" ] || { echo "FAIL: bench printed a table before the error"; fail=1; }
+check 2 'no bench case `trott`' qp dump --case trott --out "$out/x.qp"
+"$cmpc" qp dump --help | grep -q 'bound, gallop, stand, stand16 or trot' || { echo "FAIL: qp dump --help lacks the cases"; fail=1; }
+check 2 'missing.qp: cannot open the file' qp solve "$out/missing.qp"
 [ "$fail" -eq 0 ] && echo "all bad-input cases rejected with exit 2"
 exit "$fail"

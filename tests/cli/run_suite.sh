@@ -23,5 +23,12 @@ grep -q '1 of 2 scenarios passed' "$dir/two.txt" || { echo "FAIL: no total"; fai
 grep -Eq '^\| a_ok \| passed \| -?[0-9]+\.[0-9]{2} \|' "$dir/results.md" || { echo "FAIL: markdown row of a_ok"; cat "$dir/results.md"; fail=1; }
 grep -Eq '^\| b_fail \| FAILED \|' "$dir/results.md" || { echo "FAIL: markdown row of b_fail"; fail=1; }
 grep -q 'MPC solve us median / p99' "$dir/results.md" || { echo "FAIL: markdown header"; fail=1; }
+# --out DIR puts each run under DIR/<name>/, --plots adds its figures
+rm "$dir/b_fail.yaml"
+"$cmpc" suite "$dir" --out "$dir/results" --plots > "$dir/three.txt"
+rc=$?
+[ "$rc" -eq 0 ] || { echo "FAIL: suite --out --plots exit $rc"; cat "$dir/three.txt"; fail=1; }
+[ -s "$dir/results/suite_ok/summary.json" ] || { echo "FAIL: no summary under --out"; fail=1; }
+ls "$dir/results/suite_ok/plots/"*.png > /dev/null 2>&1 || { echo "FAIL: no plots under --out"; fail=1; }
 [ "$fail" -eq 0 ] && echo "suite table and exit codes right"
 exit "$fail"

@@ -66,7 +66,7 @@ TEST(Runner, StandsUpAndPasses) {
 }
 
 TEST(Runner, WeakMotorsFallAndTheRunStopsEarly) {
-  const RunMetrics r = run({"duration_s=4", "robot_overrides.torque_limit_Nm=15", "expect.windows=[]"});
+  const RunMetrics r = run({"duration_s=4", "robot_overrides.joint_torque_limit_Nm=15", "expect.windows=[]"});
   EXPECT_TRUE(r.fell);
   EXPECT_FALSE(r.completed);
   EXPECT_FALSE(r.passed);  // no_fall: true
@@ -74,6 +74,21 @@ TEST(Runner, WeakMotorsFallAndTheRunStopsEarly) {
   EXPECT_NEAR(r.sim_time_s, r.fall_time_s + 0.5, 0.0015);  // runs on 0.5 s (to the tick) after the fall
   EXPECT_EQ(r.fall_reason, "trunk too low");
   EXPECT_NEAR(r.fall_time_s, 1.5, 0.01);  // armed when the stand-up ends
+}
+
+TEST(Runner, AFallFailsEvenWithoutAnExpectBlock) {
+  // no `expect` at all: no_fall is the default expectation
+  const RunMetrics r = run({"duration_s=4", "robot_overrides.joint_torque_limit_Nm=15", "expect={}"});
+  EXPECT_TRUE(r.fell);
+  EXPECT_FALSE(r.passed);
+  ASSERT_EQ(r.checks.size(), 1u);
+  EXPECT_EQ(r.checks[0].name, "no_fall");
+  EXPECT_FALSE(r.checks[0].passed);
+  EXPECT_EQ(r.checks[0].value, 0.0);  // the value means "did not fall": false
+  // a scenario may allow the fall explicitly
+  const RunMetrics allowed = run({"duration_s=4", "robot_overrides.joint_torque_limit_Nm=15", "expect={no_fall: false}"});
+  EXPECT_TRUE(allowed.fell);
+  EXPECT_TRUE(allowed.passed);
 }
 
 TEST(Runner, APushShowsInThePeakVelocity) {
@@ -136,7 +151,7 @@ TEST(Runner, WritesTheOutputsSeparately) {
   EXPECT_EQ(j["scenario"], "stand_up");
   EXPECT_EQ(j["completed"], true);
   EXPECT_EQ(j["mpc"]["solves"].get<std::size_t>(), r.metrics.mpc.solve_us.size());
-  EXPECT_EQ(j["limits"]["joint_torque_Nm"].get<double>(), r.metrics.joint_torque_limit_Nm);
+  EXPECT_EQ(j["limits"]["joint_torque_limit_Nm"].get<double>(), r.metrics.joint_torque_limit_Nm);
 }
 
 // An unwritable summary.json (here a folder of that name) is an error naming the file, as is an

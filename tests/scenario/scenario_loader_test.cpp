@@ -28,7 +28,7 @@ robot: cheetah3
 duration_s: 8
 seed: 7
 estimator: ground_truth
-robot_overrides: {payload_kg: 5, joint_velocity_limit_rad_s: 30, torque_limit_Nm: 200, sensor_noise_scale: 0}
+robot_overrides: {payload_kg: 5, joint_velocity_limit_radps: 30, joint_torque_limit_Nm: 200, sensor_noise_scale: 0}
 controller_overrides: {standup: {duration_s: 1.2}}
 terrain:
   friction: 0.6
@@ -65,7 +65,7 @@ TEST(ScenarioLoader, ReadsEveryDocumentedField) {
   EXPECT_EQ(s.estimator, EstimatorChoice::kGroundTruth);
   EXPECT_DOUBLE_EQ(s.robot_overrides.payload_kg, 5.0);
   EXPECT_DOUBLE_EQ(*s.robot_overrides.joint_velocity_limit_radps, 30.0);
-  EXPECT_DOUBLE_EQ(*s.robot_overrides.torque_limit_Nm, 200.0);
+  EXPECT_DOUBLE_EQ(*s.robot_overrides.joint_torque_limit_Nm, 200.0);
   EXPECT_EQ(s.controller_overrides.at("standup.duration_s"), "1.2");
   EXPECT_DOUBLE_EQ(s.terrain.friction, 0.6);
   ASSERT_EQ(s.terrain.features.size(), 4u);
@@ -81,7 +81,7 @@ TEST(ScenarioLoader, ReadsEveryDocumentedField) {
   EXPECT_DOUBLE_EQ(*s.commands[3].stance_width_m, 0.3);
   ASSERT_EQ(s.disturbances.size(), 1u);
   EXPECT_DOUBLE_EQ(s.disturbances[0].force_N.y(), 900.0);
-  EXPECT_TRUE(*s.expect.no_fall);
+  EXPECT_TRUE(s.expect.no_fall);
   ASSERT_EQ(s.expect.windows.size(), 1u);
   EXPECT_DOUBLE_EQ((*s.expect.windows[0].vx_mps)[1], 1.1);
   EXPECT_DOUBLE_EQ((*s.expect.windows[0].z_m)[0], 0.4);
@@ -112,6 +112,40 @@ TEST(ScenarioLoader, SetOverridesFields) {
   EXPECT_EQ(field_of("commands[9].vx_mps=1"), "commands[9].vx_mps");
   EXPECT_EQ(field_of("duration_s=abc"), "duration_s");
   EXPECT_EQ(field_of("terrain.features[0].angle_deg=x"), "terrain.features[0].angle_deg");
+}
+
+// --set KEY[n]=... with n the list's length appends an entry: a copy of the last one (commands),
+// or an empty mapping when the list is empty or absent (disturbances), filled field by field.
+TEST(ScenarioLoader, SetAppendsAListEntry) {
+  const std::string path = write_temp("cmpc_full3.yaml", kFull);
+  const Scenario base = load_scenario(path);
+  const std::size_t n = base.commands.size();
+  const std::string i = std::to_string(n);
+  const Scenario s = load_scenario(path, {"commands[" + i + "].t_s=9", "commands[" + i + "].vx_mps=0.25",
+                                          "disturbances=[]", "disturbances[0].t_s=2", "disturbances[0].type=push",
+                                          "disturbances[0].force_N=[0, 50, 0]", "disturbances[0].duration_s=0.1"});
+  ASSERT_EQ(s.commands.size(), n + 1);
+  EXPECT_DOUBLE_EQ(s.commands[n].t_s, 9.0);
+  EXPECT_DOUBLE_EQ(*s.commands[n].vx_mps, 0.25);
+  EXPECT_EQ(s.commands[n].vy_mps, base.commands[n - 1].vy_mps);  // the rest copied from the last entry
+  ASSERT_EQ(s.disturbances.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.disturbances[0].force_N.y(), 50.0);
+  // an index beyond the end is still an error, named by the --set argument
+  try {
+    load_scenario(path, {"commands[" + std::to_string(n + 1) + "].vx_mps=1"});
+    ADD_FAILURE() << "no error";
+  } catch (const YamlError& e) {
+    EXPECT_NE(std::string(e.what()).find("an index equal to that count appends one"), std::string::npos) << e.what();
+  }
+  // a bad value given with --set names the argument instead of a line of the file
+  try {
+    load_scenario(path, {"commands[0].vx_mps=1e9"});
+    ADD_FAILURE() << "no error";
+  } catch (const YamlError& e) {
+    EXPECT_EQ(e.file(), path + " (--set 'commands[0].vx_mps=1e9')");
+    EXPECT_EQ(e.line(), -1);
+    EXPECT_EQ(e.field(), "commands[0].vx_mps");
+  }
 }
 
 /// The `# field:` and `# message:` header lines of a bad-input file.

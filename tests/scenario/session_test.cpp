@@ -64,7 +64,7 @@ TEST(Session, ResetRepeatsAFreshSessionBitForBit) {
 TEST(Session, FallTestIsArmedAfterTheStandUpAndStopsTheRunWhenAsked) {
   SessionOptions o;
   o.stop_after_fall_s = 0.2;
-  Session s(scenario("stand_up", {"robot_overrides.torque_limit_Nm=15"}), o);
+  Session s(scenario("stand_up", {"robot_overrides.joint_torque_limit_Nm=15"}), o);
   // lying on the ground: far below 0.4 x the nominal height, but the test is not armed yet
   EXPECT_FALSE(s.fall_test_armed());
   ASSERT_EQ(s.step_scheduled(500), StepStatus::kOk);

@@ -47,7 +47,7 @@ TEST(MotorModel, TorqueFallsLinearlyToZeroAtTheSpeedLimit) {
   EXPECT_DOUBLE_EQ(available_joint_torque_Nm(r, kHip, 30.0, 1.0), 0.0);
   EXPECT_DOUBLE_EQ(available_joint_torque_Nm(r, kHip, 10.5, -1.0), 250.0);  // braking
   EXPECT_NEAR(limit_joint_torque_Nm(r, kKnee, 400.0, 15.0), joint_stall_torque_Nm(r, kKnee) * (1.0 - 15.0 / 21.0), 1e-9);
-  // the scenario's joint_velocity_limit_rad_s moves the no-load speed
+  // the scenario's joint_velocity_limit_radps moves the no-load speed
   const RobotModel fast = with_actuator_limits(r, 250.0, 30.0);
   EXPECT_NEAR(available_joint_torque_Nm(fast, kHip, 15.0, 1.0), 0.5 * stall, 1e-9);
 }

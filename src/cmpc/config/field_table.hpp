@@ -44,6 +44,8 @@ inline Range closed(double lo, double hi) { return Range{lo, hi, false, false}; 
 inline Range at_least(double lo) { return Range{lo, std::numeric_limits<double>::infinity(), false, false}; }
 inline Range above(double lo) { return Range{lo, std::numeric_limits<double>::infinity(), true, false}; }
 inline Range half_open(double lo, double hi) { return Range{lo, hi, false, true}; }
+/// (lo, hi]: "> lo and <= hi", e.g. a mass that must be positive and below a plausible ceiling.
+inline Range left_open(double lo, double hi) { return Range{lo, hi, true, false}; }
 
 /// A field whose value is not a plain number, flag or list (the MPC's weight map, a diagonal
 /// inertia, the solver's name): its own reader and comparison. `same` == nullptr: the field has

@@ -9,6 +9,8 @@ namespace {
 
 using config::above;
 using config::at_least;
+using config::closed;
+using config::left_open;
 using config::kOptional;
 using config::Pair;
 
@@ -19,12 +21,12 @@ using config::Pair;
 using R = RobotModel;
 const config::FieldTable<R> kTop = {
     {"name", &R::name, "", {}, "robot name"},
-    {"gravity_mps2", &R::gravity_mps2, "m/s^2", at_least(0), "gravity magnitude"},
+    {"gravity_mps2", &R::gravity_mps2, "m/s^2", closed(0, 30), "gravity magnitude"},
 };
 const config::FieldTable<R> kTrunk = {
-    {"mass_kg", &R::trunk_mass_kg, "kg", above(0), "trunk mass"},
-    {"size_m", &R::trunk_size_m, "m", above(0), "full box extents [x, y, z]"},
-    {"inertia_kgm2", &R::trunk_inertia_kgm2, "kg m^2", above(0), "diagonal inertia about the COM"},
+    {"mass_kg", &R::trunk_mass_kg, "kg", closed(0.5, 500), "trunk mass"},
+    {"size_m", &R::trunk_size_m, "m", left_open(0, 3), "full box extents [x, y, z]"},
+    {"inertia_kgm2", &R::trunk_inertia_kgm2, "kg m^2", left_open(0, 100), "diagonal inertia about the COM"},
 };
 
 /// `leg:` as the file holds it (the left front leg; the others mirror it).
@@ -35,9 +37,9 @@ const config::FieldTable<LegFile> kLegAxis = {
     {"abad_axis_m", &LegFile::abad_axis_m, "m", {}, "left front ab/ad axis origin, body frame (x > 0, y > 0)"},
 };
 const config::FieldTable<R> kLegLengths = {
-    {"abad_link_m", &R::abad_link_m, "m", at_least(0), "ab/ad axis -> hip axis"},
-    {"thigh_m", &R::thigh_m, "m", above(0), "hip -> knee"},
-    {"shank_m", &R::shank_m, "m", above(0), "knee -> foot centre"},
+    {"abad_link_m", &R::abad_link_m, "m", closed(0, 1), "ab/ad axis -> hip axis"},
+    {"thigh_m", &R::thigh_m, "m", left_open(0, 2), "hip -> knee"},
+    {"shank_m", &R::shank_m, "m", left_open(0, 2), "knee -> foot centre"},
 };
 /// One link's inertial (`leg.links.<link>`), the inertia as its diagonal.
 struct InertialFile {
@@ -46,18 +48,18 @@ struct InertialFile {
   Vec3 inertia_kgm2 = Vec3::Zero();
 };
 const config::FieldTable<InertialFile> kInertial = {
-    {"mass_kg", &InertialFile::mass_kg, "kg", above(0), "link mass"},
+    {"mass_kg", &InertialFile::mass_kg, "kg", closed(0.001, 100), "link mass"},
     {"com_m", &InertialFile::com_m, "m", {}, "centre of mass in the link frame (left leg)"},
-    {"inertia_kgm2", &InertialFile::inertia_kgm2, "kg m^2", above(0), "diagonal inertia about the COM"},
+    {"inertia_kgm2", &InertialFile::inertia_kgm2, "kg m^2", left_open(0, 10), "diagonal inertia about the COM"},
 };
 const config::FieldTable<R> kRotor = {
-    {"mass_kg", &R::rotor_mass_kg, "kg", at_least(0), "rotor mass (each joint)"},
-    {"inertia_spin_kgm2", &R::rotor_inertia_spin_kgm2, "kg m^2", above(0), "inertia about the spin axis"},
-    {"inertia_transverse_kgm2", &R::rotor_inertia_transverse_kgm2, "kg m^2", above(0), "inertia across the spin axis"},
+    {"mass_kg", &R::rotor_mass_kg, "kg", closed(0, 10), "rotor mass (each joint)"},
+    {"inertia_spin_kgm2", &R::rotor_inertia_spin_kgm2, "kg m^2", left_open(0, 1), "inertia about the spin axis"},
+    {"inertia_transverse_kgm2", &R::rotor_inertia_transverse_kgm2, "kg m^2", left_open(0, 1), "inertia across the spin axis"},
 };
 const config::FieldTable<R> kJoints = {
-    {"gear_ratio", &R::gear_ratio, "", above(0), "[ab/ad, hip, knee] gear ratios"},
-    {"armature_kgm2", &R::armature_kgm2, "kg m^2", at_least(0), "[ab/ad, hip, knee] reflected rotor inertia"},
+    {"gear_ratio", &R::gear_ratio, "", left_open(0, 200), "[ab/ad, hip, knee] gear ratios"},
+    {"armature_kgm2", &R::armature_kgm2, "kg m^2", closed(0, 10), "[ab/ad, hip, knee] reflected rotor inertia"},
     {"damping_Nms_per_rad", &R::damping_Nms_per_rad, "N m s/rad", at_least(0), "joint viscous damping"},
     {"friction_loss_Nm", &R::friction_loss_Nm, "N m", at_least(0), "joint dry friction"},
 };
@@ -71,30 +73,30 @@ const config::FieldTable<JointRangeFile> kJointRange = {
     {"knee", &JointRangeFile::knee, "rad", {}, "knee joint range [min, max], min < max"},
 };
 const config::FieldTable<R> kMotor = {
-    {"torque_constant_Nm_per_A", &R::torque_constant_Nm_per_A, "N m/A", above(0), "motor torque constant"},
-    {"resistance_ohm", &R::resistance_ohm, "ohm", above(0), "winding resistance"},
-    {"bus_voltage_V", &R::bus_voltage_V, "V", above(0), "supply voltage"},
-    {"motor_torque_max_Nm", &R::motor_torque_max_Nm, "N m", above(0), "motor-side torque limit"},
-    {"joint_torque_limit_Nm", &R::joint_torque_limit_Nm, "N m", above(0), "joint-side torque limit"},
-    {"joint_velocity_limit_radps", &R::joint_velocity_limit_radps, "rad/s", above(0), "joint speed limit"},
+    {"torque_constant_Nm_per_A", &R::torque_constant_Nm_per_A, "N m/A", left_open(0, 100), "motor torque constant"},
+    {"resistance_ohm", &R::resistance_ohm, "ohm", left_open(0, 1000), "winding resistance"},
+    {"bus_voltage_V", &R::bus_voltage_V, "V", left_open(0, 2000), "supply voltage"},
+    {"motor_torque_max_Nm", &R::motor_torque_max_Nm, "N m", left_open(0, 1000), "motor-side torque limit"},
+    {"joint_torque_limit_Nm", &R::joint_torque_limit_Nm, "N m", left_open(0, 5000), "joint-side torque limit"},
+    {"joint_velocity_limit_radps", &R::joint_velocity_limit_radps, "rad/s", left_open(0, 500), "joint speed limit"},
 };
 const config::FieldTable<R> kFoot = {
-    {"radius_m", &R::foot_radius_m, "m", above(0), "foot sphere radius"},
-    {"friction", &R::foot_friction, "", above(0), "foot friction coefficient"},
+    {"radius_m", &R::foot_radius_m, "m", left_open(0, 0.2), "foot sphere radius"},
+    {"friction", &R::foot_friction, "", left_open(0, 5), "foot friction coefficient"},
 };
 /// `nominal_stance` and `lying` as the file holds them (the left front foot; the others mirror it).
 struct StanceFile {
   double foot_x_m = 0.0, foot_y_m = 0.0, foot_z_m = 0.0;
 };
 const config::FieldTable<R> kNominalBody = {
-    {"body_height_m", &R::nominal_body_height_m, "m", above(0), "trunk COM height when standing"},
+    {"body_height_m", &R::nominal_body_height_m, "m", left_open(0, 2), "trunk COM height when standing"},
 };
 const config::FieldTable<StanceFile> kNominalFeet = {
-    {"foot_x_m", &StanceFile::foot_x_m, "m", at_least(0), "|x| of the feet in the body frame when standing"},
-    {"foot_y_m", &StanceFile::foot_y_m, "m", at_least(0), "|y| of the feet in the body frame"},
+    {"foot_x_m", &StanceFile::foot_x_m, "m", closed(0, 2), "|x| of the feet in the body frame when standing"},
+    {"foot_y_m", &StanceFile::foot_y_m, "m", closed(0, 2), "|y| of the feet in the body frame"},
 };
 const config::FieldTable<R> kLyingBody = {
-    {"trunk_height_m", &R::lying_trunk_height_m, "m", above(0), "trunk COM height when lying"},
+    {"trunk_height_m", &R::lying_trunk_height_m, "m", left_open(0, 2), "trunk COM height when lying"},
 };
 const config::FieldTable<StanceFile> kLyingFeet = {
     {"foot_z_m", &StanceFile::foot_z_m, "m", {}, "foot z in the body frame when lying"},

@@ -66,12 +66,12 @@ const std::vector<std::string> kSections = {"robot_overrides", "controller_overr
 const FieldTable<RobotOverrides>& robot_override_fields() {
   using S = RobotOverrides;
   static const FieldTable<S> t = {
-      {"payload_kg", &S::payload_kg, "kg", at_least(0), "extra mass on the trunk", kOptional},
+      {"payload_kg", &S::payload_kg, "kg", closed(0, 500), "extra mass on the trunk", kOptional},
       {"payload_offset_body_m", &S::payload_offset_body_m, "m", {}, "payload position, body frame", kOptional},
-      {"joint_velocity_limit_rad_s", &S::joint_velocity_limit_radps, "rad/s", above(0),
+      {"joint_velocity_limit_radps", &S::joint_velocity_limit_radps, "rad/s", config::left_open(0, 500),
        "joint speed limit instead of the robot file's"},
-      {"torque_limit_Nm", &S::torque_limit_Nm, "N m", above(0), "joint torque limit instead of the robot file's"},
-      {"sensor_noise_scale", &S::sensor_noise_scale, "", at_least(0), "sensor noise multiplier (0: perfect sensors)",
+      {"joint_torque_limit_Nm", &S::joint_torque_limit_Nm, "N m", config::left_open(0, 5000), "joint torque limit instead of the robot file's"},
+      {"sensor_noise_scale", &S::sensor_noise_scale, "", closed(0, 100), "sensor noise multiplier (0: perfect sensors)",
        kOptional},
   };
   return t;
@@ -141,13 +141,13 @@ const FieldTable<CommandEntry>& command_fields() {
       {"t_s", &S::t_s, "s", at_least(0), "when the entry takes effect (entries in time order)"},
       {"gait", Choice<S>{gait_names(), [](S& c, std::size_t i) { c.gait = static_cast<GaitId>(i); }, "gait"}, "", {},
        "gait by name (config/gaits.yaml)", kOptional},
-      {"vx_mps", &S::vx_mps, "m/s", {}, "forward speed, heading frame"},
-      {"vy_mps", &S::vy_mps, "m/s", {}, "lateral speed, heading frame"},
-      {"yaw_rate_dps", &S::yaw_rate_dps, "deg/s", {}, "turn rate"},
-      {"body_height_m", &S::body_height_m, "m", above(0), "trunk height"},
-      {"swing_height_m", &S::swing_height_m, "m", at_least(0), "foot lift"},
-      {"stance_width_m", &S::stance_width_m, "m", at_least(0), "lateral foot spacing"},
-      {"ramp_s", &S::ramp_s, "s", at_least(0), "linear ramp from the previous values; default 0", kOptional},
+      {"vx_mps", &S::vx_mps, "m/s", closed(-10, 10), "forward speed, heading frame"},
+      {"vy_mps", &S::vy_mps, "m/s", closed(-5, 5), "lateral speed, heading frame"},
+      {"yaw_rate_dps", &S::yaw_rate_dps, "deg/s", closed(-1000, 1000), "turn rate"},
+      {"body_height_m", &S::body_height_m, "m", config::left_open(0, 2), "trunk height"},
+      {"swing_height_m", &S::swing_height_m, "m", closed(0, 0.5), "foot lift"},
+      {"stance_width_m", &S::stance_width_m, "m", closed(0, 2), "lateral foot spacing"},
+      {"ramp_s", &S::ramp_s, "s", closed(0, 3600), "linear ramp from the previous values; default 0", kOptional},
   };
   return t;
 }
@@ -157,8 +157,8 @@ const FieldTable<Disturbance>& disturbance_fields() {
   static const FieldTable<S> t = {
       {"t_s", &S::t_s, "s", at_least(0), "start time"},
       {"type", Choice<S>{{"push"}, [](S&, std::size_t) {}, "disturbance type"}, "", {}, "the kind of disturbance"},
-      {"force_N", &S::force_N, "N", {}, "force on the trunk"},
-      {"duration_s", &S::duration_s, "s", above(0), "how long the force acts"},
+      {"force_N", &S::force_N, "N", {}, "force on the trunk (any finite value: tests push the physics to divergence)"},
+      {"duration_s", &S::duration_s, "s", config::left_open(0, 60), "how long the force acts"},
       {"point_body_m", &S::point_body_m, "m", {}, "application point, body frame; default the COM", kOptional},
       {"frame", Choice<S>{{"world", "body"}, [](S& d, std::size_t i) { d.force_in_body_frame = i == 1; }, "frame"}, "",
        {}, "frame of force_N; default world", kOptional},
@@ -187,7 +187,7 @@ const FieldTable<WindowExpect>& window_fields() {
 const FieldTable<Expectations>& expect_fields() {
   using S = Expectations;
   static const FieldTable<S> t = {
-      {"no_fall", &S::no_fall, "", {}, "the trunk must not fall"},
+      {"no_fall", &S::no_fall, "", {}, "the trunk must not fall; default true (false: a fall is allowed)", kOptional},
       {"max_abs_roll_deg", &S::max_abs_roll_deg, "deg", above(0), "largest |roll| over the run"},
       {"max_abs_pitch_deg", &S::max_abs_pitch_deg, "deg", above(0), "largest |pitch| over the run"},
       {"min_x_m", &S::min_x_m, "m", {}, "final trunk x at least"},
@@ -347,8 +347,16 @@ void apply_assignment(YAML::Node root, const std::string& file, const std::strin
     }
     YAML::Node next = cur[std::string(match[1])];
     for (std::size_t k = 0; k < indices.size(); ++k) {
+      // an index one past the end appends an entry: a copy of the last one (a new command that
+      // starts as the previous one, to be changed field by field), or an empty mapping when the
+      // list is empty or absent
+      if (!next.IsDefined() || next.IsNull()) next = YAML::Node(YAML::NodeType::Sequence);
+      if (next.IsSequence() && indices[k] == next.size())
+        next.push_back(next.size() > 0 ? YAML::Clone(next[next.size() - 1]) : YAML::Node(YAML::NodeType::Map));
       if (!next.IsSequence() || indices[k] >= next.size())
-        throw YamlError(file, key, "--set: " + done + " has no entry [" + std::to_string(indices[k]) + "]");
+        throw YamlError(file, key, "--set: " + done + " has no entry [" + std::to_string(indices[k]) + "] (it has " +
+                                       std::to_string(next.IsSequence() ? next.size() : 0) +
+                                       "; an index equal to that count appends one)");
       done += '[';
       done += std::to_string(indices[k]);
       done += ']';
@@ -374,10 +382,35 @@ void read_top_level(const YamlMap& root, Scenario& s) {
   s.robot_path = resolve_robot(root, s.robot);
 }
 
+/// The --set assignment (the last one) that wrote `field` or a section containing it, or "".
+std::string assignment_for_field(const std::string& field, const std::vector<std::string>& assignments) {
+  for (auto it = assignments.rbegin(); it != assignments.rend(); ++it) {
+    const std::string key = it->substr(0, it->find('='));
+    if (key.empty()) continue;
+    const bool inside = field.size() > key.size() && field.compare(0, key.size(), key) == 0 &&
+                        (field[key.size()] == '.' || field[key.size()] == '[');
+    if (field == key || inside) return *it;
+  }
+  return "";
+}
+
+Scenario read_scenario(const YAML::Node& doc, const std::string& path);
+
 Scenario load_scenario_checked(const std::string& path, const std::vector<std::string>& assignments) {
   YAML::Node doc = load_yaml_file(path);
   if (!doc.IsMap()) throw YamlError(path, "", "expected a mapping of scenario fields at the top level");
   for (const std::string& a : assignments) apply_assignment(doc, path, a);
+  try {
+    return read_scenario(doc, path);
+  } catch (const YamlError& e) {
+    // a value that came from the command line has no line in the file: name the argument
+    const std::string a = assignment_for_field(e.field(), assignments);
+    if (a.empty()) throw;
+    throw YamlError(path + " (--set '" + a + "')", e.field(), e.problem());
+  }
+}
+
+Scenario read_scenario(const YAML::Node& doc, const std::string& path) {
   const YamlMap root(doc, path, "");
   Scenario s;
   s.file = path;

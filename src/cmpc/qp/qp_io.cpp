@@ -182,7 +182,7 @@ QpProblem parse_qp(std::istream& in, const std::string& name) {
 
 QpProblem read_qp(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw QpFormatError(path + ": cannot open file for reading");
+  if (!in) throw QpOpenError(path + ": cannot open the file for reading (missing or unreadable)");
   return parse_qp(in, path);
 }
 

@@ -37,8 +37,14 @@ class QpFormatError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+/// The file could not be opened at all (missing, unreadable): not a format problem.
+class QpOpenError : public QpFormatError {
+ public:
+  using QpFormatError::QpFormatError;
+};
 
-/// Reads a dump file. Throws QpFormatError for an unreadable file, a missing or misplaced block,
+/// Reads a dump file. Throws QpOpenError (a QpFormatError) for a file it cannot open, QpFormatError
+/// for a missing or misplaced block,
 /// wrong counts, non-numbers, NaN, infinite entries outside lb/ub, lb = +inf, ub = -inf,
 /// non-positive n, negative m, or an asymmetric H. (lb > ub is accepted: an infeasible QP.)
 QpProblem read_qp(const std::string& path);

@@ -20,7 +20,7 @@ namespace cmpc::scenario {
 struct CheckResult {
   enum class Kind {
     kNumber,  ///< a measured quantity (value; none when the window had no samples)
-    kFlag,    ///< no_fall: value 1 fell, 0 did not
+    kFlag,    ///< no_fall: value 1 held (did not fall), 0 fell
     kCount,   ///< max_mpc_failures: the count
   };
   std::string name;              ///< e.g. "max_abs_roll_deg", "windows[0].vx_mps"
@@ -89,6 +89,7 @@ struct RunMetrics {
   std::vector<CheckResult> checks;
   bool passed = false;      ///< completed (or fell and no_fall not required) and every check held
   std::vector<std::string> warnings;  ///< MuJoCo's
+  std::vector<std::string> model_warnings;  ///< the controller's model against the robot (control/model_check.hpp)
   double joint_torque_limit_Nm = 0.0, joint_velocity_limit_radps = 0.0;  ///< the true robot's
 };
 

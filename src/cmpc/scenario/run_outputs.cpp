@@ -115,8 +115,9 @@ nlohmann::ordered_json summary_json(const RunMetrics& m) {
     checks.push_back({{"name", c.name}, {"passed", c.passed}, {"value", check_value(c)}, {"expected", c.expected}});
   j["expect"] = {{"passed", m.passed}, {"checks", checks}};
   j["warnings"] = m.warnings;
-  j["limits"] = {{"joint_torque_Nm", m.joint_torque_limit_Nm},
-                 {"joint_velocity_radps", m.joint_velocity_limit_radps}};  // for the plots
+  j["model_warnings"] = m.model_warnings;
+  j["limits"] = {{"joint_torque_limit_Nm", m.joint_torque_limit_Nm},
+                 {"joint_velocity_limit_radps", m.joint_velocity_limit_radps}};  // for the plots
   return j;
 }
 
@@ -151,9 +152,15 @@ std::string format_human_summary(const RunMetrics& m, const std::string& dir) {
     << j["max_abs_pitch_deg"].get<double>() << " deg\n";
   s << "  final position [" << j["final_position_m"][0].get<double>() << ", " << j["final_position_m"][1].get<double>()
     << ", " << j["final_position_m"][2].get<double>() << "] m, yaw " << j["final_yaw_deg"].get<double>() << " deg\n";
-  for (const CheckResult& c : m.checks)
-    s << "  " << (c.passed ? "ok    " : "FAILED") << " " << c.name << " = " << check_value(c).dump() << " (expected "
-      << c.expected << ")\n";
+  if (m.safety.safe_mode_time_s)
+    s << "  SAFE MODE latched at " << format_number(*m.safety.safe_mode_time_s) << " s ("
+      << safe_mode_reason_name(m.safety.counters.safe_mode_reason) << "): damping only from then on\n";
+  for (const CheckResult& c : m.checks) {
+    s << "  " << (c.passed ? "ok    " : "FAILED") << " " << c.name << " = " << check_value(c).dump();
+    if (c.kind == CheckResult::Kind::kFlag && m.fell) s << " (fell at " << format_number(m.fall_time_s) << " s)";
+    s << " (expected " << c.expected << ")\n";
+  }
+  for (const std::string& w : m.model_warnings) s << "  warning: " << w << "\n";
   if (!m.warnings.empty()) s << "  MuJoCo warnings: " << m.warnings.size() << " (summary.json)\n";
   s << "  outputs: " << dir << "/log.csv, " << dir << "/summary.json, " << dir << "/mpc_times.csv\n";
   return s.str();

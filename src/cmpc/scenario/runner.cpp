@@ -178,9 +178,9 @@ void check_range(std::vector<CheckResult>& out, const std::string& name, double 
 std::vector<CheckResult> evaluate(const Scenario& sc, const RunMetrics& m) {
   std::vector<CheckResult> out;
   const Expectations& e = sc.expect;
-  if (e.no_fall)
-    out.push_back({"no_fall", !*e.no_fall || !m.fell, CheckResult::Kind::kFlag, m.fell ? 1.0 : 0.0,
-                   *e.no_fall ? "false" : "any"});
+  // always checked: a fall is never a pass unless the scenario allows it (`no_fall: false`)
+  out.push_back({"no_fall", !e.no_fall || !m.fell, CheckResult::Kind::kFlag, m.fell ? 0.0 : 1.0,
+                 e.no_fall ? "true" : "any (no_fall: false)"});
   check_max(out, "max_abs_roll_deg", m.max_abs_roll_deg, e.max_abs_roll_deg);
   check_max(out, "max_abs_pitch_deg", m.max_abs_pitch_deg, e.max_abs_pitch_deg);
   for (std::size_t i = 0; i < e.windows.size(); ++i) {
@@ -263,6 +263,7 @@ RunResult run_scenario(const Scenario& sc_in, const RunOptions& opt) {
   m.passed = !m.diverged && (m.completed || m.fell) &&
              std::all_of(m.checks.begin(), m.checks.end(), [](const CheckResult& c) { return c.passed; });
   m.warnings = session.warnings();
+  m.model_warnings = session.model_warnings();
   m.joint_torque_limit_Nm = session.robot().joint_torque_limit_Nm;
   m.joint_velocity_limit_radps = session.robot().joint_velocity_limit_radps;
   return r;

@@ -19,7 +19,7 @@ struct RobotOverrides {
   double payload_kg = 0.0;
   Vec3 payload_offset_body_m = Vec3::Zero();
   std::optional<double> joint_velocity_limit_radps;  ///< default: the robot file's
-  std::optional<double> torque_limit_Nm;
+  std::optional<double> joint_torque_limit_Nm;  ///< default: the robot file's
   double sensor_noise_scale = 1.0;                   ///< 0: perfect sensors
 };
 
@@ -52,7 +52,7 @@ struct WindowExpect {
 };
 
 struct Expectations {
-  std::optional<bool> no_fall;
+  bool no_fall = true;  ///< a fall fails the run unless the file says `no_fall: false`
   std::optional<double> max_abs_roll_deg, max_abs_pitch_deg;  ///< over the whole run
   std::vector<WindowExpect> windows;
   std::optional<double> min_x_m, max_x_m, min_y_m, max_y_m, min_z_m, max_z_m;  ///< final trunk position

@@ -2,7 +2,9 @@
 
 #include <cmath>
 
+#include "cmpc/config/controller_file.hpp"
 #include "cmpc/control/controller_factory.hpp"
+#include "cmpc/control/model_check.hpp"
 #include "cmpc/config/yaml_error.hpp"
 #include "cmpc/config/scenario_file.hpp"
 #include "cmpc/sim/simulation.hpp"
@@ -17,7 +19,7 @@ namespace {
 RobotModel true_robot(const Scenario& sc) {
   const RobotModel nominal = load_robot_model(sc.robot_path);
   const RobotOverrides& ro = sc.robot_overrides;
-  return with_actuator_limits(nominal, ro.torque_limit_Nm.value_or(nominal.joint_torque_limit_Nm),
+  return with_actuator_limits(nominal, ro.joint_torque_limit_Nm.value_or(nominal.joint_torque_limit_Nm),
                               ro.joint_velocity_limit_radps.value_or(nominal.joint_velocity_limit_radps));
 }
 
@@ -54,7 +56,9 @@ Session::Session(const Scenario& scenario, const SessionOptions& options)
       robot_(true_robot(scenario)),
       schedule_(scenario.commands, initial_command(robot_)),
       sim_(std::make_unique<sim::Simulation>(robot_, simulation_options(scenario, scenario.seed))) {
-  reset(scenario.seed);
+  reset(scenario.seed);  // builds the controller: a bad override is reported there
+  model_warnings_ = model_mismatch_warnings(
+      robot_, load_controller_config(repo_root() + "/config", scenario.controller_overrides));
 }
 
 Session::~Session() = default;

@@ -127,6 +127,8 @@ class Session {
   const RobotModel& robot() const { return robot_; }
   /// MuJoCo's warnings of this run (at most 20).
   const std::vector<std::string>& warnings() const;
+  /// The controller's model against the robot (control/model_check.hpp), found at construction.
+  const std::vector<std::string>& model_warnings() const { return model_warnings_; }
   /// The simulation itself, for the renderers (the viewer, the video) that draw its MuJoCo data.
   sim::Simulation& simulation() { return *sim_; }
 
@@ -149,6 +151,7 @@ class Session {
   bool armed_ = false;
   Vec3 operator_push_N_ = Vec3::Zero();
   double operator_push_until_s_ = -1.0;
+  std::vector<std::string> model_warnings_;
 };
 
 }  // namespace cmpc::scenario
