@@ -1,7 +1,13 @@
 // `cmpc sweep SCENARIO.yaml --runs N [--vary ...] [--jobs J] [--out DIR] [--shard i/N]` and
-// `cmpc sweep --merge DIR... [--out DIR]`: the Monte Carlo robustness sweep
+// `cmpc sweep --merge DIR... [--out DIR [--gather-runs]]`: the Monte Carlo robustness sweep
 // (src/cmpc/scenario/sweep.hpp), its progress bar, survival rate with a 95% Wilson interval,
 // worst cases and runs.csv.
+//
+// Merge rule for the merge's own output: a --merge folder that is the --out folder itself (the
+// same path, or the same folder through another spelling or a link) is skipped with a note when it
+// holds an earlier merge (its sweep.json has merged_slices), so `cmpc sweep --merge sweep/* --out
+// sweep/all` can be run again; when it is a slice the merge refuses (it would overwrite the slice).
+// --gather-runs also copies each slice's runs/<index>/ folders into the --out folder.
 #include <unistd.h>
 
 #include <chrono>
@@ -37,6 +43,7 @@ struct SweepArgs {
   long long seed = -1;
   std::vector<std::string> sets;
   std::vector<std::string> merge;
+  bool gather_runs = false;
   std::vector<double> push_window_s;
   double push_speed_mps = 1.2;
   int index = -1;
@@ -217,14 +224,97 @@ bool same_sweep(const sc::SweepMeta& a, const sc::SweepMeta& b) {
          a.spec.payload_range_kg == b.spec.payload_range_kg && a.shard_count == b.shard_count;
 }
 
+/// True when `dir` names the folder `out` (an existing folder through any spelling or link, or the
+/// same normalised path).
+bool same_folder(const std::string& dir, const std::string& out) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(dir, ec) && fs::exists(out, ec) && fs::equivalent(dir, out, ec)) return true;
+  const fs::path a = fs::weakly_canonical(dir, ec), b = fs::weakly_canonical(out, ec);
+  return !ec && a == b;
+}
+
+/// The --merge folders to read, in order. The --out folder itself is skipped (with a note on stderr)
+/// when it holds an earlier merge (sweep.json says merged_slices); when it is a slice, the merge
+/// would overwrite it: nullopt, with a message.
+std::optional<std::vector<std::string>> merge_inputs(const SweepArgs& a) {
+  std::vector<std::string> dirs;
+  for (const std::string& dir : a.merge) {
+    if (!a.out_dir.empty() && same_folder(dir, a.out_dir)) {
+      std::error_code ec;
+      if (std::filesystem::exists(dir + "/sweep.json", ec) && sc::read_sweep_meta(dir + "/sweep.json").merged_slices == 0) {
+        std::cerr << "cmpc sweep --merge: bad input: " << dir << " is a slice and the --out folder: the merge would "
+                  << "overwrite it (merge into another folder)\n";
+        return std::nullopt;
+      }
+      std::cerr << "cmpc sweep --merge: skipping " << dir << ": it is this merge's --out folder\n";
+      continue;
+    }
+    dirs.push_back(dir);
+  }
+  return dirs;
+}
+
+/// With --gather-runs: every slice has a folder DIR/runs/<index>/ per row of its runs.csv; false,
+/// with a message naming the first missing one, when not.
+bool run_folders_present(const std::vector<std::pair<std::string, int>>& sources) {
+  for (const auto& [dir, index] : sources) {
+    const std::filesystem::path from = std::filesystem::path(dir) / "runs" / std::to_string(index);
+    std::error_code ec;
+    if (!std::filesystem::is_directory(from, ec)) {
+      std::cerr << "cmpc sweep --merge: bad input: --gather-runs: " << from.string()
+                << "/ is missing (expected one folder runs/<index>/ per row of " << dir << "/runs.csv)\n";
+      return false;
+    }
+  }
+  return true;
+}
+
+/// Copies every run's folder DIR/runs/<index>/ of the slices into out/runs/<index>/ (replacing what
+/// is there); false, with a message, when a copy fails.
+bool gather_run_folders(const std::vector<std::pair<std::string, int>>& sources, const std::string& out) {
+  namespace fs = std::filesystem;
+  for (const auto& [dir, index] : sources) {
+    const fs::path from = fs::path(dir) / "runs" / std::to_string(index);
+    const fs::path to = fs::path(out) / "runs" / std::to_string(index);
+    std::error_code ec;
+    fs::remove_all(to, ec);
+    fs::create_directories(to.parent_path(), ec);
+    if (!ec) fs::copy(from, to, fs::copy_options::recursive, ec);
+    if (ec) {
+      std::cerr << "cmpc sweep --merge: cannot copy " << from.string() << " to " << to.string() << ": "
+                << ec.message() << "\n";
+      return false;
+    }
+  }
+  return true;
+}
+
 int merge_command(const SweepArgs& a) {
+  if (a.gather_runs && a.out_dir.empty()) {
+    std::cerr << "cmpc sweep --merge: bad input: --gather-runs needs --out DIR (the runs go to DIR/runs/<index>/)\n";
+    return kExitBadInput;
+  }
+  const std::optional<std::vector<std::string>> maybe_inputs = merge_inputs(a);
+  if (!maybe_inputs) return kExitBadInput;
+  const std::vector<std::string>& inputs = *maybe_inputs;
+  if (inputs.empty()) {
+    std::cerr << "cmpc sweep --merge: bad input: no slice to merge (the only --merge folder is the --out folder)\n";
+    return kExitBadInput;
+  }
   std::optional<sc::SweepMeta> first;
   std::map<int, sc::RunRecord> by_index;
-  for (const std::string& dir : a.merge) {
+  std::vector<std::pair<std::string, int>> run_sources;  // (slice folder, run index)
+  for (const std::string& dir : inputs) {
     const sc::SweepMeta meta = sc::read_sweep_meta(dir + "/sweep.json");
     if (first && !same_sweep(*first, meta)) {
-      std::cerr << "cmpc sweep --merge: bad input: " << dir << " is a slice of a different sweep than "
-                << a.merge.front() << " (scenario, --set, runs, vary, seed, ranges or shard count differ)\n";
+      const sc::SweepMeta& merged = meta.merged_slices > 0 ? meta : *first;
+      if (merged.merged_slices > 0)
+        std::cerr << "cmpc sweep --merge: bad input: " << (&merged == &meta ? dir : inputs.front())
+                  << " holds a merged sweep (a --merge --out folder), not a slice: leave it out of --merge\n";
+      else
+        std::cerr << "cmpc sweep --merge: bad input: " << dir << " is a slice of a different sweep than "
+                  << inputs.front() << " (scenario, --set, runs, vary, seed, ranges or shard count differ)\n";
       return kExitBadInput;
     }
     if (!first) first = meta;
@@ -238,22 +328,28 @@ int merge_command(const SweepArgs& a) {
         std::cerr << "cmpc sweep --merge: bad input: run " << r.variant.index << " appears twice (" << dir << ")\n";
         return kExitBadInput;
       }
+      run_sources.emplace_back(dir, r.variant.index);
     }
   }
   std::vector<sc::RunRecord> records;
   for (auto& [i, r] : by_index) records.push_back(r);
-  std::printf("cmpc sweep --merge: %zu slices of %s (vary %s, %d runs)\n", a.merge.size(), first->scenario_name.c_str(),
+  std::printf("cmpc sweep --merge: %zu slices of %s (vary %s, %d runs)\n", inputs.size(), first->scenario_name.c_str(),
               sc::vary_name(first->spec.vary).c_str(), first->spec.runs);
+  if (a.gather_runs && !run_folders_present(run_sources)) return kExitBadInput;
   if (!a.out_dir.empty()) {
     if (!make_out_dir(a.out_dir, "cmpc sweep --merge")) return kExitBadInput;
     sc::SweepMeta meta = *first;
     meta.shard_index = 0;
     meta.shard_count = 1;
+    meta.merged_slices = static_cast<int>(inputs.size());
     sc::write_sweep_meta(a.out_dir + "/sweep.json", meta);
     sc::write_runs_csv(a.out_dir + "/runs.csv", records);
+    if (a.gather_runs && !gather_run_folders(run_sources, a.out_dir)) return kExitFailed;
   }
   const int rc = report(records, first->spec.runs, a.worst, a.min_survival);
-  if (!a.out_dir.empty()) std::printf("runs: %s/runs.csv\n", a.out_dir.c_str());
+  if (!a.out_dir.empty())
+    std::printf("runs: %s/runs.csv%s\n", a.out_dir.c_str(),
+                a.gather_runs ? (" (per-run outputs in " + a.out_dir + "/runs/<index>/)").c_str() : "");
   return rc;
 }
 
@@ -297,8 +393,11 @@ void add_sweep(CLI::App& app, int* exit_code) {
   cmd->add_option("--worst", a->worst, "worst cases to print")->capture_default_str()->check(CLI::Range(0, 1000));
   cmd->add_option("--min-survival", a->min_survival, "exit 1 when the survival rate is below this fraction")
       ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--merge", a->merge, "join the slices in these --out folders (with --out: write the merged runs.csv)")
+  cmd->add_option("--merge", a->merge, "join the slices in these --out folders (with --out: write the merged runs.csv; "
+                                       "a --merge folder that is the --out folder itself is skipped)")
       ->expected(1, 100000);
+  cmd->add_flag("--gather-runs", a->gather_runs, "with --merge and --out: also copy every run's DIR/runs/<index>/ "
+                                                 "(summary.json, log.csv) into the --out folder");
   cmd->footer("Survival: completed, no fall, no divergence, no safe mode. Exit status: 0 done (and survival >= "
               "--min-survival), 1 survival too low, runs missing or failed with an error, 2 bad input.");
   cmd->callback([a, exit_code] { *exit_code = sweep_main(*a); });

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `cmpc sweep` smoke test: a tiny push sweep on two threads writes runs.csv and sweep.json and
 # prints the survival rate with its interval; two shards merge into the same runs as the whole
-# sweep; bad input exits 2 with a message.
+# sweep; the merge can be run again with its --out folder among the inputs (it is skipped) and
+# gathers the per-run folders; bad input exits 2 with a message.
 set -u
 cmpc="$1"
 out="$(mktemp -d)"
@@ -26,6 +27,34 @@ grep -q "3/3" "$out/all.err" || { echo "FAIL: no progress"; cat "$out/all.err"; 
 strip() { cut -d, -f1-23 "$1"; }
 diff <(strip "$out/all/runs.csv") <(strip "$out/merged/runs.csv") > /dev/null \
   || { echo "FAIL: merged shards differ from the whole sweep"; diff <(strip "$out/all/runs.csv") <(strip "$out/merged/runs.csv"); fail=1; }
+# the README's recipe twice: `--merge DIR/* --out DIR/all` again, with DIR/all in the glob, skips
+# DIR/all (it holds the earlier merge) and gives the same result; --gather-runs copies runs/<i>/
+mkdir -p "$out/sweep" && cp -r "$out/s1" "$out/s2" "$out/sweep/"
+for pass in 1 2; do
+  "$cmpc" sweep --merge "$out"/sweep/* --out "$out/sweep/all" --gather-runs > "$out/merge$pass.txt" 2>&1 \
+    || { echo "FAIL: merge pass $pass"; cat "$out/merge$pass.txt"; fail=1; }
+  diff <(strip "$out/all/runs.csv") <(strip "$out/sweep/all/runs.csv") > /dev/null \
+    || { echo "FAIL: merge pass $pass differs from the whole sweep"; fail=1; }
+done
+grep -q "skipping $out/sweep/all: it is this merge's --out folder" "$out/merge2.txt" \
+  || { echo "FAIL: the second merge did not skip its --out folder"; cat "$out/merge2.txt"; fail=1; }
+grep -q "2 slices" "$out/merge2.txt" || { echo "FAIL: the second merge did not merge 2 slices"; fail=1; }
+for i in 0 1 2; do
+  cmp -s "$out/all/runs/$i/log.csv" "$out/sweep/all/runs/$i/log.csv" \
+    || { echo "FAIL: --gather-runs: runs/$i/log.csv differs from the whole sweep's"; fail=1; }
+done
+# a slice that is also the --out folder is refused (the merge would overwrite it); a merged folder
+# among the slices of another merge is named as such; --gather-runs without --out; a slice without
+# its run folders
+"$cmpc" sweep --merge "$out/s1" "$out/s2" --out "$out/s1" > "$out/bad.txt" 2>&1
+[ $? -eq 2 ] && grep -q "is a slice and the --out folder" "$out/bad.txt" || { echo "FAIL: merge into a slice"; cat "$out/bad.txt"; fail=1; }
+"$cmpc" sweep --merge "$out"/sweep/* --out "$out/other-all" > "$out/bad.txt" 2>&1
+[ $? -eq 2 ] && grep -q "sweep/all holds a merged sweep" "$out/bad.txt" || { echo "FAIL: merged folder as a slice"; cat "$out/bad.txt"; fail=1; }
+"$cmpc" sweep --merge "$out/s1" "$out/s2" --gather-runs > "$out/bad.txt" 2>&1
+[ $? -eq 2 ] && grep -q -- "--gather-runs needs --out" "$out/bad.txt" || { echo "FAIL: --gather-runs without --out"; cat "$out/bad.txt"; fail=1; }
+rm -rf "$out/sweep/s2/runs/2"
+"$cmpc" sweep --merge "$out/sweep/s1" "$out/sweep/s2" --out "$out/g" --gather-runs > "$out/bad.txt" 2>&1
+[ $? -eq 2 ] && grep -q "s2/runs/2/ is missing" "$out/bad.txt" || { echo "FAIL: --gather-runs of a missing run folder"; cat "$out/bad.txt"; fail=1; }
 # a merge of slices of different sweeps, a bad --vary, a bad --shard: exit 2
 "$cmpc" sweep "${common[@]}" --seed 5 --shard 2/2 --out "$out/other" > /dev/null 2>&1
 "$cmpc" sweep --merge "$out/s1" "$out/other" > "$out/bad.txt" 2>&1

@@ -167,6 +167,39 @@ TEST(Sweep, RunsCsvRoundTripsAndRejectsGarbage) {
   std::filesystem::remove(path);
 }
 
+// sweep.json round-trips; merged_slices (written by a merge) is absent from a sweep's own
+// sweep.json and reads back as 0, so older sweep.json files still read.
+TEST(Sweep, SweepMetaRoundTripsWithAndWithoutMergedSlices) {
+  SweepMeta meta;
+  meta.scenario_file = "scenarios/stand.yaml";
+  meta.scenario_name = "stand";
+  meta.sets = {"duration_s=2.5"};
+  meta.spec.runs = 32;
+  meta.spec.vary = kVaryPush | kVaryFriction;
+  meta.spec.seed = 7;
+  meta.spec.push_window_s = Range{0.8, 1.2};
+  meta.shard_index = 2;
+  meta.shard_count = 4;
+  const std::string path = (std::filesystem::temp_directory_path() / "cmpc_sweep_test_sweep.json").string();
+  write_sweep_meta(path, meta);
+  EXPECT_FALSE(nlohmann::json::parse(std::ifstream(path)).contains("merged_slices"));
+  SweepMeta back = read_sweep_meta(path);
+  EXPECT_EQ(back.merged_slices, 0);
+  EXPECT_EQ(back.shard_index, 2);
+  EXPECT_EQ(back.shard_count, 4);
+  EXPECT_EQ(back.sets, meta.sets);
+  EXPECT_EQ(back.spec.vary, meta.spec.vary);
+  EXPECT_EQ(back.spec.push_window_s, meta.spec.push_window_s);
+  meta.shard_index = 0;
+  meta.shard_count = 1;
+  meta.merged_slices = 4;
+  write_sweep_meta(path, meta);
+  back = read_sweep_meta(path);
+  EXPECT_EQ(back.merged_slices, 4);
+  EXPECT_EQ(back.shard_count, 1);
+  std::filesystem::remove(path);
+}
+
 // A sweep without an output folder writes nothing and records what the same sweep with one
 // records (and writes in DIR/runs/<i>/summary.json).
 TEST(Sweep, RunsWithoutFilesAsWithThem) {

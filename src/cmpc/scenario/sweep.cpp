@@ -325,6 +325,7 @@ void write_sweep_meta(const std::string& path, const SweepMeta& m) {
   j["friction_range"] = m.spec.friction_range;
   j["payload_range_kg"] = m.spec.payload_range_kg;
   j["shard"] = {m.shard_index + 1, m.shard_count};
+  if (m.merged_slices > 0) j["merged_slices"] = m.merged_slices;
   std::ofstream f(path);
   f << j.dump(2) << "\n";
   if (!f) throw std::runtime_error("cannot write " + path);
@@ -351,6 +352,7 @@ SweepMeta read_sweep_meta(const std::string& path) {
     m.spec.payload_range_kg = j.at("payload_range_kg").get<Range>();
     m.shard_index = j.at("shard").at(0).get<int>() - 1;
     m.shard_count = j.at("shard").at(1).get<int>();
+    m.merged_slices = j.value("merged_slices", 0);
     return m;
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": not a sweep.json of cmpc sweep (" + e.what() + ")");

@@ -101,6 +101,7 @@ struct SweepMeta {
   std::vector<std::string> sets;   ///< --set assignments
   SweepSpec spec;
   int shard_index = 0, shard_count = 1;
+  int merged_slices = 0;           ///< 0: written by a sweep; K: by a merge of K slices (sweep.json's merged_slices)
 };
 void write_sweep_meta(const std::string& path, const SweepMeta& meta);
 SweepMeta read_sweep_meta(const std::string& path);
