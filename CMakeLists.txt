@@ -145,6 +145,12 @@ foreach(script ${CMPC_CLI_TESTS})
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
 
+# A sweep as a Slurm job array on a real single-node Slurm cluster the test starts and stops
+# itself (tools/cluster/; needs root and the Debian packages slurm-wlm and munge).
+add_test(NAME cluster.slurm_sweep COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cluster/slurm_sweep.sh $<TARGET_FILE:cmpc>
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(cluster.slurm_sweep PROPERTIES LABELS cluster TIMEOUT 400)
+
 # The closed-loop scenario suite: every scenarios/*.yaml is one test (scenarios/wip/ is not).
 file(GLOB CMPC_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.yaml)
 foreach(scenario ${CMPC_SCENARIOS})
