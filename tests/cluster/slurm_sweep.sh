@@ -86,36 +86,7 @@ grep -q "shards complete 4/4, running 0, queued 0; runs done 32/32" "$tmp/driver
 [ "$fail" -eq 0 ] || cat "$tmp/driver.txt"
 
 # the merged result equals the local sweep: runs.csv (but wall time), per-run folders, sweep.json
-"$python3" - "$tmp/local" "$tmp/cluster/all" << 'PY' || fail=1
-import csv, filecmp, json, os, sys
-local, merged = sys.argv[1:]
-wall_clock = {"mpc_overruns", "wall_time_s"}
-def rows(d):
-    with open(os.path.join(d, "runs.csv"), newline="") as f:
-        return [{k: v for k, v in r.items() if k not in wall_clock} for r in csv.DictReader(f)]
-a, b = rows(local), rows(merged)
-bad = 0
-if len(a) != 32 or len(b) != 32:
-    print(f"FAIL: runs.csv rows: local {len(a)}, merged {len(b)} (expected 32)"); bad = 1
-for ra, rb in zip(a, b):
-    if ra != rb:
-        print(f"FAIL: run {ra['index']} differs:\n  local  {ra}\n  merged {rb}"); bad = 1
-identical = 0
-for r in a:
-    for name in ("log.csv", "summary.json"):
-        pa, pb = (os.path.join(d, "runs", r["index"], name) for d in (local, merged))
-        if not os.path.exists(pb):
-            print(f"FAIL: {pb} missing"); bad = 1
-        elif name == "log.csv" and not filecmp.cmp(pa, pb, shallow=False):
-            print(f"FAIL: runs/{r['index']}/log.csv differs from the local run's"); bad = 1
-        elif name == "log.csv":
-            identical += 1
-ja, jb = (json.load(open(os.path.join(d, "sweep.json"))) for d in (local, merged))
-if jb.pop("merged_slices", None) != 4 or ja != jb:
-    print(f"FAIL: sweep.json: local {ja}, merged {jb} (+ merged_slices 4 expected)"); bad = 1
-print(f"runs.csv: {len(b)} rows equal to the local sweep's; log.csv byte-identical: {identical}/{len(a)}")
-sys.exit(bad)
-PY
+"$python3" tests/cluster/compare_sweeps.py "$tmp/local" "$tmp/cluster/all" 32 4 || fail=1
 
 # again on the same folder: nothing to submit, the same merge
 timeout 60 "$python3" tools/cluster/slurm_sweep.py --out "$tmp/cluster" --tasks 4 --cpus-per-task 1 \

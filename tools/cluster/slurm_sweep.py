@@ -38,45 +38,11 @@ import subprocess
 import sys
 import time
 
-EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
+sys.dont_write_bytecode = True   # no __pycache__ in the source tree for sweep_shards
+from sweep_shards import (EXIT_BAD_INPUT, EXIT_FAILED, EXIT_OK, Failure, array_spec, check_sweep_args, merge,
+                          missing_shards, remove_partials, shard_complete, runs_done, sweep_runs)
+
 STATE_FILE = "cluster.json"
-# options of `cmpc sweep` this tool sets itself
-RESERVED = ("--shard", "--jobs", "--out", "--merge", "--index", "--gather-runs")
-
-
-class Failure(Exception):
-    """A bad input or a Slurm command that failed: the message says which, exit 2."""
-
-
-def shard_range(runs, index, count):
-    """Runs [lo, hi) of shard `index` (0-based) of `count`: as cmpc's scenario::shard_range."""
-    return runs * index // count, runs * (index + 1) // count
-
-
-def sweep_runs(sweep_args):
-    """The --runs of the sweep (cmpc's default 10 when absent)."""
-    runs = "10"
-    for k, arg in enumerate(sweep_args):
-        if arg == "--runs" and k + 1 < len(sweep_args):
-            runs = sweep_args[k + 1]
-        elif arg.startswith("--runs="):
-            runs = arg.split("=", 1)[1]
-    try:
-        value = int(runs)
-    except ValueError:
-        value = 0
-    if value < 1:
-        raise Failure(f"the sweep's --runs '{runs}': expected a whole number >= 1")
-    return value
-
-
-def check_sweep_args(sweep_args):
-    if not sweep_args or sweep_args[0].startswith("-"):
-        raise Failure("expected the sweep after `--`: SCENARIO.yaml --runs N [cmpc sweep options]")
-    for arg in sweep_args:
-        if arg.split("=", 1)[0] in RESERVED:
-            raise Failure(f"the sweep after `--` must not contain {arg.split('=', 1)[0]}: "
-                          f"this tool sets {', '.join(RESERVED)}")
 
 
 def run(cmd, check=True):
@@ -88,41 +54,6 @@ def run(cmd, check=True):
     if check and p.returncode != 0:
         raise Failure(f"{shlex.join(cmd)} exited {p.returncode}: {p.stderr.strip()}")
     return p.returncode, p.stdout, p.stderr
-
-
-# --- the output folder -------------------------------------------------------------------------------
-
-def shard_dir(out, i):
-    return os.path.join(out, "shards", str(i))
-
-
-def shard_complete(out, i, runs, tasks):
-    """True when DIR/shards/i/ holds sweep.json and a runs.csv with every run of shard i."""
-    d = shard_dir(out, i)
-    if not os.path.isfile(os.path.join(d, "sweep.json")):
-        return False
-    try:
-        with open(os.path.join(d, "runs.csv"), encoding="utf-8") as f:
-            rows = sum(1 for line in f if line.strip()) - 1
-    except OSError:
-        return False
-    lo, hi = shard_range(runs, i - 1, tasks)
-    return rows == hi - lo
-
-
-def runs_done(out, runs, tasks):
-    """Runs finished so far: complete shards, plus the run folders of shards in progress."""
-    done = 0
-    for i in range(1, tasks + 1):
-        if shard_complete(out, i, runs, tasks):
-            lo, hi = shard_range(runs, i - 1, tasks)
-            done += hi - lo
-    shards = os.path.join(out, "shards")
-    for name in os.listdir(shards) if os.path.isdir(shards) else []:
-        if name.startswith(".") and name.endswith(".partial"):
-            runs_dir = os.path.join(shards, name, "runs")
-            done += len(os.listdir(runs_dir)) if os.path.isdir(runs_dir) else 0
-    return min(done, runs)
 
 
 def task_script(state):
@@ -171,18 +102,6 @@ def save_state(state):
 
 # --- Slurm -------------------------------------------------------------------------------------------
 
-def array_spec(indices):
-    """[1, 2, 3, 5] -> '1-3,5'."""
-    parts, k = [], 0
-    while k < len(indices):
-        j = k
-        while j + 1 < len(indices) and indices[j + 1] == indices[j] + 1:
-            j += 1
-        parts.append(str(indices[k]) if j == k else f"{indices[k]}-{indices[j]}")
-        k = j + 1
-    return ",".join(parts)
-
-
 def sbatch_command(state, opts, indices):
     out = state["out"]
     array = array_spec(indices) + (f"%{opts.max_running}" if opts.max_running else "")
@@ -198,11 +117,7 @@ def sbatch_command(state, opts, indices):
 
 
 def submit(state, opts, indices):
-    # what dead tasks of these shards left behind (their logs stay in logs/)
-    shards = os.path.join(opts.out, "shards")
-    for name in os.listdir(shards):
-        if name.endswith(".partial") and name.split(".")[1].isdigit() and int(name.split(".")[1]) in indices:
-            shutil.rmtree(os.path.join(shards, name), ignore_errors=True)
+    remove_partials(opts.out, indices)   # what dead tasks of these shards left (their logs stay in logs/)
     _, stdout, _ = run(sbatch_command(state, opts, indices))
     job = stdout.strip().split(";")[0]   # --parsable: "JOBID" or "JOBID;CLUSTER"
     if not job.isdigit():
@@ -303,10 +218,6 @@ def prepare(opts, sweep_args):
     return state
 
 
-def missing_shards(opts, state, runs):
-    return [i for i in range(1, state["tasks"] + 1) if not shard_complete(opts.out, i, runs, state["tasks"])]
-
-
 def explain(opts, job, missing):
     """Prints why the shards of `job` in `missing` did not complete."""
     outcomes = task_outcomes(job)
@@ -318,17 +229,6 @@ def explain(opts, job, missing):
                 lines = [x.rstrip() for x in f if x.strip()]
             tail = f"; log {log}: {lines[-1] if lines else '(empty)'}"
         print(f"  shard {i}: {outcomes.get(i, 'no Slurm record')}{tail}", flush=True)
-
-
-def merge(opts, state):
-    cmd = [state["cmpc"], "sweep", "--merge"] + [shard_dir(opts.out, i) for i in range(1, state["tasks"] + 1)]
-    cmd += ["--out", os.path.join(opts.out, "all")]
-    if opts.gather_runs:
-        cmd.append("--gather-runs")
-    if opts.min_survival is not None:
-        cmd += ["--min-survival", str(opts.min_survival)]
-    print("merging: " + shlex.join(cmd), flush=True)
-    return subprocess.run(cmd).returncode
 
 
 def main_with(opts, sweep_args):
@@ -348,7 +248,7 @@ def main_with(opts, sweep_args):
         wait_for(job, state, opts, runs)
     attempts = 0
     while True:
-        missing = missing_shards(opts, state, runs)
+        missing = missing_shards(opts.out, runs, state["tasks"])
         if not missing:
             break
         if state["submissions"] and attempts > 0:
@@ -365,7 +265,7 @@ def main_with(opts, sweep_args):
         wait_for(job, state, opts, runs)
         attempts += 1
     print(f"all {state['tasks']} shards complete ({runs} runs)", flush=True)
-    return merge(opts, state)
+    return merge(state["cmpc"], opts.out, state["tasks"], opts.gather_runs, opts.min_survival)
 
 
 def parse(argv):
@@ -416,8 +316,8 @@ def main(argv):
         print(f"slurm_sweep.py: {e}", file=sys.stderr)
         return EXIT_BAD_INPUT
     except KeyboardInterrupt:
-        print(f"\nslurm_sweep.py: interrupted; submitted jobs keep running (scancel them, or run the same "
-              f"command again to wait for them and merge)", file=sys.stderr)
+        print("\nslurm_sweep.py: interrupted; submitted jobs keep running (scancel them, or run the same "
+              "command again to wait for them and merge)", file=sys.stderr)
         return EXIT_FAILED
 
 
