@@ -150,6 +150,10 @@ endforeach()
 add_test(NAME cluster.slurm_sweep COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cluster/slurm_sweep.sh $<TARGET_FILE:cmpc>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(cluster.slurm_sweep PROPERTIES LABELS cluster TIMEOUT 400)
+# The same on a local Dask cluster (dask scheduler, dask worker; Debian's python3-distributed).
+add_test(NAME cluster.dask_sweep COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cluster/dask_sweep.sh $<TARGET_FILE:cmpc>
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(cluster.dask_sweep PROPERTIES LABELS cluster TIMEOUT 300)
 
 # The closed-loop scenario suite: every scenarios/*.yaml is one test (scenarios/wip/ is not).
 file(GLOB CMPC_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.yaml)
