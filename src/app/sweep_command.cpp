@@ -394,7 +394,7 @@ void add_sweep(CLI::App& app, int* exit_code) {
   cmd->add_option("--min-survival", a->min_survival, "exit 1 when the survival rate is below this fraction")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--merge", a->merge, "join the slices in these --out folders (with --out: write the merged runs.csv; "
-                                       "a --merge folder that is the --out folder itself is skipped)")
+                                       "a --merge folder that is the --out folder itself is skipped when it holds an earlier merge)")
       ->expected(1, 100000);
   cmd->add_flag("--gather-runs", a->gather_runs, "with --merge and --out: also copy every run's DIR/runs/<index>/ "
                                                  "(summary.json, log.csv) into the --out folder");

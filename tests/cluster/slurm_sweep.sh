@@ -7,7 +7,8 @@
 #     and the per-run folders byte-identical, sweep.json the same sweep;
 #   - array task 3 is killed (SIGKILL to its cmpc process, as the OOM killer would): the tool
 #     reports it, resubmits that shard alone, and the result is complete;
-#   - run again on the same folder, it submits nothing and merges the same result.
+#   - run again on the same folder, it submits nothing and merges the same result;
+#   - a sweep cmpc refuses (bad input, exit 2 in every task) is reported and not resubmitted.
 # The daemons are stopped by their own PIDs, also when the test fails (trap). Without root or the
 # packages slurm-wlm and munge the test FAILS: CI installs them (Makefile DEBIAN_PACKAGES).
 set -u
@@ -102,5 +103,10 @@ submissions="$("$python3" -c 'import json,sys; print(len(json.load(open(sys.argv
 "$python3" tools/cluster/slurm_sweep.py --out "$tmp/x" --tasks 4 --cmpc "$cmpc" -- "${sweep[@]}" --jobs 2 \
   > "$tmp/bad.txt" 2>&1
 [ $? -eq 2 ] && grep -q -- "must not contain --jobs" "$tmp/bad.txt" || { echo "FAIL: --jobs in the sweep"; cat "$tmp/bad.txt"; fail=1; }
+# a sweep cmpc refuses (an unknown --set key) fails in every task with exit 2: reported, not resubmitted
+timeout 60 "$python3" tools/cluster/slurm_sweep.py --out "$tmp/badset" --tasks 2 --cmpc "$cmpc" --poll-s 0.2 \
+  -- scenarios/stand.yaml --runs 2 --set nosuch=1 > "$tmp/bad.txt" 2>&1
+[ $? -eq 2 ] && grep -q "not resubmitting" "$tmp/bad.txt" && grep -q "unknown key" "$tmp/bad.txt" \
+  && [ "$(grep -c "^submitted" "$tmp/bad.txt")" -eq 1 ] || { echo "FAIL: a bad --set in every task"; cat "$tmp/bad.txt"; fail=1; }
 [ "$fail" -eq 0 ] && echo "cluster.slurm_sweep: OK (task 3 killed, resubmitted; merged result equals the local sweep)"
 exit "$fail"

@@ -19,7 +19,8 @@ printed. Running it again on the same DIR submits only the missing shards; DIR/d
 the sweep, and a different sweep in the same DIR is refused.
 
 Exit status: 0 merged, complete (and survival >= --min-survival); 1 shards still missing, or the
-merge's exit 1; 2 bad input, or no scheduler / workers.
+merge's exit 1; 2 bad input (here, or cmpc's in every failed shard: not resubmitted), or no
+scheduler / workers.
 """
 import argparse
 import json
@@ -131,10 +132,13 @@ def main_with(opts, sweep_args):
                     print(f"resubmitting shards {array_spec(missing)} (resubmission {attempt} of {opts.resubmits})",
                           flush=True)
                 remove_partials(opts.out, missing)
-                run_shards(client, state, opts, missing, attempt)
+                failed = run_shards(client, state, opts, missing, attempt)
                 missing = missing_shards(opts.out, runs, opts.tasks)
                 if not missing:
                     break
+                if all(failed.get(i, "").startswith("exit 2 ") or failed.get(i) == "exit 2" for i in missing):
+                    print("every missing shard ended with cmpc's exit 2 (bad input): not resubmitting", flush=True)
+                    return EXIT_BAD_INPUT
             if missing:
                 print(f"giving up after {opts.resubmits} resubmission(s): shards {array_spec(missing)} missing; "
                       f"run the same command again to resubmit them", flush=True)

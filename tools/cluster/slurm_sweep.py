@@ -25,9 +25,11 @@ report. Running the same command again on the same DIR resumes: it waits for a s
 is still queued or running, submits only the shards that are missing, and merges. DIR/cluster.json
 records the sweep and every submission; a different sweep in the same DIR is refused.
 
+Shards that all end with cmpc's exit 2 (bad input, e.g. a wrong --set) are not resubmitted.
+
 Exit status: 0 merged, complete (and survival >= --min-survival); 1 shards still missing after
 the resubmissions, or the merge's exit 1 (survival too low, a run failed with an error); 2 bad
-input or a Slurm command that failed.
+input (here, or cmpc's in every failed task) or a Slurm command that failed.
 """
 import argparse
 import json
@@ -219,16 +221,18 @@ def prepare(opts, sweep_args):
 
 
 def explain(opts, job, missing):
-    """Prints why the shards of `job` in `missing` did not complete."""
+    """Prints why the shards of `job` in `missing` did not complete; returns their Slurm outcomes."""
     outcomes = task_outcomes(job)
     for i in missing:
         log = os.path.join(opts.out, "logs", f"{job}_{i}.out")
         tail = ""
         if os.path.exists(log):
-            with open(log, encoding="utf-8", errors="replace") as f:
-                lines = [x.rstrip() for x in f if x.strip()]
-            tail = f"; log {log}: {lines[-1] if lines else '(empty)'}"
+            with open(log, encoding="utf-8", errors="replace") as f:   # the last line of cmpc (not of task.sh)
+                lines = [x.rstrip() for x in f if x.strip() and not x.startswith(f"shard {i}: cmpc sweep exited")]
+            last = lines[-1] if lines else "(empty)"
+            tail = f"; log {log}: {last[:200]}{'...' if len(last) > 200 else ''}"
         print(f"  shard {i}: {outcomes.get(i, 'no Slurm record')}{tail}", flush=True)
+    return outcomes
 
 
 def main_with(opts, sweep_args):
@@ -254,7 +258,11 @@ def main_with(opts, sweep_args):
         if state["submissions"] and attempts > 0:
             job = state["submissions"][-1]["job"]
             print(f"job array {job}: {len(missing)} shard(s) did not complete:", flush=True)
-            explain(opts, job, missing)
+            outcomes = explain(opts, job, missing)
+            if all(outcomes.get(i, "").endswith("exit 2:0") for i in missing):   # cmpc's bad input: would fail again
+                print("every missing shard ended with cmpc's exit 2 (bad input; see the logs): not resubmitting",
+                      flush=True)
+                return EXIT_BAD_INPUT
         if attempts > opts.resubmits:
             print(f"giving up after {opts.resubmits} resubmission(s): shards {array_spec(missing)} missing; "
                   f"run the same command again to resubmit them", flush=True)
