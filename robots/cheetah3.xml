@@ -8,11 +8,12 @@
 <geom contype="0" conaffinity="0" condim="3"/>
 <default class="visual"><geom group="1" rgba="0.7 0.2 0.2 1"/></default>
 <default class="robot_collision"><geom contype="1" conaffinity="0" group="2" rgba="0.1 0.1 0.1 1"/></default>
-<default class="terrain"><geom contype="1" conaffinity="1" group="0" friction="0.8 0.005 0.0001" rgba="0.55 0.6 0.65 1"/></default>
+<default class="terrain"><geom contype="1" conaffinity="1" group="0" friction="0.8 0.005 0.0001" rgba="0.36 0.38 0.41 1" material="terrain"/></default>
 </default>
 <asset>
 <texture name="grid" type="2d" builtin="checker" rgb1="0.35 0.4 0.45" rgb2="0.45 0.5 0.55" width="512" height="512"/>
 <material name="grid" texture="grid" texrepeat="1 1" texuniform="true"/>
+<material name="terrain" specular="0.05" shininess="0.1"/>
 </asset>
 <worldbody>
 <light name="sun" pos="0 0 5" dir="0 0 -1" directional="true"/>

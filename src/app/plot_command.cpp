@@ -75,12 +75,19 @@ int write_plots(const std::string& dir, const PlotOptions& o) {
   if (!o.out_dir.empty()) args.insert(args.end(), {"--out", o.out_dir});
   if (o.torque_limit_Nm) args.insert(args.end(), {"--torque-limit", number(*o.torque_limit_Nm)});
   if (o.speed_limit_radps) args.insert(args.end(), {"--speed-limit", number(*o.speed_limit_radps)});
+  args.insert(args.end(), {"--format", o.format.empty() ? std::string("png") : o.format});
   if (o.quiet) args.push_back("--quiet");
   const int rc = run_program(args);
   if (rc == 0) return kExitOk;
   if (rc == 2) return kExitBadInput;  // the plotter named the problem
   if (rc < 0) std::cerr << "cmpc plot: cannot run " << python << " " << script << "\n";
   return kExitFailed;
+}
+
+void add_run_viz_options(CLI::App* command, RunVizOptions& o) {
+  command->add_option("--format", o.plot_format, "file format of the --plots figures: png (default), pdf or svg")
+      ->check(CLI::IsMember({"png", "pdf", "svg"}));
+  command->add_flag("--no-overlay{false}", o.video_overlay, "--video without the status text in the corner");
 }
 
 namespace {
@@ -92,16 +99,19 @@ void add_plot_command(CLI::App& app, int* exit_code) {
     double torque = 0, speed = 0;
   };
   auto a = std::make_shared<Args>();
-  CLI::App* plot = app.add_subcommand("plot", "PNG figures of a run from DIR/log.csv and DIR/summary.json");
+  CLI::App* plot = app.add_subcommand("plot", "Figures of a run from DIR/log.csv, DIR/summary.json, DIR/mpc_times.csv");
   plot->add_option("dir", a->dir, "a run's output folder (e.g. out/demo)")->required();
-  plot->add_option("--out", a->options.out_dir, "where the PNGs go (default DIR/plots)");
+  plot->add_option("--out", a->options.out_dir, "where the figures go (default DIR/plots)");
+  plot->add_option("--format", a->options.format, "file format: png (default), pdf or svg")
+      ->check(CLI::IsMember({"png", "pdf", "svg"}));
   plot->add_option("--torque-limit", a->torque, "joint torque limit to draw [N m] (default: summary.json, "
                                                  "else robots/cheetah3.yaml)")->check(kPositive);
   plot->add_option("--speed-limit", a->speed, "joint speed limit to draw [rad/s] (default: summary.json, "
                                                "else robots/cheetah3.yaml)")->check(kPositive);
   plot->footer(
-      "Figures (DIR/plots/): velocity.png (paper Fig. 10), orientation.png (Figs. 6, 7), forces.png (Fig. 9),\n"
-      "joints.png (Fig. 8), yaw_rate.png (Fig. 5), mpc_solve_times.png (Fig. 4), path.png.\n"
+      "Figures (DIR/plots/, docs/visualisation.md): velocity (paper Fig. 10), orientation (Figs. 6, 7),\n"
+      "height (trunk and terrain), estimation_error (estimate - truth), forces (Fig. 9), joints (Fig. 8),\n"
+      "yaw_rate (Fig. 5), mpc_solve_times (Fig. 4), path; e.g. velocity.png. Pushes are marked on each.\n"
       "Drawn by tools/plot.py with /usr/bin/python3 (Debian's python3-matplotlib; CMPC_PYTHON overrides).\n"
       "Exit status: 0 written, 1 the plotter failed, 2 missing or malformed log.");
   plot->callback([a, exit_code] {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -30,7 +31,9 @@ namespace cmpc::app {
 namespace {
 
 constexpr double kLogPeriod_s = 0.02;            ///< --log rows every 20 ms of simulated time
-constexpr double kMaxSimPerFrame_s = 0.05;        ///< slower machines run in slow motion
+/// At most this much simulated time per frame (x --speed): a frame slower than 10 fps puts the
+/// simulation behind real time (slow motion) and the render governor lowers the drawing's cost.
+constexpr double kMaxSimPerFrame_s = 0.1;
 constexpr double kPushForce_N = 300.0, kPushDuration_s = 0.1;
 
 struct ViewArgs {
@@ -40,6 +43,7 @@ struct ViewArgs {
   std::string size = "1280x720";
   int msaa = 4;
   double speed = 1.0;     ///< simulated seconds per wall second
+  std::string quality = "auto";  ///< auto (the governor) or a fixed level 0..4
 };
 
 /// The scenario used without a file: stand up on flat ground, then wait for the operator.
@@ -132,6 +136,15 @@ int view(const ViewArgs& a) {
     return kExitBadInput;
   }
   vo.msaa_samples = a.msaa;
+  int fixed_level = -1;  // -1: the governor chooses
+  if (a.quality != "auto") {
+    if (a.quality.size() != 1 || a.quality[0] < '0' || a.quality[0] >= '0' + sim::kRenderLevels) {
+      std::cerr << "cmpc view: bad input: --quality " << a.quality << ": expected auto or a level 0 to "
+                << sim::kRenderLevels - 1 << "\n";
+      return kExitBadInput;
+    }
+    fixed_level = a.quality[0] - '0';
+  }
   vo.title = "cmpc view: " + sc.name;
   try {
     ViewLog log(a.log);
@@ -146,6 +159,12 @@ int view(const ViewArgs& a) {
     const auto wall_start = std::chrono::steady_clock::now();
     auto wall_now = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
     double last_wall = wall_now(), next_log_s = 0.0, last_mpc_us = 0.0;
+    double wall_at_reset = last_wall, lag_s = 0.0, last_draw_s = 0.0;
+    bool was_reset = false;
+    sim::RenderGovernor::Params gp;
+    gp.target_rtf = a.speed;
+    gp.start_level = std::max(fixed_level, 0);
+    sim::RenderGovernor governor(gp);
     std::string events;
     auto log_row = [&](double wall_s, const std::string& event) {
       log.row(session, last_mpc_us, teleop.command(), wall_s, teleop.paused(), teleop.engaged(), event);
@@ -172,15 +191,23 @@ int view(const ViewArgs& a) {
         teleop = Teleop(session.scheduled_command());
         next_log_s = 0.0;
         last_mpc_us = 0.0;
+        wall_at_reset = wall_now();  // the exit line counts from here
+        was_reset = true;
+        lag_s = 0.0;
       }
       if (req.push) session.push(session.last_tick().truth.R_body_to_world * Vec3(0.0, kPushForce_N, 0.0), kPushDuration_s);
-      // advance the simulation by the wall time since the last frame (capped: slow motion)
+      // advance the simulation by the wall time since the last frame (capped: slow motion); the
+      // fraction of a tick left over is carried to the next frame
       const double now = wall_now();
-      const double sim_budget = std::min(kMaxSimPerFrame_s, (now - last_wall) * a.speed);
+      const double frame_wall_s = now - last_wall;
       last_wall = now;
+      const double sim_before_s = session.time_s();
       const bool diverged = session.status() == scenario::StepStatus::kDiverged;
-      if (!teleop.paused() && !diverged) {
-        const long ticks = std::lround(sim_budget / sim::kTickPeriod_s);
+      const bool running = !teleop.paused() && !diverged && session.status() == scenario::StepStatus::kOk;
+      if (running) {
+        lag_s = std::min(lag_s + frame_wall_s * a.speed, kMaxSimPerFrame_s * a.speed);
+        const long ticks = static_cast<long>(std::floor(lag_s / sim::kTickPeriod_s + 1e-9));
+        lag_s -= static_cast<double>(ticks) * sim::kTickPeriod_s;
         for (long i = 0; i < ticks; ++i) {
           teleop.follow(session.scheduled_command());
           const scenario::StepStatus status = session.step(teleop.command());
@@ -193,24 +220,47 @@ int view(const ViewArgs& a) {
             if (due) next_log_s += kLogPeriod_s;
           }
         }
-      } else if (!events.empty()) {
-        log_row(now, events);
-        events.clear();
+      } else {
+        lag_s = 0.0;
+        if (!events.empty()) {
+          log_row(now, events);
+          events.clear();
+        }
       }
+      // the previous frame's drawing is part of this frame's wall time
+      if (!req.reset) governor.frame(frame_wall_s, session.time_s() - sim_before_s, last_draw_s, running);
+      const int level = fixed_level >= 0 ? fixed_level : governor.level();
       const scenario::TickSample& k = session.last_tick();
-      sim::status_overlay(session.time_s(), teleop.command(), k.truth, k.telemetry, last_mpc_us, labels, values);
+      sim::OverlayInputs in;
+      in.t_s = session.time_s();
+      in.height_above_terrain_m = k.height_above_terrain_m;
+      in.last_mpc_solve_us = last_mpc_us;
+      in.realtime_factor = governor.realtime_factor();
+      sim::status_overlay(in, teleop.command(), k.truth, k.telemetry, labels, values);
       std::string bottom = teleop.paused() ? "PAUSED (Space resumes)" : "";
       if (session.status() == scenario::StepStatus::kDiverged) bottom = "the simulation diverged: Backspace resets";
       else if (session.fall().fell) bottom = "fallen (" + std::string(session.fall().reason) + "): Backspace resets";
       if (!teleop.engaged()) bottom += std::string(bottom.empty() ? "" : "   ") + "playing the scenario's commands";
+      if (level > 0)
+        bottom += std::string(bottom.empty() ? "" : "   ") + "render: " + sim::render_quality_name(level) +
+                  (fixed_level >= 0 ? "" : " (to keep up)");
       if (!show_help) bottom += std::string(bottom.empty() ? "" : "   ") + "H: keys";
+      const double draw_start = wall_now();
       viewer.draw(simulation.model(), simulation.data(), &k.telemetry, labels, values, show_help ? help_keys : "",
-                  help_what, bottom);
+                  help_what, bottom, level);
+      last_draw_s = wall_now() - draw_start;
       if (a.duration_s > 0 && session.time_s() >= a.duration_s) break;
       viewer.pace();
     }
     log_row(wall_now(), "end");
-    std::cout << "cmpc view: " << session.time_s() << " s simulated in " << wall_now() << " s\n";
+    const double wall_s = wall_now() - wall_at_reset;  // since the start or the last reset
+    std::cout << std::fixed << std::setprecision(2) << "cmpc view: " << session.time_s() << " s simulated in "
+              << wall_s << " s (" << (wall_s > 0 ? session.time_s() / wall_s : 0.0) << "x real time"
+              << (was_reset ? ", since the last reset" : "") << "); render time per level:";
+    const auto& at = governor.time_at_level_s();
+    for (int i = 0; i < sim::kRenderLevels; ++i)
+      if (at[i] > 0) std::cout << " " << sim::render_quality_name(i) << " " << std::setprecision(1) << at[i] << " s";
+    std::cout << "\n";
     return kExitOk;
   } catch (const YamlError& e) {
     std::cerr << "cmpc view: bad input: " << e.what() << "\n";
@@ -230,8 +280,12 @@ void add_view_command(CLI::App& app, int* exit_code) {
   v->add_option("--duration", a->duration_s, "quit after S seconds of simulated time (default: never)")
       ->check(kNonNegative);
   v->add_option("--size", a->size, "window size WxH (default 1280x720)");
-  v->add_option("--msaa", a->msaa, "multisampling samples (default 4; 0 is faster on a software renderer)")
+  v->add_option("--msaa", a->msaa, "multisampling samples at full quality (default 4; 0 is faster on a software "
+                                   "renderer)")
       ->check(CLI::Range(0, 16));
+  v->add_option("--quality", a->quality, "render quality: auto (default: lowered when the viewer falls behind "
+                                         "real time, raised again when it has room) or a fixed level 0 full, 1 no "
+                                         "MSAA, 2 no shadows, 3 70% resolution, 4 50% resolution");
   v->add_option("--speed", a->speed, "simulated seconds per wall-clock second (default 1: real time)")
       ->check(CLI::Range(0.05, 10.0));
   v->footer("Keys:\n" + key_help_text() + "Gamepad (GLFW's standard mapping, first connected):\n" +

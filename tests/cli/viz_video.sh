@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `cmpc run --video`: off-screen (no display, no GPU), 30 fps; ffprobe finds the frame count and
 # duration of the run (3 s -> 90 frames); the frames are not blank; OSMesa works as well as EGL;
-# no ffmpeg or a bad size is a clear error.
+# no ffmpeg or a bad size is a clear error; a video into a folder that does not exist creates it
+# (a file in the way is a clear error before any simulation); the log is the same with a video.
 set -u
 cmpc="$1"
 out="$(mktemp -d)"
@@ -48,6 +49,38 @@ grep -q "osmesa" "$out/osm.err" || { echo "FAIL: CMPC_GL_BACKEND=osmesa did not 
 read -r frames width height rate duration <<< "$(probe "$out/osm.mp4")"
 [ "$frames" = 30 ] || { echo "FAIL: OSMesa: $frames frames in 1 s, expected 30"; fail=1; }
 
+# a folder that does not exist is created, as --out does; the log does not change with a video
+"$cmpc" "${run_args[@]}" --set duration_s=1 --out "$out/novideo" > /dev/null 2>&1
+env -u DISPLAY "$cmpc" "${run_args[@]}" --set duration_s=1 --out "$out/newdir" --video "$out/new/sub/v.mp4" \
+  > "$out/newdir.txt" 2> "$out/newdir.err"
+rc=$?
+[ "$rc" -eq 0 ] || { echo "FAIL: --video into a new folder exit $rc"; cat "$out/newdir.txt" "$out/newdir.err"; fail=1; }
+[ -s "$out/new/sub/v.mp4" ] || { echo "FAIL: no video in the new folder"; fail=1; }
+grep -q "PASSED\|passed" "$out/newdir.txt" || { echo "FAIL: no summary after --video into a new folder"; cat "$out/newdir.txt"; fail=1; }
+grep -qi "broken pipe" "$out/newdir.err" && { echo "FAIL: broken pipe"; cat "$out/newdir.err"; fail=1; }
+cmp -s "$out/novideo/log.csv" "$out/newdir/log.csv" || { echo "FAIL: log.csv differs with --video"; fail=1; }
+touch "$out/afile"
+"$cmpc" "${run_args[@]}" --set duration_s=1 --out "$out/blocked" --video "$out/afile/v.mp4" > /dev/null 2> "$out/blocked.err"
+rc=$?
+[ "$rc" -eq 1 ] || { echo "FAIL: --video under a file exit $rc, expected 1"; fail=1; }
+grep -q "cannot create the folder .*afile" "$out/blocked.err" || { echo "FAIL: no clear message for a folder in the way"; cat "$out/blocked.err"; fail=1; }
+[ ! -e "$out/blocked/log.csv" ] || { echo "FAIL: ran the scenario although the video folder could not be made"; fail=1; }
+
+# --no-overlay (once `cmpc run` has it): the top-left corner of a frame loses the text
+if "$cmpc" run --help | grep -q -- "--no-overlay"; then
+  for o in with without; do
+    flag=""; [ "$o" = without ] && flag="--no-overlay"
+    env -u DISPLAY "$cmpc" "${run_args[@]}" --set duration_s=0.5 --out "$out/ov-$o" --video "$out/ov-$o.mp4" $flag \
+      > /dev/null 2>&1 || { echo "FAIL: --video $flag"; fail=1; }
+    ffmpeg -v error -y -ss 0.4 -i "$out/ov-$o.mp4" -frames:v 1 "$out/ov-$o.png"
+  done
+  /usr/bin/python3 -c "
+import sys, matplotlib.image as m
+a, b = m.imread(sys.argv[1])[:60, :160, :3], m.imread(sys.argv[2])[:60, :160, :3]
+sys.exit(0 if abs(a - b).mean() > 0.01 else 1)" "$out/ov-with.png" "$out/ov-without.png" \
+    || { echo "FAIL: --no-overlay did not remove the overlay"; fail=1; }
+fi
+
 # no ffmpeg on PATH: exit 1 before simulating, with a message that says so
 PATH=/nonexistent "$cmpc" "${run_args[@]}" --set duration_s=1 --out "$out/noff" --video "$out/no.mp4" \
   > /dev/null 2> "$out/noff.err"
@@ -59,5 +92,6 @@ grep -q "ffmpeg is not on PATH" "$out/noff.err" || { echo "FAIL: no clear messag
 rc=$?
 [ "$rc" -eq 2 ] || { echo "FAIL: odd --video-size exit $rc, expected 2"; fail=1; }
 
-[ "$fail" -eq 0 ] && echo "90 frames, 3.0 s, 30 fps, 320x240 (EGL); 30 frames with OSMesa; clear errors"
+[ "$fail" -eq 0 ] && echo "90 frames, 3.0 s, 30 fps, 320x240 (EGL); 30 frames with OSMesa; new folders made;" \
+  "the log unchanged by the video; clear errors"
 exit "$fail"

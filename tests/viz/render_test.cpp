@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "cmpc/config/robot_file.hpp"
 #include "cmpc/config/scenario_file.hpp"
 #include "cmpc/sim/simulation.hpp"
@@ -48,9 +50,12 @@ TEST(Render, PlanGeomsAreAddedToTheScene) {
   }
   EXPECT_EQ(arrows, 3);  // feet in stance only
   EXPECT_EQ(discs, 4);   // every planned foothold
-  // an arrow is force_scale long per newton: |f| = 110.45 N -> 0.11 m
+  // an arrow is force_scale long per newton: |f| = 110.45 N -> 0.28 m at the default 1/400 m/N,
+  // long enough to stand out of a leg (about 0.3 m from hip to knee)
   const mjvGeom& g = scene.geoms[before];
-  EXPECT_NEAR(g.size[2], 110.45 / 1000.0, 2e-3);
+  EXPECT_NEAR(g.size[2], 110.45 / 400.0, 2e-3);
+  EXPECT_GT(g.size[2], 0.25);
+  EXPECT_NEAR(g.size[0], DrawOptions{}.force_arrow_width_m, 1e-6);
   DrawOptions none;
   none.forces = none.footholds = false;
   const int n = scene.ngeom;
@@ -85,6 +90,32 @@ TEST(Render, OffscreenFrameOfTheRobotIsNotBlank) {
   std::size_t differing = 0;
   for (std::size_t i = 0; i < rgb.size(); ++i) differing += rgb[i] != bare[i];
   EXPECT_GT(differing, 300u);
+}
+
+TEST(Render, OverlaysShowTheHeightAboveTheTerrainAndTheRealTimeFactor) {
+  ControllerTelemetry tel = all_feet_pushing();
+  tel.gait = GaitId::kTrot;
+  BodyState truth;
+  truth.p_world_m = Vec3(1.0, 0.0, 0.85);  // on a 0.40 m step: 0.45 m above it
+  OverlayInputs in;
+  in.t_s = 2.0;
+  in.height_above_terrain_m = 0.45;
+  in.realtime_factor = 0.93;
+  std::string labels, values;
+  status_overlay(in, OperatorCommand{}, truth, tel, labels, values);
+  EXPECT_NE(values.find("0.45 m"), std::string::npos) << values;
+  EXPECT_EQ(values.find("0.85 m"), std::string::npos) << values;
+  EXPECT_NE(values.find("0.93x real time"), std::string::npos) << values;
+  EXPECT_NE(labels.find("height above terrain"), std::string::npos);
+  in.realtime_factor = -1.0;  // not measured (yet): not shown
+  status_overlay(in, OperatorCommand{}, truth, tel, labels, values);
+  EXPECT_EQ(values.find("real time"), std::string::npos);
+  // the video's overlay: four lines, with the same height
+  video_overlay(in, OperatorCommand{}, truth, tel, labels, values);
+  EXPECT_NE(values.find("0.45 m"), std::string::npos) << values;
+  EXPECT_NE(values.find("trot"), std::string::npos);
+  EXPECT_EQ(std::count(values.begin(), values.end(), '\n'), 3) << values;
+  EXPECT_EQ(std::count(labels.begin(), labels.end(), '\n'), 3) << labels;
 }
 
 TEST(Render, StatusOverlayNamesGaitVelocityAndContacts) {

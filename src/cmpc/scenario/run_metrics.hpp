@@ -13,6 +13,7 @@
 
 #include "cmpc/control/controller_factory.hpp"
 #include "cmpc/control/io.hpp"
+#include "cmpc/scenario/scenario.hpp"
 
 namespace cmpc::scenario {
 
@@ -91,6 +92,7 @@ struct RunMetrics {
   std::vector<std::string> warnings;  ///< MuJoCo's
   std::vector<std::string> model_warnings;  ///< the controller's model against the robot (control/model_check.hpp)
   double joint_torque_limit_Nm = 0.0, joint_velocity_limit_radps = 0.0;  ///< the true robot's
+  std::vector<Disturbance> disturbances;  ///< the scenario's pushes (for the plots)
 };
 
 }  // namespace cmpc::scenario

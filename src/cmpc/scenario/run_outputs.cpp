@@ -118,6 +118,11 @@ nlohmann::ordered_json summary_json(const RunMetrics& m) {
   j["model_warnings"] = m.model_warnings;
   j["limits"] = {{"joint_torque_limit_Nm", m.joint_torque_limit_Nm},
                  {"joint_velocity_limit_radps", m.joint_velocity_limit_radps}};  // for the plots
+  j["disturbances"] = nlohmann::json::array();  // the pushes, for the plots
+  for (const Disturbance& d : m.disturbances)
+    j["disturbances"].push_back({{"t_s", d.t_s}, {"duration_s", d.duration_s},
+                                 {"force_N", {d.force_N.x(), d.force_N.y(), d.force_N.z()}},
+                                 {"frame", d.force_in_body_frame ? "body" : "world"}});
   return j;
 }
 

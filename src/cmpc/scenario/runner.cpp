@@ -266,6 +266,7 @@ RunResult run_scenario(const Scenario& sc_in, const RunOptions& opt) {
   m.model_warnings = session.model_warnings();
   m.joint_torque_limit_Nm = session.robot().joint_torque_limit_Nm;
   m.joint_velocity_limit_radps = session.robot().joint_velocity_limit_radps;
+  m.disturbances = sc.disturbances;
   return r;
 }
 

@@ -5,13 +5,26 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "cmpc/sim/simulation.hpp"
 
 namespace cmpc::scenario {
 
+const std::string& make_video_folder(const std::string& video_path) {
+  namespace fs = std::filesystem;
+  const fs::path folder = fs::path(video_path).parent_path();
+  std::error_code ec;
+  if (folder.empty() || fs::is_directory(folder, ec)) return video_path;
+  fs::create_directories(folder, ec);
+  if (ec || !fs::is_directory(folder, ec))
+    throw sim::RenderError("cannot create the folder " + folder.string() + " for the video" +
+                           (ec ? ": " + ec.message() : std::string(": a file of that name is in the way")));
+  return video_path;
+}
+
 VideoRecorder::VideoRecorder(const VideoOptions& o)
-    : options_(o), context_("auto"), encoder_(o.path, o.width, o.height, o.fps) {
+    : options_(o), context_("auto"), encoder_(make_video_folder(o.path), o.width, o.height, o.fps) {
   total_frames_ = std::max(1, static_cast<int>(std::ceil(o.duration_s * o.fps - 1e-6)));
 }
 
@@ -27,7 +40,15 @@ void VideoRecorder::on_tick(Session& session) {
   const auto start = std::chrono::steady_clock::now();
   sim::Simulation& sim = session.simulation();
   if (!renderer_) renderer_ = std::make_unique<sim::FrameRenderer>(sim.model(), options_.width, options_.height);
-  sim::status_overlay(k.t_s, k.command, k.truth, k.telemetry, last_mpc_us_, labels_, values_);
+  labels_.clear();
+  values_.clear();
+  if (options_.overlay) {
+    sim::OverlayInputs in;
+    in.t_s = k.t_s;
+    in.height_above_terrain_m = k.height_above_terrain_m;
+    in.last_mpc_solve_us = last_mpc_us_;
+    sim::video_overlay(in, k.command, k.truth, k.telemetry, labels_, values_);
+  }
   renderer_->render(sim.model(), sim.data(), &k.telemetry, labels_, values_, rgb_);
   encoder_.write_frame(rgb_);
   ++next_frame_;

@@ -1,8 +1,10 @@
 #pragma once
 // `cmpc run --video FILE.mp4`: renders a Session's simulation off-screen every 1/fps s of
 // simulated time, with the camera following the trunk, the MPC forces and footholds drawn in and
-// a status overlay, and pipes the frames to ffmpeg. It shows a progress bar on stderr. Called
-// after each tick (RunOptions::on_tick), outside the controller tick.
+// a small status overlay (sim::video_overlay; none with `overlay` false), and pipes the frames to
+// ffmpeg. The video's folder is created when it does not exist (as `--out` does). It shows a
+// progress bar on stderr. Called after each tick (RunOptions::on_tick), outside the controller
+// tick; it reads the simulation and never changes it (the log is the same with or without video).
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -21,12 +23,17 @@ struct VideoOptions {
   int fps = 30;
   double duration_s = 0.0;   ///< the scenario's, for the progress bar
   bool progress = true;      ///< progress bar on stderr
+  bool overlay = true;       ///< the status text in the top-left corner (`--no-overlay`: none)
 };
+
+/// Creates the folder `video_path` goes into when it does not exist; returns video_path. Throws
+/// sim::RenderError naming the folder when it cannot be created (e.g. a file of that name).
+const std::string& make_video_folder(const std::string& video_path);
 
 class VideoRecorder {
  public:
-  /// Creates the off-screen GL context and starts ffmpeg; throws sim::RenderError when either is
-  /// unavailable, before any simulation runs.
+  /// Creates the video's folder and the off-screen GL context and starts ffmpeg; throws
+  /// sim::RenderError when any of them fails, before any simulation runs.
   explicit VideoRecorder(const VideoOptions& options);
 
   /// After a tick: renders a frame when the tick's start time (session.last_tick().t_s) has

@@ -139,11 +139,13 @@ std::string build_mjcf(const RobotModel& r, const MjcfOptions& o) {
     << "<default class=\"visual\"><geom group=\"1\" rgba=\"0.7 0.2 0.2 1\"/></default>\n"
     << "<default class=\"robot_collision\"><geom contype=\"1\" conaffinity=\"0\" group=\"2\" rgba=\"0.1 0.1 0.1 1\"/></default>\n"
     << "<default class=\"terrain\"><geom contype=\"1\" conaffinity=\"1\" group=\"0\" friction=\""
-    << mjcf_number(o.ground_friction) << " 0.005 0.0001\" rgba=\"0.55 0.6 0.65 1\"/></default>\n"
+    << mjcf_number(o.ground_friction) << " 0.005 0.0001\" rgba=\"0.36 0.38 0.41 1\" material=\"terrain\"/></default>\n"
     << "</default>\n"
     << "<asset>\n<texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\"0.35 0.4 0.45\" rgb2=\"0.45 0.5 0.55\" "
        "width=\"512\" height=\"512\"/>\n"
     << "<material name=\"grid\" texture=\"grid\" texrepeat=\"1 1\" texuniform=\"true\"/>\n"
+    // steps, ramps and debris: matte, so that treads lit from above are not drawn saturated white
+    << "<material name=\"terrain\" specular=\"0.05\" shininess=\"0.1\"/>\n"
     << o.asset_xml << "</asset>\n"
     << "<worldbody>\n<light name=\"sun\" pos=\"0 0 5\" dir=\"0 0 -1\" directional=\"true\"/>\n";
   // the robot first, so that its joints take qpos[0..19) and qvel[0..18) whatever the terrain holds

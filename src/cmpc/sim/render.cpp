@@ -218,7 +218,7 @@ mjvGeom* next_geom(mjvScene* scene, int type, const float rgba[4]) {
 
 void add_controller_geoms(const mjModel* m, const mjData* d, const ControllerTelemetry& tel,
                           const DrawOptions& opt, mjvScene* scene) {
-  static constexpr float kForce[4] = {1.0f, 0.85f, 0.1f, 1.0f};
+  static constexpr float kForce[4] = {1.0f, 0.45f, 0.0f, 1.0f};  // orange: not the robot's red nor the grey ground
   static constexpr float kStance[4] = {0.1f, 0.8f, 0.2f, 0.8f};
   static constexpr float kSwing[4] = {1.0f, 0.6f, 0.0f, 0.8f};
   for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -229,7 +229,9 @@ void add_controller_geoms(const mjModel* m, const mjData* d, const ControllerTel
       if (f.norm() > 1.0) {
         if (mjvGeom* g = next_geom(scene, mjGEOM_ARROW, kForce)) {
           const Vec3 tip = Vec3(p[0], p[1], p[2]) + opt.force_scale_m_per_N * f;
-          mjv_makeConnector(g, mjGEOM_ARROW, 0.012, p[0], p[1], p[2], tip.x(), tip.y(), tip.z());
+          mjv_makeConnector(g, mjGEOM_ARROW, opt.force_arrow_width_m, p[0], p[1], p[2], tip.x(), tip.y(), tip.z());
+          g->emission = 0.6f;  // lit or in shadow, the arrow keeps its colour
+          g->specular = 0.0f;
         }
       }
     }
@@ -304,23 +306,46 @@ void FrameRenderer::render(const mjModel* m, mjData* d, const ControllerTelemetr
     std::swap_ranges(rgb.begin() + y * row, rgb.begin() + (y + 1) * row, rgb.begin() + (height_ - 1 - y) * row);
 }
 
-void status_overlay(double t_s, const OperatorCommand& cmd, const BodyState& truth, const ControllerTelemetry& tel,
-                    double last_mpc_solve_us, std::string& labels, std::string& values) {
+void status_overlay(const OverlayInputs& in, const OperatorCommand& cmd, const BodyState& truth,
+                    const ControllerTelemetry& tel, std::string& labels, std::string& values) {
   const Eigen::Matrix3d Rz_t = Eigen::AngleAxisd(truth.rpy_rad.z(), Vec3::UnitZ()).toRotationMatrix().transpose();
   const Vec3 v = Rz_t * truth.v_world_mps;
+  char rtf[48] = "";
+  if (in.realtime_factor >= 0.0) std::snprintf(rtf, sizeof rtf, "   %.2fx real time", in.realtime_factor);
   char buf[512];
   std::snprintf(buf, sizeof buf,
-                "%.2f s\n%s%s\n%+.2f  %+.2f m/s  %+.0f deg/s\n%+.2f  %+.2f m/s  %+.0f deg/s\n%.2f m\n%.0f us\n",
-                t_s, std::string(gait_name(tel.gait)).c_str(), tel.standing_up ? " (standing up)" : "", cmd.vx_mps,
-                cmd.vy_mps, cmd.yaw_rate_radps * kRadToDeg, v.x(), v.y(), truth.omega_world_radps.z() * kRadToDeg,
-                truth.p_world_m.z(), last_mpc_solve_us);
+                "%.2f s%s\n%s%s\n%+.2f  %+.2f m/s  %+.0f deg/s\n%+.2f  %+.2f m/s  %+.0f deg/s\n%.2f m\n%.0f us\n",
+                in.t_s, rtf, std::string(gait_name(tel.gait)).c_str(), tel.standing_up ? " (standing up)" : "",
+                cmd.vx_mps, cmd.vy_mps, cmd.yaw_rate_radps * kRadToDeg, v.x(), v.y(),
+                truth.omega_world_radps.z() * kRadToDeg, in.height_above_terrain_m, in.last_mpc_solve_us);
   values = buf;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     std::snprintf(buf, sizeof buf, "%s %s / %s%s", kLegPrefix[leg], tel.contact_scheduled[leg] ? "stance" : "swing",
                   tel.touchdown_detected[leg] ? "touch" : "air", leg + 1 < kNumLegs ? "\n" : "");
     values.append(buf);
   }
-  labels = "time\ngait\ncommand vx vy yaw\nactual vx vy yaw\nheight\nMPC solve\nfeet (plan / sensed)\n\n\n";
+  labels = "time\ngait\ncommand vx vy yaw\nactual vx vy yaw\nheight above terrain\nMPC solve\nfeet (plan / sensed)\n\n\n";
+}
+
+void status_overlay(double t_s, const OperatorCommand& cmd, const BodyState& truth, const ControllerTelemetry& tel,
+                    double last_mpc_solve_us, std::string& labels, std::string& values) {
+  OverlayInputs in;
+  in.t_s = t_s;
+  in.height_above_terrain_m = truth.p_world_m.z();
+  in.last_mpc_solve_us = last_mpc_solve_us;
+  status_overlay(in, cmd, truth, tel, labels, values);
+}
+
+void video_overlay(const OverlayInputs& in, const OperatorCommand& cmd, const BodyState& truth,
+                   const ControllerTelemetry& tel, std::string& labels, std::string& values) {
+  const Eigen::Matrix3d Rz_t = Eigen::AngleAxisd(truth.rpy_rad.z(), Vec3::UnitZ()).toRotationMatrix().transpose();
+  const Vec3 v = Rz_t * truth.v_world_mps;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%.2f s  %s%s\n%+.2f m/s (cmd %+.2f)\n%+.0f deg/s (cmd %+.0f)\n%.2f m", in.t_s,
+                std::string(gait_name(tel.gait)).c_str(), tel.standing_up ? " (standing up)" : "", v.x(), cmd.vx_mps,
+                truth.omega_world_radps.z() * kRadToDeg, cmd.yaw_rate_radps * kRadToDeg, in.height_above_terrain_m);
+  values = buf;
+  labels = "time\nforward\nyaw rate\nheight";
 }
 
 PixelStats pixel_stats(const std::vector<std::uint8_t>& pixels) {

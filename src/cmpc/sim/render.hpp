@@ -51,12 +51,16 @@ class OffscreenContext {
 struct DrawOptions {
   bool forces = true;             ///< MPC forces as arrows from the feet
   bool footholds = true;          ///< planned footholds as discs on the ground
-  double force_scale_m_per_N = 1.0 / 1000.0;  ///< arrow length per newton
+  /// Arrow length per newton: a standing Cheetah 3 foot (~110 N) gets a 0.28 m arrow, a trotting
+  /// one (~220 N) 0.55 m, about its leg's length, so that the arrows stand out of the legs.
+  double force_scale_m_per_N = 1.0 / 400.0;
+  double force_arrow_width_m = 0.022;  ///< shaft radius of the force arrows
 };
 
 /// Adds the controller's plan to a scene already filled by mjv_updateScene: one arrow per foot in
-/// stance along its MPC force (world frame, from the foot), one disc per planned foothold (green
-/// for feet in stance, orange in swing). Geoms beyond the scene's capacity are skipped.
+/// stance along its MPC force (world frame, from the foot; bright and unshaded, so that it shows
+/// against the robot and the ground), one disc per planned foothold (green for feet in stance,
+/// orange in swing). Geoms beyond the scene's capacity are skipped.
 void add_controller_geoms(const mjModel* m, const mjData* d, const ControllerTelemetry& telemetry,
                           const DrawOptions& options, mjvScene* scene);
 
@@ -94,12 +98,27 @@ class FrameRenderer {
   DrawOptions draw_;
 };
 
-/// The two text columns (labels, values) of the status overlay: time, gait, commanded and actual
-/// heading-frame velocity and yaw rate, the last MPC solve time and the contact state per foot
-/// (scheduled / detected).
+/// What the text overlays show besides the tick's command, true state and telemetry.
+struct OverlayInputs {
+  double t_s = 0.0;                     ///< simulated time
+  double height_above_terrain_m = 0.0;  ///< trunk COM above the terrain under it (TickSample's)
+  double last_mpc_solve_us = 0.0;       ///< the last MPC update's wall-clock time
+  double realtime_factor = -1.0;        ///< simulated / wall time (the viewer); < 0: not shown
+};
+
+/// The two text columns (labels, values) of the viewer's status overlay: time (and the real-time
+/// factor), gait, commanded and actual heading-frame velocity and yaw rate, the trunk's height above
+/// the terrain, the last MPC solve time and the contact state per foot (scheduled / detected).
+void status_overlay(const OverlayInputs& in, const OperatorCommand& command, const BodyState& truth,
+                    const ControllerTelemetry& telemetry, std::string& labels, std::string& values);
+/// As above with the trunk's world z as its height (flat ground at z = 0) and no real-time factor.
 void status_overlay(double t_s, const OperatorCommand& command, const BodyState& truth,
                     const ControllerTelemetry& telemetry, double last_mpc_solve_us, std::string& labels,
                     std::string& values);
+/// The video's smaller overlay (four lines): time and gait, actual and commanded forward speed,
+/// yaw rate, the trunk's height above the terrain.
+void video_overlay(const OverlayInputs& in, const OperatorCommand& command, const BodyState& truth,
+                   const ControllerTelemetry& telemetry, std::string& labels, std::string& values);
 
 /// Mean and variance of the bytes of an image: a blank (one-colour) image has variance ~0.
 struct PixelStats {

@@ -34,12 +34,63 @@ std::vector<std::pair<std::string, std::string>> split_overlay(const std::string
 
 }  // namespace
 
+// --- render quality ----------------------------------------------------------------------------
+
+RenderQuality render_quality(int level) {
+  RenderQuality q;
+  q.multisampling = level <= 0;
+  q.shadows = q.reflections = level <= 1;
+  q.resolution_scale = level <= 2 ? 1.0 : level == 3 ? 0.7 : 0.5;
+  return q;
+}
+
+const char* render_quality_name(int level) {
+  static constexpr const char* kNames[kRenderLevels] = {"full", "no MSAA", "no shadows", "70% res", "50% res"};
+  return kNames[std::clamp(level, 0, kRenderLevels - 1)];
+}
+
+RenderGovernor::RenderGovernor(const Params& p) : p_(p), level_(std::clamp(p.start_level, 0, kRenderLevels - 1)) {
+  fell_behind_at_s_.fill(-1e9);
+}
+
+void RenderGovernor::frame(double wall_s, double sim_s, double draw_s, bool running) {
+  if (!running || wall_s <= 0.0) return;
+  clock_s_ += wall_s;
+  time_at_level_s_[level_] += wall_s;
+  window_wall_s_ += wall_s;
+  window_sim_s_ += sim_s;
+  window_draw_s_ += draw_s;
+  if (window_wall_s_ >= p_.window_s) close_window();
+}
+
+void RenderGovernor::close_window() {
+  rtf_ = window_sim_s_ / window_wall_s_;
+  const double draw_fraction = window_draw_s_ / window_wall_s_;
+  window_wall_s_ = window_sim_s_ = window_draw_s_ = 0.0;
+  if (rtf_ < p_.low_fraction * p_.target_rtf) {
+    fell_behind_at_s_[level_] = clock_s_;
+    if (level_ + 1 < kRenderLevels) {
+      ++level_;
+      last_change_s_ = clock_s_;
+    }
+    return;
+  }
+  const bool keeping_up = rtf_ >= p_.high_fraction * p_.target_rtf;
+  if (keeping_up && level_ > 0 && clock_s_ - last_change_s_ >= p_.hold_s && draw_fraction < p_.up_draw_fraction &&
+      clock_s_ - fell_behind_at_s_[level_ - 1] >= p_.retry_s) {
+    --level_;
+    last_change_s_ = clock_s_;
+  }
+}
+
+// --- the window ----------------------------------------------------------------------------------
+
 Viewer::Viewer(const ViewerOptions& o) : options_(o) {
   if (!glfwInit())
     throw RenderError("cannot open a window: glfwInit failed (no display? DISPLAY=" +
                       std::string(std::getenv("DISPLAY") ? std::getenv("DISPLAY") : "") +
                       "; for a virtual display: Xvfb :99 & DISPLAY=:99 cmpc view)");
-  glfwWindowHint(GLFW_SAMPLES, o.msaa_samples);
+  glfwWindowHint(GLFW_SAMPLES, 0);  // the scene is multisampled off-screen, then copied in
   glfwWindowHint(GLFW_VISIBLE, GLFW_TRUE);
   window_ = glfwCreateWindow(o.width, o.height, o.title.c_str(), nullptr, nullptr);
   if (!window_) {
@@ -70,16 +121,26 @@ Viewer::~Viewer() {
   glfwTerminate();
 }
 
+void Viewer::make_context(int samples) {
+  if (attached_) mjr_freeContext(&context_);
+  // the off-screen buffer holds the scene at the window's size (visual-only model settings)
+  int width = options_.width, height = options_.height;
+  glfwGetFramebufferSize(window_, &width, &height);
+  model_->vis.global.offwidth = std::max(width, 64);
+  model_->vis.global.offheight = std::max(height, 64);
+  model_->vis.quality.offsamples = samples;
+  mjr_defaultContext(&context_);
+  mjr_makeContext(model_, &context_, mjFONTSCALE_100);
+  context_samples_ = samples;
+}
+
 void Viewer::attach(mjModel* m) {
   const bool keep_camera = attached_;
   const mjvCamera previous = camera_;
-  if (attached_) {
-    mjv_freeScene(&scene_);
-    mjr_freeContext(&context_);
-  }
+  if (attached_) mjv_freeScene(&scene_);
   mjv_makeScene(m, &scene_, 4000);
-  mjr_makeContext(m, &context_, mjFONTSCALE_100);
   model_ = m;
+  make_context(context_samples_ > 0 || !attached_ ? options_.msaa_samples : 0);
   attached_ = true;
   camera_ = trunk_tracking_camera(m, 2.5);
   if (keep_camera) {
@@ -113,22 +174,36 @@ std::optional<GamepadState> Viewer::gamepad() const {
 
 void Viewer::draw(const mjModel* m, mjData* d, const ControllerTelemetry* telemetry, const std::string& labels,
                   const std::string& values, const std::string& help_keys, const std::string& help_what,
-                  const std::string& bottom) {
+                  const std::string& bottom, int level) {
   if (!attached_) return;
-  mjrRect viewport = {0, 0, 0, 0};
-  glfwGetFramebufferSize(window_, &viewport.width, &viewport.height);
+  const RenderQuality q = render_quality(level);
+  const int samples = q.multisampling ? options_.msaa_samples : 0;
+  if (samples != context_samples_) make_context(samples);  // rare: the governor changed its mind
+  mjrRect window = {0, 0, 0, 0};
+  glfwGetFramebufferSize(window_, &window.width, &window.height);
+  if (window.width < 1 || window.height < 1) return;  // minimised
+  // the scene at the level's resolution in the off-screen buffer (at most its size), scaled up
+  const double scale = std::min({q.resolution_scale, static_cast<double>(context_.offWidth) / window.width,
+                                 static_cast<double>(context_.offHeight) / window.height});
+  const mjrRect scene_rect = {0, 0, std::max(16, static_cast<int>(window.width * scale + 0.5)),
+                              std::max(16, static_cast<int>(window.height * scale + 0.5))};
+  scene_.flags[mjRND_SHADOW] = q.shadows;
+  scene_.flags[mjRND_REFLECTION] = q.reflections;
   mjv_updateScene(m, d, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
   if (telemetry) add_controller_geoms(m, d, *telemetry, draw_, &scene_);
-  mjr_render(viewport, &scene_, &context_);
-  if (!labels.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, labels.c_str(), values.c_str(), &context_);
+  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
+  mjr_render(scene_rect, &scene_, &context_);
+  mjr_blitBuffer(scene_rect, window, 1, 0, &context_);  // linear filtering when scaled
+  mjr_setBuffer(mjFB_WINDOW, &context_);
+  if (!labels.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, window, labels.c_str(), values.c_str(), &context_);
   if (!help_keys.empty()) {
     // MuJoCo draws at most mjMAXOVERLAY characters per overlay: the help goes in two panels
     const auto panels = split_overlay(help_keys, help_what);
     const int grid[2] = {mjGRID_TOPRIGHT, mjGRID_BOTTOMRIGHT};
     for (std::size_t i = 0; i < panels.size() && i < 2; ++i)
-      mjr_overlay(mjFONT_NORMAL, grid[i], viewport, panels[i].first.c_str(), panels[i].second.c_str(), &context_);
+      mjr_overlay(mjFONT_NORMAL, grid[i], window, panels[i].first.c_str(), panels[i].second.c_str(), &context_);
   }
-  if (!bottom.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport, bottom.c_str(), nullptr, &context_);
+  if (!bottom.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, window, bottom.c_str(), nullptr, &context_);
   glfwSwapBuffers(window_);
 }
 

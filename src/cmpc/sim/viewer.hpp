@@ -4,6 +4,12 @@
 // plan drawn into the scene (render.hpp), a status overlay and a help panel. Key presses and the
 // first connected gamepad are read here and handed on as GLFW codes (input.hpp); what they mean
 // is the app's (src/app/teleop.hpp). This file knows GLFW, the teleoperation logic does not.
+//
+// Keeping up with real time: the scene is drawn into MuJoCo's off-screen buffer at a quality level
+// (render_quality: shadows, reflections, resolution) and scaled up into the window, where the text
+// is drawn at full resolution. A RenderGovernor picks the level from the real-time factor it
+// measures, so that a software renderer (Mesa's llvmpipe under Xvfb) still runs at real time.
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,9 +26,65 @@ namespace cmpc::sim {
 
 struct ViewerOptions {
   int width = 1280, height = 720;
-  int msaa_samples = 4;   ///< multisampling of the window (0 is faster on a software renderer)
+  int msaa_samples = 4;   ///< multisampling of the scene at the full quality level (off below it)
   double max_fps = 60.0;
   std::string title = "cmpc view";
+};
+
+/// What one quality level draws. Level 0 is full quality; each level after it is cheaper.
+struct RenderQuality {
+  bool multisampling = true;      ///< ViewerOptions::msaa_samples (false: none)
+  bool shadows = true;
+  bool reflections = true;
+  double resolution_scale = 1.0;  ///< of the window's size, in each direction (then scaled up)
+};
+inline constexpr int kRenderLevels = 5;
+/// 0 full; 1 no multisampling; 2 also no shadows or reflections; 3 also 70 % resolution; 4 also 50 %.
+RenderQuality render_quality(int level);
+/// A short name of the level for the overlay ("full", "no MSAA", "no shadows", "70% res", "50% res").
+const char* render_quality_name(int level);
+
+/// Chooses the render quality level from how the frames kept up (a state machine over windows of
+/// wall time; no GL). Each window_s of wall time spent running (not paused) closes a window with its
+/// real-time factor, RTF = simulated / wall time:
+///   - RTF below low_fraction x target: one level cheaper (if there is one);
+///   - RTF at least high_fraction x target, for hold_s since the last change, with drawing under
+///     up_draw_fraction of the wall time: one level better, unless that level fell behind within
+///     the last retry_s (it is not retried at once: no flicker between two levels).
+class RenderGovernor {
+ public:
+  struct Params {
+    double target_rtf = 1.0;        ///< the speed asked for (`cmpc view --speed`)
+    double window_s = 1.0;
+    double low_fraction = 0.95;
+    double high_fraction = 0.98;
+    double up_draw_fraction = 0.35;
+    double hold_s = 3.0;
+    double retry_s = 20.0;
+    int start_level = 0;
+  };
+  explicit RenderGovernor(const Params& params);
+
+  /// One frame: wall_s of wall time in which sim_s of simulated time was run, draw_s of it spent
+  /// drawing. Frames while paused (running false) are not counted.
+  void frame(double wall_s, double sim_s, double draw_s, bool running);
+  int level() const { return level_; }
+  /// RTF of the last closed window; negative before the first.
+  double realtime_factor() const { return rtf_; }
+  /// Wall time spent at each level so far (running frames only).
+  const std::array<double, kRenderLevels>& time_at_level_s() const { return time_at_level_s_; }
+
+ private:
+  void close_window();
+
+  Params p_;
+  int level_ = 0;
+  double rtf_ = -1.0;
+  double window_wall_s_ = 0.0, window_sim_s_ = 0.0, window_draw_s_ = 0.0;
+  double clock_s_ = 0.0;               ///< running wall time since construction
+  double last_change_s_ = 0.0;
+  std::array<double, kRenderLevels> fell_behind_at_s_;  ///< when each level last fell behind
+  std::array<double, kRenderLevels> time_at_level_s_{};
 };
 
 class Viewer {
@@ -34,6 +96,7 @@ class Viewer {
   Viewer& operator=(const Viewer&) = delete;
 
   /// (Re)creates MuJoCo's scene and GPU context for a model; call after every new model (reset).
+  /// Sets the model's visual-only off-screen buffer size and samples (m->vis) to the window's.
   void attach(mjModel* m);
   bool should_close() const;
   /// Processes window events; returns the keys pressed (or repeating) since the last call, in
@@ -41,12 +104,12 @@ class Viewer {
   std::vector<KeyPress> poll_keys();
   /// The first connected gamepad with a standard mapping, if any.
   std::optional<GamepadState> gamepad() const;
-  /// Draws a frame: the scene, the plan (`telemetry`, may be null), the status overlay (two
-  /// columns, top left), the help panel (two columns, top right; empty: none) and a bottom-left
-  /// line.
+  /// Draws a frame at quality `level` (render_quality): the scene, the plan (`telemetry`, may be
+  /// null), the status overlay (two columns, top left), the help panel (two columns, top right;
+  /// empty: none) and a bottom-left line. Reads m and d, changes neither.
   void draw(const mjModel* m, mjData* d, const ControllerTelemetry* telemetry, const std::string& labels,
             const std::string& values, const std::string& help_keys, const std::string& help_what,
-            const std::string& bottom);
+            const std::string& bottom, int level = 0);
   /// Waits so that frames are at most max_fps apart.
   void pace();
   DrawOptions& draw_options() { return draw_; }
@@ -57,9 +120,12 @@ class Viewer {
   static void on_cursor(GLFWwindow* w, double x, double y);
   static void on_scroll(GLFWwindow* w, double dx, double dy);
 
+  void make_context(int samples);
+
   ViewerOptions options_;
   GLFWwindow* window_ = nullptr;
-  const mjModel* model_ = nullptr;
+  mjModel* model_ = nullptr;
+  int context_samples_ = 0;  ///< multisampling of the off-screen buffer the scene is drawn into
   mjvScene scene_;
   mjvCamera camera_;
   mjvOption option_;
