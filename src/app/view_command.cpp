@@ -31,9 +31,10 @@ namespace cmpc::app {
 namespace {
 
 constexpr double kLogPeriod_s = 0.02;            ///< --log rows every 20 ms of simulated time
-/// At most this much simulated time per frame (x --speed): a frame slower than 10 fps puts the
-/// simulation behind real time (slow motion) and the render governor lowers the drawing's cost.
-constexpr double kMaxSimPerFrame_s = 0.1;
+/// At most this much simulated time per frame (x --speed): one slow frame (llvmpipe compiling the
+/// shaders of a new render level) is caught up at the next; frames slower than 4 fps put the
+/// simulation behind real time (slow motion). The render governor keeps frames well above that.
+constexpr double kMaxSimPerFrame_s = 0.25;
 constexpr double kPushForce_N = 300.0, kPushDuration_s = 0.1;
 
 struct ViewArgs {
@@ -161,9 +162,13 @@ int view(const ViewArgs& a) {
     double last_wall = wall_now(), next_log_s = 0.0, last_mpc_us = 0.0;
     double wall_at_reset = last_wall, lag_s = 0.0, last_draw_s = 0.0;
     bool was_reset = false;
+    long frames = 0;  // since the start or the last reset
     sim::RenderGovernor::Params gp;
     gp.target_rtf = a.speed;
-    gp.start_level = std::max(fixed_level, 0);
+    if (fixed_level >= 0) {
+      gp.start_level = fixed_level;
+      gp.adapt = false;
+    }
     sim::RenderGovernor governor(gp);
     std::string events;
     auto log_row = [&](double wall_s, const std::string& event) {
@@ -193,6 +198,7 @@ int view(const ViewArgs& a) {
         last_mpc_us = 0.0;
         wall_at_reset = wall_now();  // the exit line counts from here
         was_reset = true;
+        frames = 0;
         lag_s = 0.0;
       }
       if (req.push) session.push(session.last_tick().truth.R_body_to_world * Vec3(0.0, kPushForce_N, 0.0), kPushDuration_s);
@@ -229,7 +235,7 @@ int view(const ViewArgs& a) {
       }
       // the previous frame's drawing is part of this frame's wall time
       if (!req.reset) governor.frame(frame_wall_s, session.time_s() - sim_before_s, last_draw_s, running);
-      const int level = fixed_level >= 0 ? fixed_level : governor.level();
+      const int level = governor.level();
       const scenario::TickSample& k = session.last_tick();
       sim::OverlayInputs in;
       in.t_s = session.time_s();
@@ -243,20 +249,22 @@ int view(const ViewArgs& a) {
       if (!teleop.engaged()) bottom += std::string(bottom.empty() ? "" : "   ") + "playing the scenario's commands";
       if (level > 0)
         bottom += std::string(bottom.empty() ? "" : "   ") + "render: " + sim::render_quality_name(level) +
-                  (fixed_level >= 0 ? "" : " (to keep up)");
+                  (fixed_level >= 0 ? "" : " (auto)");
       if (!show_help) bottom += std::string(bottom.empty() ? "" : "   ") + "H: keys";
       const double draw_start = wall_now();
       viewer.draw(simulation.model(), simulation.data(), &k.telemetry, labels, values, show_help ? help_keys : "",
                   help_what, bottom, level);
       last_draw_s = wall_now() - draw_start;
+      ++frames;
       if (a.duration_s > 0 && session.time_s() >= a.duration_s) break;
       viewer.pace();
     }
     log_row(wall_now(), "end");
     const double wall_s = wall_now() - wall_at_reset;  // since the start or the last reset
     std::cout << std::fixed << std::setprecision(2) << "cmpc view: " << session.time_s() << " s simulated in "
-              << wall_s << " s (" << (wall_s > 0 ? session.time_s() / wall_s : 0.0) << "x real time"
-              << (was_reset ? ", since the last reset" : "") << "); render time per level:";
+              << wall_s << " s (" << (wall_s > 0 ? session.time_s() / wall_s : 0.0) << "x real time, "
+              << std::setprecision(1) << (wall_s > 0 ? frames / wall_s : 0.0) << " fps"
+              << (was_reset ? ", since the last reset" : "") << "); wall time per render level:";
     const auto& at = governor.time_at_level_s();
     for (int i = 0; i < sim::kRenderLevels; ++i)
       if (at[i] > 0) std::cout << " " << sim::render_quality_name(i) << " " << std::setprecision(1) << at[i] << " s";
@@ -283,9 +291,9 @@ void add_view_command(CLI::App& app, int* exit_code) {
   v->add_option("--msaa", a->msaa, "multisampling samples at full quality (default 4; 0 is faster on a software "
                                    "renderer)")
       ->check(CLI::Range(0, 16));
-  v->add_option("--quality", a->quality, "render quality: auto (default: lowered when the viewer falls behind "
-                                         "real time, raised again when it has room) or a fixed level 0 full, 1 no "
-                                         "MSAA, 2 no shadows, 3 70% resolution, 4 50% resolution");
+  v->add_option("--quality", a->quality, "render quality: auto (default: starts at 3, lowered when the viewer "
+                                         "falls behind real time, raised when it has room) or a fixed level: 0 full, "
+                                         "1 no MSAA, 2 no shadows, 3 70% resolution, 4 50%, 5 35%");
   v->add_option("--speed", a->speed, "simulated seconds per wall-clock second (default 1: real time)")
       ->check(CLI::Range(0.05, 10.0));
   v->footer("Keys:\n" + key_help_text() + "Gamepad (GLFW's standard mapping, first connected):\n" +

@@ -37,19 +37,22 @@ std::vector<std::pair<std::string, std::string>> split_overlay(const std::string
 // --- render quality ----------------------------------------------------------------------------
 
 RenderQuality render_quality(int level) {
+  static constexpr double kScale[kRenderLevels] = {1.0, 1.0, 1.0, 0.7, 0.5, 0.35};
   RenderQuality q;
   q.multisampling = level <= 0;
   q.shadows = q.reflections = level <= 1;
-  q.resolution_scale = level <= 2 ? 1.0 : level == 3 ? 0.7 : 0.5;
+  q.resolution_scale = kScale[std::clamp(level, 0, kRenderLevels - 1)];
   return q;
 }
 
 const char* render_quality_name(int level) {
-  static constexpr const char* kNames[kRenderLevels] = {"full", "no MSAA", "no shadows", "70% res", "50% res"};
+  static constexpr const char* kNames[kRenderLevels] = {"full", "no MSAA", "no shadows", "70% res", "50% res",
+                                                        "35% res"};
   return kNames[std::clamp(level, 0, kRenderLevels - 1)];
 }
 
-RenderGovernor::RenderGovernor(const Params& p) : p_(p), level_(std::clamp(p.start_level, 0, kRenderLevels - 1)) {
+RenderGovernor::RenderGovernor(const Params& p)
+    : p_(p), level_(std::clamp(p.start_level, 0, kRenderLevels - 1)), settling_frames_(p.settling_frames) {
   fell_behind_at_s_.fill(-1e9);
 }
 
@@ -57,29 +60,44 @@ void RenderGovernor::frame(double wall_s, double sim_s, double draw_s, bool runn
   if (!running || wall_s <= 0.0) return;
   clock_s_ += wall_s;
   time_at_level_s_[level_] += wall_s;
+  if (settling_frames_ > 0) {  // the first frame at a level compiles its shaders (llvmpipe): not counted
+    --settling_frames_;
+    return;
+  }
   window_wall_s_ += wall_s;
   window_sim_s_ += sim_s;
   window_draw_s_ += draw_s;
-  if (window_wall_s_ >= p_.window_s) close_window();
+  ++window_frames_;
+  if (window_wall_s_ >= p_.window_s - 1e-9) close_window();
 }
 
 void RenderGovernor::close_window() {
   rtf_ = window_sim_s_ / window_wall_s_;
-  const double draw_fraction = window_draw_s_ / window_wall_s_;
+  const double fps = window_frames_ / window_wall_s_;
+  const double draw_per_frame_s = window_draw_s_ / window_frames_;
+  const double other_per_frame_s = std::max(0.0, window_wall_s_ / window_frames_ - draw_per_frame_s);
   window_wall_s_ = window_sim_s_ = window_draw_s_ = 0.0;
-  if (rtf_ < p_.low_fraction * p_.target_rtf) {
+  window_frames_ = 0;
+  if (!p_.adapt) return;
+  const double low = p_.low_fraction * p_.target_rtf;
+  if (rtf_ < low || fps < p_.min_fps) {
     fell_behind_at_s_[level_] = clock_s_;
+    const int step = rtf_ < 0.5 * low ? 2 : 1;
     if (level_ + 1 < kRenderLevels) {
-      ++level_;
+      level_ = std::min(level_ + step, kRenderLevels - 1);
       last_change_s_ = clock_s_;
+      settling_frames_ = p_.settling_frames;
     }
     return;
   }
-  const bool keeping_up = rtf_ >= p_.high_fraction * p_.target_rtf;
-  if (keeping_up && level_ > 0 && clock_s_ - last_change_s_ >= p_.hold_s && draw_fraction < p_.up_draw_fraction &&
+  // the frame one level up: drawing up_cost_ratio times as long, the rest (simulation) the same
+  const double up_frame_s = p_.up_cost_ratio * draw_per_frame_s + other_per_frame_s;
+  const bool room = rtf_ >= p_.high_fraction * p_.target_rtf && up_frame_s <= 1.0 / p_.up_fps;
+  if (room && level_ > 0 && clock_s_ - last_change_s_ >= p_.hold_s &&
       clock_s_ - fell_behind_at_s_[level_ - 1] >= p_.retry_s) {
     --level_;
     last_change_s_ = clock_s_;
+    settling_frames_ = p_.settling_frames;
   }
 }
 
@@ -113,16 +131,14 @@ Viewer::Viewer(const ViewerOptions& o) : options_(o) {
 }
 
 Viewer::~Viewer() {
-  if (attached_) {
-    mjv_freeScene(&scene_);
-    mjr_freeContext(&context_);
-  }
+  if (attached_) mjv_freeScene(&scene_);
+  if (context_made_) mjr_freeContext(&context_);
   glfwDestroyWindow(window_);
   glfwTerminate();
 }
 
 void Viewer::make_context(int samples) {
-  if (attached_) mjr_freeContext(&context_);
+  if (context_made_) mjr_freeContext(&context_);
   // the off-screen buffer holds the scene at the window's size (visual-only model settings)
   int width = options_.width, height = options_.height;
   glfwGetFramebufferSize(window_, &width, &height);
@@ -132,6 +148,7 @@ void Viewer::make_context(int samples) {
   mjr_defaultContext(&context_);
   mjr_makeContext(model_, &context_, mjFONTSCALE_100);
   context_samples_ = samples;
+  context_made_ = true;
 }
 
 void Viewer::attach(mjModel* m) {
@@ -140,7 +157,7 @@ void Viewer::attach(mjModel* m) {
   if (attached_) mjv_freeScene(&scene_);
   mjv_makeScene(m, &scene_, 4000);
   model_ = m;
-  make_context(context_samples_ > 0 || !attached_ ? options_.msaa_samples : 0);
+  if (context_made_) make_context(context_samples_);  // a new model: its meshes and textures
   attached_ = true;
   camera_ = trunk_tracking_camera(m, 2.5);
   if (keep_camera) {
@@ -178,7 +195,7 @@ void Viewer::draw(const mjModel* m, mjData* d, const ControllerTelemetry* teleme
   if (!attached_) return;
   const RenderQuality q = render_quality(level);
   const int samples = q.multisampling ? options_.msaa_samples : 0;
-  if (samples != context_samples_) make_context(samples);  // rare: the governor changed its mind
+  if (!context_made_ || samples != context_samples_) make_context(samples);  // the first frame, or a new level
   mjrRect window = {0, 0, 0, 0};
   glfwGetFramebufferSize(window_, &window.width, &window.height);
   if (window.width < 1 || window.height < 1) return;  // minimised

@@ -38,30 +38,38 @@ struct RenderQuality {
   bool reflections = true;
   double resolution_scale = 1.0;  ///< of the window's size, in each direction (then scaled up)
 };
-inline constexpr int kRenderLevels = 5;
-/// 0 full; 1 no multisampling; 2 also no shadows or reflections; 3 also 70 % resolution; 4 also 50 %.
+inline constexpr int kRenderLevels = 6;
+/// 0 full; 1 no multisampling; 2 also no shadows or reflections; 3 also 70 % resolution; 4 50 %;
+/// 5 35 %. On Mesa's llvmpipe each level costs roughly a third to a half of the one before.
 RenderQuality render_quality(int level);
-/// A short name of the level for the overlay ("full", "no MSAA", "no shadows", "70% res", "50% res").
+/// A short name of the level for the overlay ("full", "no MSAA", "no shadows", "70% res", ...).
 const char* render_quality_name(int level);
 
 /// Chooses the render quality level from how the frames kept up (a state machine over windows of
-/// wall time; no GL). Each window_s of wall time spent running (not paused) closes a window with its
-/// real-time factor, RTF = simulated / wall time:
-///   - RTF below low_fraction x target: one level cheaper (if there is one);
-///   - RTF at least high_fraction x target, for hold_s since the last change, with drawing under
-///     up_draw_fraction of the wall time: one level better, unless that level fell behind within
-///     the last retry_s (it is not retried at once: no flicker between two levels).
+/// wall time; no GL). Each window_s of wall time spent running (not paused) closes a window with
+/// its real-time factor RTF = simulated / wall time, its frame rate and its drawing time per frame:
+///   - behind (RTF below low_fraction x target) or slower than min_fps: one level cheaper, two
+///     when RTF is below half of that;
+///   - keeping up (RTF at least high_fraction x target) for hold_s since the last change, with
+///     room for a level up_cost_ratio times as costly to draw at up_fps: one level better, unless
+///     that level fell behind within the last retry_s (no flicker between two levels).
+/// The first level is start_level: a cheap one, so that a slow machine keeps up from the start
+/// and a fast one climbs to full quality within a few hold_s. adapt false: it stays there.
 class RenderGovernor {
  public:
   struct Params {
     double target_rtf = 1.0;        ///< the speed asked for (`cmpc view --speed`)
-    double window_s = 1.0;
+    double window_s = 0.5;
     double low_fraction = 0.95;
     double high_fraction = 0.98;
-    double up_draw_fraction = 0.35;
-    double hold_s = 3.0;
+    double min_fps = 12.0;
+    double up_fps = 24.0;
+    double up_cost_ratio = 3.0;
+    double hold_s = 2.0;
     double retry_s = 20.0;
-    int start_level = 0;
+    int start_level = 3;
+    bool adapt = true;
+    int settling_frames = 1;        ///< frames not counted at a new level (llvmpipe compiles shaders)
   };
   explicit RenderGovernor(const Params& params);
 
@@ -81,6 +89,8 @@ class RenderGovernor {
   int level_ = 0;
   double rtf_ = -1.0;
   double window_wall_s_ = 0.0, window_sim_s_ = 0.0, window_draw_s_ = 0.0;
+  int window_frames_ = 0;
+  int settling_frames_ = 0;
   double clock_s_ = 0.0;               ///< running wall time since construction
   double last_change_s_ = 0.0;
   std::array<double, kRenderLevels> fell_behind_at_s_;  ///< when each level last fell behind
@@ -126,6 +136,7 @@ class Viewer {
   GLFWwindow* window_ = nullptr;
   mjModel* model_ = nullptr;
   int context_samples_ = 0;  ///< multisampling of the off-screen buffer the scene is drawn into
+  bool context_made_ = false;  ///< made at the first draw, at its level's multisampling
   mjvScene scene_;
   mjvCamera camera_;
   mjvOption option_;
