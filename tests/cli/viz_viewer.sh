@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `cmpc view` under a virtual display (Xvfb): keys sent with xdotool make the robot trot forward
 # and then change gait; a screenshot of the window is not blank; the viewer's --log shows that
-# the robot moved forward and changed gait; Esc quits with exit 0.
+# the robot moved forward and changed gait; Backspace resets and the exit line counts from the
+# reset; Esc quits with exit 0.
 set -u
 cmpc="$1"
 out="$(mktemp -d)"
@@ -65,6 +66,8 @@ wait_sim "$(awk -v t="$t0" 'BEGIN { print t + 4.0 }')" || exit 1
 keys 3                            # gait change: pace
 wait_sim "$(awk -v t="$t0" 'BEGIN { print t + 5.5 }')" || exit 1
 import -window root "$out/shot.png" 2> "$out/import.err" || { echo "FAIL: import"; cat "$out/import.err"; fail=1; }
+keys BackSpace                    # reset: the exit line counts from here
+sleep 1
 keys Escape
 for _ in $(seq 100); do kill -0 "$view_pid" 2>/dev/null || break; sleep 0.1; done
 if kill -0 "$view_pid" 2>/dev/null; then
@@ -73,6 +76,16 @@ else
   wait "$view_pid"; rc=$?; view_pid=""
   [ "$rc" -eq 0 ] || { echo "FAIL: the viewer exited with $rc"; cat "$out/view.txt"; fail=1; }
 fi
+
+# the exit line: simulated and wall time since the reset (about 1 s, not the 8 s before it), the
+# real-time factor and the frame rate
+exit_line="$(grep "s simulated in" "$out/view.txt")"
+echo "$exit_line" | grep -q "x real time, [0-9.]* fps, since the last reset" \
+  || { echo "FAIL: exit line: $exit_line"; cat "$out/view.txt"; fail=1; }
+awk -v t="$(echo "$exit_line" | sed -n 's/^cmpc view: \([0-9.]*\) s simulated in \([0-9.]*\) s.*/\2/p')" \
+  'BEGIN { exit !(t > 0.3 && t < 6) }' || { echo "FAIL: the wall time after the reset is not ~1 s: $exit_line"; fail=1; }
+"$cmpc" view --quality 9 > /dev/null 2>&1
+[ $? -eq 2 ] || { echo "FAIL: --quality 9 is not bad input"; fail=1; }
 
 /usr/bin/python3 - "$out/shot.png" "$log" <<'PY' || fail=1
 import csv, sys
@@ -83,7 +96,7 @@ if img.std() < 0.03:
     print(f"FAIL: the screenshot is blank (std {img.std():.4f})"); bad = 1
 rows = list(csv.DictReader(open(sys.argv[2])))
 events = " ".join(r["event"] for r in rows if r["event"])
-for e in ("gait:trot", "faster", "gait:pace", "quit"):
+for e in ("gait:trot", "faster", "gait:pace", "reset", "quit"):
     if e not in events:
         print(f"FAIL: the log has no '{e}' event (events: {events})"); bad = 1
 trot = [r for r in rows if r["gait"] == "trot"]
@@ -105,5 +118,5 @@ if any(r["fallen"] == "1" for r in rows):
 sys.exit(bad)
 PY
 
-[ "$fail" -eq 0 ] && echo "viewer: window, keys, screenshot, forward motion and gait change all seen"
+[ "$fail" -eq 0 ] && echo "viewer: window, keys, screenshot, forward motion, gait change, reset and exit line all seen"
 exit "$fail"
