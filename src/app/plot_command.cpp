@@ -87,7 +87,7 @@ int write_plots(const std::string& dir, const PlotOptions& o) {
 void add_run_viz_options(CLI::App* command, RunVizOptions& o) {
   command->add_option("--format", o.plot_format, "file format of the --plots figures: png (default), pdf or svg")
       ->check(CLI::IsMember({"png", "pdf", "svg"}));
-  command->add_flag("--no-overlay{false}", o.video_overlay, "--video without the status text in the corner");
+  command->add_flag("--no-overlay", o.no_overlay, "--video without the status text in the corner");
 }
 
 namespace {

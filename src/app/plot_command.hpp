@@ -26,7 +26,7 @@ int write_plots(const std::string& run_dir, const PlotOptions& options);
 /// What `cmpc run` (and `cmpc suite`) take for their figures and video besides --plots/--video.
 struct RunVizOptions {
   std::string plot_format = "png";  ///< --format png|pdf|svg (with --plots)
-  bool video_overlay = true;        ///< false: --no-overlay (with --video)
+  bool no_overlay = false;          ///< --no-overlay (with --video): no status text
 };
 
 /// Adds --format and --no-overlay to a `cmpc run`-like command, filling `options` when parsed.
@@ -34,6 +34,6 @@ void add_run_viz_options(CLI::App* command, RunVizOptions& options);
 
 /// Copies RunVizOptions into the plot and video options of one run.
 inline void apply(const RunVizOptions& viz, PlotOptions& plots) { plots.format = viz.plot_format; }
-inline void apply(const RunVizOptions& viz, scenario::VideoOptions& video) { video.overlay = viz.video_overlay; }
+inline void apply(const RunVizOptions& viz, scenario::VideoOptions& video) { video.overlay = !viz.no_overlay; }
 
 }  // namespace cmpc::app
