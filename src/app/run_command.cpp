@@ -33,6 +33,7 @@ struct RunArgs {
   bool timing_in_log = false;
   bool deterministic = false;     ///< accepted for old scripts: log.csv is deterministic anyway
   bool plots = false;             ///< --plots: DIR/plots/*.png after the run
+  RunVizOptions viz;              ///< --format, --no-overlay
   std::string video;              ///< --video FILE.mp4
   int video_width = 640, video_height = 480;
 };
@@ -55,8 +56,9 @@ int run_one(const RunArgs& a, bool print, scenario::RunMetrics* result_out = nul
     opt.timing_in_log = a.timing_in_log;
     std::unique_ptr<scenario::VideoRecorder> video;
     if (!a.video.empty()) {
-      video = std::make_unique<scenario::VideoRecorder>(
-          scenario::VideoOptions{a.video, a.video_width, a.video_height, 30, sc.duration_s, print});
+      scenario::VideoOptions vo{a.video, a.video_width, a.video_height, 30, sc.duration_s, print};
+      apply(a.viz, vo);
+      video = std::make_unique<scenario::VideoRecorder>(vo);
       opt.on_tick = video->hook();
     }
     scenario::RunResult r = scenario::run_scenario(sc, opt);
@@ -73,6 +75,7 @@ int run_one(const RunArgs& a, bool print, scenario::RunMetrics* result_out = nul
     if (a.plots) {
       PlotOptions po;
       po.quiet = true;
+      apply(a.viz, po);
       const int rc = write_plots(out_dir, po);
       if (rc != kExitOk) {
         std::cerr << "cmpc: the plots of " << out_dir << " failed (see above)\n";
@@ -110,6 +113,7 @@ void add_run(CLI::App& app, int* exit_code) {
                 "differs between runs; by default that column is 0 and the times are in DIR/mpc_times.csv)");
   run->add_flag("--deterministic", args->deterministic, "(the default; accepted for old scripts)")->group("");
   run->add_flag("--plots", args->plots, "write PNG figures of the run to DIR/plots/ (as `cmpc plot DIR`)");
+  add_run_viz_options(run, args->viz);
   run->add_option("--video", args->video, "render a video (30 fps, camera following the trunk) to FILE.mp4; "
                                           "off-screen (EGL or OSMesa), needs ffmpeg");
   auto size = std::make_shared<std::string>("640x480");
@@ -168,6 +172,7 @@ struct SuiteArgs {
   std::string markdown;
   std::string out_root = "out";  ///< each scenario's outputs go to OUT/<name>/
   bool plots = false;
+  RunVizOptions viz;             ///< --format for the plots
 };
 
 int run_suite(const SuiteArgs& args) {
@@ -203,6 +208,7 @@ int run_suite(const SuiteArgs& args) {
     a.scenario = files[i];
     a.out_root = args.out_root;
     a.plots = args.plots;
+    a.viz = args.viz;
     scenario::RunMetrics r;
     const int rc = run_one(a, false, &r);
     std::string failed;
@@ -243,7 +249,9 @@ void add_suite(CLI::App& app, int* exit_code) {
                     "also write a markdown table of the results (peak and mean speeds, max roll and pitch, MPC "
                     "solve median / p99, estimator errors)");
   suite->add_option("--out", args->out_root, "outputs go to DIR/<name>/, name the scenario's `name` (default out)");
-  suite->add_flag("--plots", args->plots, "also write each run's PNG figures to DIR/<name>/plots/");
+  suite->add_flag("--plots", args->plots, "also write each run's figures to DIR/<name>/plots/");
+  suite->add_option("--format", args->viz.plot_format, "file format of the --plots figures: png (default), pdf or svg")
+      ->check(CLI::IsMember({"png", "pdf", "svg"}));
   suite->footer("Outputs go to out/<name>/ (or --out DIR/<name>/). Exit status: 0 all passed, 1 any "
                 "failed, 2 no such folder.");
   suite->callback([args, exit_code] { *exit_code = run_suite(*args); });
