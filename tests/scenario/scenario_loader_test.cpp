@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "cmpc/config/reader.hpp"
 #include "cmpc/scenario/runner.hpp"
@@ -239,6 +240,33 @@ TEST(ScenarioLoader, EveryBadInputFileNamesItsField) {
     ++files;
   }
   EXPECT_GE(files, 20);
+}
+
+// load_scenario_text (the Python module's dict scenarios): the same reader as a file, the given
+// name in every message, the same --set assignments, and a relative robot path against its folder.
+TEST(ScenarioLoader, TextLoadsLikeTheFile) {
+  const std::string path = write_temp("cmpc_text_scenario.yaml", kFull);
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const Scenario from_file = load_scenario(path, {"duration_s=3"});
+  const Scenario from_text = load_scenario_text(text, "<dict>", {"duration_s=3"});
+  EXPECT_EQ(from_text.file, "<dict>");
+  EXPECT_EQ(from_text.name, from_file.name);
+  EXPECT_EQ(from_text.duration_s, 3.0);
+  EXPECT_EQ(from_text.robot_path, from_file.robot_path);
+  EXPECT_EQ(from_text.commands.size(), from_file.commands.size());
+  EXPECT_EQ(from_text.controller_overrides, from_file.controller_overrides);
+  try {
+    load_scenario_text("name: x\nduration_s: fast\n", "<dict>");
+    FAIL() << "expected a YamlError";
+  } catch (const YamlError& e) {
+    EXPECT_EQ(e.file(), "<dict>");
+    EXPECT_EQ(e.field(), "duration_s");
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_NE(std::string(e.what()).find("<dict>:2: field `duration_s`"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(load_scenario_text("name: [x\n", "<dict>"), YamlError);
+  EXPECT_THROW(load_scenario_text("- 1\n", "<dict>"), YamlError);
 }
 
 }  // namespace

@@ -396,8 +396,8 @@ std::string assignment_for_field(const std::string& field, const std::vector<std
 
 Scenario read_scenario(const YAML::Node& doc, const std::string& path);
 
-Scenario load_scenario_checked(const std::string& path, const std::vector<std::string>& assignments) {
-  YAML::Node doc = load_yaml_file(path);
+/// A scenario document (a file's or a text's) with the --set assignments applied, read.
+Scenario read_assigned(YAML::Node doc, const std::string& path, const std::vector<std::string>& assignments) {
   if (!doc.IsMap()) throw YamlError(path, "", "expected a mapping of scenario fields at the top level");
   for (const std::string& a : assignments) apply_assignment(doc, path, a);
   try {
@@ -457,9 +457,24 @@ std::vector<config::FieldDoc> scenario_field_docs() {
 
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& assignments) {
   try {
-    return load_scenario_checked(path, assignments);
+    return read_assigned(load_yaml_file(path), path, assignments);
   } catch (const YAML::Exception& e) {
     throw yaml_error_from(e, path);  // a reader that missed a check: still bad input, in this file
+  }
+}
+
+Scenario load_scenario_text(const std::string& yaml_text, const std::string& file,
+                            const std::vector<std::string>& assignments) {
+  YAML::Node doc;
+  try {
+    doc = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw YamlError(file, "", "malformed YAML: " + e.msg, e.mark.line >= 0 ? e.mark.line + 1 : -1);
+  }
+  try {
+    return read_assigned(doc, file, assignments);
+  } catch (const YAML::Exception& e) {
+    throw yaml_error_from(e, file);
   }
 }
 

@@ -22,6 +22,12 @@ std::string repo_root();
 /// validates. Throws YamlError on bad input.
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& assignments = {});
 
+/// As load_scenario, from YAML text instead of a file (the Python module's dict scenarios): `file`
+/// names it in every error ("<dict>:3: field `duration_s`: ...", lines of `yaml_text`) and a
+/// relative `robot: x.yaml` is resolved against its folder. Throws YamlError on bad input.
+Scenario load_scenario_text(const std::string& yaml_text, const std::string& file,
+                            const std::vector<std::string>& assignments = {});
+
 /// Every key of a scenario file with its expected form, unit and doc, from the tables that read
 /// it (`cmpc config --scenario`): dotted paths, "[]" for the entries of a list
 /// ("commands[].vx_mps"), "[type]" for a terrain feature's type-specific keys
