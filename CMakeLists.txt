@@ -16,6 +16,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(CMPC_NATIVE "Optimise for the build machine (-march=native)" ON)
 option(CMPC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CMPC_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; implies ASan and UBSan)" OFF)
+option(CMPC_PYTHON "Build the Python module cmpc (pybind11, Debian's python3; docs/python.md); off for sanitizer and fuzz builds" ON)
 
 add_compile_options(-Wall -Wextra)
 # Every Eigen matrix and vector starts at zero. A default-constructed fixed-size Eigen object is
@@ -164,6 +165,48 @@ foreach(scenario ${CMPC_SCENARIOS})
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(scenario.${scenario_name} PROPERTIES LABELS scenario TIMEOUT 600)
 endforeach()
+
+# --- the Python module (docs/python.md): build/python/cmpc/ (PYTHONPATH=build/python) ---------------
+# Debian's interpreter by default (python3 on PATH may be another one); -DPython3_EXECUTABLE=...
+# overrides it. The extension _cmpc links the static libraries, so they are built as PIC.
+if(CMPC_PYTHON AND NOT CMPC_SANITIZE AND NOT CMPC_FUZZ)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for and tested with")
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 REQUIRED CONFIG)
+  set_target_properties(cmpc_core cmpc_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  set(CMPC_PY_DIR ${CMAKE_BINARY_DIR}/python/cmpc)
+  file(GLOB CMPC_PY_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/python/*.cpp)
+  # NO_EXTRAS: no LTO (slow to link, little gain: the work is in the static libraries)
+  pybind11_add_module(cmpc_python MODULE NO_EXTRAS ${CMPC_PY_BINDING_SOURCES} ${CMAKE_SOURCE_DIR}/src/app/mpc_cases.cpp)
+  target_include_directories(cmpc_python PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(cmpc_python PRIVATE cmpc_sim yaml-cpp)
+  target_compile_options(cmpc_python PRIVATE -O2)  # pybind11 code: -O3 costs compile time for nothing
+  set_target_properties(cmpc_python PROPERTIES OUTPUT_NAME _cmpc CXX_VISIBILITY_PRESET hidden
+                        VISIBILITY_INLINES_HIDDEN ON LIBRARY_OUTPUT_DIRECTORY ${CMPC_PY_DIR})
+  # the pure-Python part of the package, copied next to the extension (re-copied when it changes)
+  file(GLOB CMPC_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/cmpc/*.py)
+  foreach(py ${CMPC_PY_SOURCES})
+    get_filename_component(py_name ${py} NAME)
+    configure_file(${py} ${CMPC_PY_DIR}/${py_name} COPYONLY)
+  endforeach()
+  # `cmake --install`: where Debian's Python finds it (PREFIX/lib/python3.X/dist-packages/cmpc)
+  set(CMPC_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+      CACHE STRING "Install folder of the Python package, relative to CMAKE_INSTALL_PREFIX")
+  install(TARGETS cmpc_python LIBRARY DESTINATION ${CMPC_PYTHON_INSTALL_DIR}/cmpc COMPONENT python)
+  install(FILES ${CMPC_PY_SOURCES} DESTINATION ${CMPC_PYTHON_INSTALL_DIR}/cmpc COMPONENT python)
+  # pytest, one ctest test per tests/python/test_*.py (so that ctest -j runs them side by side)
+  file(GLOB CMPC_PY_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/python/test_*.py)
+  foreach(test ${CMPC_PY_TESTS})
+    get_filename_component(test_name ${test} NAME_WE)
+    string(REGEX REPLACE "^test_" "" test_name ${test_name})
+    add_test(NAME python.${test_name}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test}
+             WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(python.${test_name} PROPERTIES LABELS python TIMEOUT 300
+                         ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CMPC_BINARY=$<TARGET_FILE:cmpc>;CMPC_BUILD_DIR=${CMAKE_BINARY_DIR};MPLBACKEND=Agg")
+  endforeach()
+endif()
 
 # --- benchmarks (Google Benchmark) -------------------------------------------------------------
 find_package(benchmark QUIET)
