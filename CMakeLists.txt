@@ -182,6 +182,8 @@ if(CMPC_PYTHON AND NOT CMPC_SANITIZE AND NOT CMPC_FUZZ)
   target_include_directories(cmpc_python PRIVATE ${CMAKE_SOURCE_DIR}/src)
   target_link_libraries(cmpc_python PRIVATE cmpc_sim yaml-cpp)
   target_compile_options(cmpc_python PRIVATE -O2)  # pybind11 code: -O3 costs compile time for nothing
+  # the static libraries' symbols stay inside the module: their calls bind directly, not through the PLT
+  target_link_options(cmpc_python PRIVATE -Wl,--exclude-libs,ALL -Wl,-Bsymbolic)
   set_target_properties(cmpc_python PROPERTIES OUTPUT_NAME _cmpc CXX_VISIBILITY_PRESET hidden
                         VISIBILITY_INLINES_HIDDEN ON LIBRARY_OUTPUT_DIRECTORY ${CMPC_PY_DIR})
   # the pure-Python part of the package, copied next to the extension (re-copied when it changes)
