@@ -1,6 +1,8 @@
-"""The GIL is released while the C++ side simulates or solves. Deterministic, not timed: with a
-huge switch interval a thread gives the GIL up only when it waits or calls code that releases it,
-so the main thread can run while the worker's flag is up only if the call released the GIL."""
+"""The GIL is released while the C++ side simulates or solves. Not timed: with a huge switch
+interval a thread gives the GIL up only when it waits or calls code that releases it, so the main
+thread can run while the worker's flag is up only if the worker's calls released the GIL (each
+worker makes many calls, so that a loaded machine that schedules the main thread late still
+gives it a chance; a call that keeps the GIL never lets it in)."""
 import sys
 import threading
 import time
@@ -37,21 +39,25 @@ def released_gil(call):
     return count >= 10000
 
 
+def repeat(n, call):
+    return lambda: [call() for _ in range(n)]
+
+
 def test_gil_released_while_stepping_solving_and_running():
     s = cmpc.Session(SHORT)
-    assert released_gil(lambda: s.step(None, 50))
+    assert released_gil(repeat(200, lambda: s.step(None, 5)))
     c = cmpc.mpc_case("stand")
     m = cmpc.Mpc(horizon=c["horizon"], dt_s=c["dt_s"])
-    assert released_gil(lambda: m.solve(c["x0"], c["reference"], c["contacts"], c["feet"]))
+    assert released_gil(repeat(500, lambda: m.solve(c["x0"], c["reference"], c["contacts"], c["feet"])))
     ctrl = cmpc.Controller()
     sensors = s.sample()["sensors"]
-    assert released_gil(lambda: ctrl.tick(sensors, cmpc.Command()))
-    assert released_gil(lambda: cmpc.run(SHORT))
+    assert released_gil(repeat(500, lambda: ctrl.tick(sensors, cmpc.Command())))
+    assert released_gil(repeat(5, lambda: cmpc.run(SHORT)))
 
 
 def test_the_probe_sees_a_call_that_keeps_the_gil():
     # a pure-Python call never gives the GIL up: the probe must say so
-    assert not released_gil(lambda: sum(range(200000)))
+    assert not released_gil(repeat(200, lambda: sum(range(2000))))
 
 
 @pytest.mark.parametrize("ticks", [1, 20])
