@@ -7,13 +7,13 @@
 
 namespace cmpc::config {
 
-namespace {
-
 std::string number_text(double v) {
   std::ostringstream s;
   s << std::setprecision(15) << v;
   return s.str();
 }
+
+namespace {
 
 std::string with_unit(const std::string& form, const char* unit) {
   return unit[0] == '\0' ? form : form + " (" + unit + ")";

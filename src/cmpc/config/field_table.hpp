@@ -100,7 +100,16 @@ struct FieldDoc {
   std::string form;  ///< "a number in [0.1, 100]", "true or false", ...
   std::string unit;
   std::string doc;
+  /// The value of a value-initialised struct, in the file's syntax ("0.45", "[0, 0, 0]", "true");
+  /// "" where the member cannot say (a choice, a custom field, an unset optional). For a required
+  /// field of a file whose values the struct's defaults mirror (config/controller.yaml) it is the
+  /// file's value; for an optional field, what an absent key leaves.
+  std::string default_value = {};
+  bool optional = false;  ///< the file may leave the key out
 };
+
+/// A number in the files' syntax: up to 15 significant digits ("0.45", "1e-06", "inf").
+std::string number_text(double v);
 
 /// Whether m holds key (with a non-null value).
 bool has_key(const YamlMap& m, const std::string& key);
@@ -192,6 +201,26 @@ std::string form_of(Tag<std::optional<T>>, const Range& r) {
   return form_of(Tag<T>{}, r);
 }
 
+inline std::string value_text(double v) { return number_text(v); }
+inline std::string value_text(int v) { return std::to_string(v); }
+inline std::string value_text(long v) { return std::to_string(v); }
+inline std::string value_text(std::uint64_t v) { return std::to_string(v); }
+inline std::string value_text(bool v) { return v ? "true" : "false"; }
+inline std::string value_text(const std::string& v) { return v; }
+template <class List>
+std::string list_text(const List& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < static_cast<std::size_t>(v.size()); ++i) s += (i ? ", " : "") + number_text(v[i]);
+  return s + "]";
+}
+inline std::string value_text(const Vec3& v) { return list_text(v); }
+inline std::string value_text(const std::array<double, 4>& v) { return list_text(v); }
+inline std::string value_text(const std::array<double, 2>& v) { return list_text(v); }
+template <class T>
+std::string value_text(const std::optional<T>& v) {
+  return v ? value_text(*v) : std::string();
+}
+
 template <class M>
 struct MemberType;
 template <class S, class T>
@@ -252,11 +281,26 @@ std::string field_form(const Field<S>& f) {
   return is_optional(f) ? form + " (optional)" : form;
 }
 
-/// Every field of `table` under `prefix` ("mpc" -> "mpc.alpha"), in table order.
+/// The value of field f in s, in the file's syntax ("" for choices and custom fields).
+template <class S>
+std::string field_value_text(const Field<S>& f, const S& s) {
+  return std::visit(
+      [&](const auto& m) -> std::string {
+        using M = std::decay_t<decltype(m)>;
+        if constexpr (std::is_same_v<M, CustomField<S>> || std::is_same_v<M, Choice<S>>) return {};
+        else return detail::value_text(s.*m);
+      },
+      f.member);
+}
+
+/// Every field of `table` under `prefix` ("mpc" -> "mpc.alpha"), in table order, with the value
+/// of a value-initialised S as its default.
 template <class S>
 void document_fields(const FieldTable<S>& table, const std::string& prefix, std::vector<FieldDoc>& out) {
+  const S defaults{};
   for (const Field<S>& f : table)
-    out.push_back({prefix.empty() ? std::string(f.key) : prefix + "." + f.key, field_form(f), f.unit, f.doc});
+    out.push_back({prefix.empty() ? std::string(f.key) : prefix + "." + f.key, field_form(f), f.unit, f.doc,
+                   field_value_text(f, defaults), is_optional(f)});
 }
 
 /// The keys of the fields where a and b differ (fields without a C++ default and choices are not
