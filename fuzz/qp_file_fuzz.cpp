@@ -1,4 +1,4 @@
-// libFuzzer target: `cmpc qp solve`'s reader (the DESIGN.md QP dump format) on arbitrary text,
+// libFuzzer target: `cmpc qp solve`'s reader (the QP text format of docs/outputs.md) on arbitrary text,
 // then a solve of whatever it accepted. Malformed files must end in an exception with a message.
 #include <cstdint>
 #include <sstream>

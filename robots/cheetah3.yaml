@@ -1,6 +1,6 @@
 # MIT Cheetah 3: every parameter of the simulated robot, in one place (the single source of truth;
 # the MJCF is generated from this file at run time, robots/cheetah3.xml is a checked-in copy kept
-# in sync by a test). Numbers: /work/shared/robots/cheetah3.md (identified multibody values).
+# in sync by a test). Numbers: the identified multibody values (sources: docs/robot.md).
 #
 # Frames: body x forward, y left, z up, origin at the trunk COM. Leg order 0 FR, 1 FL, 2 HR, 3 HL.
 # Values with a y component are given for a LEFT leg; right legs mirror y.

@@ -9,7 +9,7 @@
 
 namespace cmpc::app {
 
-/// Exit codes of every subcommand (DESIGN.md): 0 success, 1 ran but failed, 2 bad input.
+/// Exit codes of every subcommand (docs/scenarios.md, "Running"): 0 success, 1 ran but failed, 2 bad input.
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailed = 1;
 inline constexpr int kExitBadInput = 2;

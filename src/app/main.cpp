@@ -1,4 +1,4 @@
-// The `cmpc` executable: every tool of the project as a subcommand (see DESIGN.md and README).
+// The `cmpc` executable: every tool of the project as a subcommand (see README.md and docs/).
 #include <cstdio>
 #include <exception>
 

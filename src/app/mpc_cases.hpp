@@ -1,5 +1,5 @@
 #pragma once
-// The canonical MPC problems of bench/cases/*.yaml (DESIGN.md "MPC benchmark"): a robot state,
+// The canonical MPC problems of bench/cases/*.yaml (docs/benchmark.md): a robot state,
 // a command and a gait phase, turned into the exact MpcInput the controller would pose.
 #include <memory>
 #include <string>

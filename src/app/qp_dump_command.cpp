@@ -1,5 +1,5 @@
 // `cmpc qp dump --case NAME [--horizon K] --out FILE`: writes one condensed MPC QP (the case's
-// first update) in the dump format of DESIGN.md, with our solver's solution as the U block.
+// first update) in the QP text format of docs/outputs.md, with our solver's solution as the U block.
 #include <cstdio>
 #include <memory>
 

@@ -1,5 +1,5 @@
 // `cmpc qp solve IN [--out OUT] [--solver least_distance|active_set|ipm] [--max-iterations N]`
-// (DESIGN.md "cmpc qp solve"): reads a QP dump, solves it with one of the project's solvers,
+// (docs/outputs.md, "The QP text file"): reads a QP dump, solves it with one of the project's solvers,
 // prints status, objective, iterations, active constraints, solve time and KKT residuals, and
 // writes OUT (same format, U set to the solution) when the solve is optimal.
 // Exit codes: 0 optimal, 1 infeasible / not solved / OUT not writable, 2 malformed IN.
@@ -108,7 +108,7 @@ void add_qp_solve_command(CLI::App& app, int* exit_code) {
   auto options = std::make_shared<QpSolveOptions>();
   CLI::App* cmd = group->add_subcommand(
       "solve", "Solve a QP dump file; exit 0 optimal, 1 infeasible or not solved, 2 malformed file");
-  cmd->add_option("IN", options->in_path, "QP dump file (DESIGN.md format; its U block is ignored)")->required();
+  cmd->add_option("IN", options->in_path, "QP text file (the format of `cmpc qp dump`, docs/outputs.md; its U block is ignored)")->required();
   cmd->add_option("--out", options->out_path, "write the QP with U set to the solution (only when optimal)");
   cmd->add_option("--solver", options->solver,
                   "least_distance (dual active set in least-distance form, the MPC's default), active_set "

@@ -1,4 +1,4 @@
-// `cmpc run SCENARIO.yaml` and `cmpc suite [DIR]` (DESIGN.md "The command line"): headless runs
+// `cmpc run SCENARIO.yaml` and `cmpc suite [DIR]` (docs/scenarios.md): headless runs
 // of scenario files through the scenario runner (src/cmpc/scenario/runner.hpp).
 #include <algorithm>
 #include <cstdio>

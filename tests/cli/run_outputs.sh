@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `cmpc run` writes summary.json with every DESIGN.md field and log.csv with every DESIGN.md
+# `cmpc run` writes summary.json with every field of docs/outputs.md and log.csv with every
 # column; exit 0 when the expectations hold, 1 when one fails; --log-hz decimates.
 set -u
 cmpc="$1"

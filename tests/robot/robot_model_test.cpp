@@ -1,4 +1,4 @@
-// robots/cheetah3.yaml loads, matches the data sheet (/work/shared/robots/cheetah3.md) and rejects
+// robots/cheetah3.yaml loads, matches the data sheet (the sources in docs/robot.md) and rejects
 // bad files with a message naming the field.
 #include "cmpc/robot/robot_model.hpp"
 

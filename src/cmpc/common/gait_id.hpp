@@ -1,5 +1,5 @@
 #pragma once
-// The gaits the controller knows by name (DESIGN.md "Gait names"); their timings are data in
+// The gaits the controller knows by name (docs/scenarios.md); their timings are data in
 // config/gaits.yaml. On the ground floor (src/cmpc/common): the operator's command names a gait,
 // and every stage may read it without depending on the gait scheduler.
 #include <array>

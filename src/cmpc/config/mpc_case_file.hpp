@@ -1,5 +1,5 @@
 #pragma once
-// Reading an MPC benchmark case (bench/cases/<name>.yaml, DESIGN.md "MPC benchmark") as written:
+// Reading an MPC benchmark case (bench/cases/<name>.yaml, docs/benchmark.md) as written:
 // a gait and phase, the robot's state and the operator's command. src/app/mpc_cases.hpp turns it
 // into the MpcInput the controller would pose.
 #include <string>

@@ -17,7 +17,7 @@ inline constexpr int kNumLegs = 4;
 inline constexpr int kJointsPerLeg = 3;
 inline constexpr int kNumJoints = kNumLegs * kJointsPerLeg;
 
-/// Leg order (paper and DESIGN.md): 0 front right, 1 front left, 2 hind right, 3 hind left.
+/// Leg order (paper and docs/architecture.md): 0 front right, 1 front left, 2 hind right, 3 hind left.
 enum Leg : int { kFrontRight = 0, kFrontLeft = 1, kHindRight = 2, kHindLeft = 3 };
 /// Side sign of a leg: -1 for right legs, +1 for left legs (y of the hip in the body frame).
 inline constexpr double leg_side_sign(int leg) { return (leg % 2 == 0) ? -1.0 : 1.0; }

@@ -1,5 +1,5 @@
 #pragma once
-// Text dump format of a condensed QP (DESIGN.md "QP dump"): reading with precise error
+// Text dump format of a condensed QP (docs/outputs.md, "The QP text file"): reading with precise error
 // messages and writing at full precision. Not real-time code: allocates and throws.
 //
 //   # cmpc condensed QP: minimize 0.5 U'HU + g'U subject to lb <= C U <= ub

@@ -43,7 +43,7 @@ QpStatus validate_qp(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Re
 namespace {
 
 // Scale of row i: |c_i|_inf max(1, |U|_inf) and its finite bounds, so that a row multiplied by
-// any factor has the same relative violation (DESIGN: scale-aware residuals).
+// any factor has the same relative violation (by design: scale-aware residuals).
 double row_scale(double row_norm, double u_norm, double lb, double ub) {
   double s = row_norm * std::max(1.0, u_norm);
   if (std::isfinite(lb)) s = std::max(s, std::abs(lb));

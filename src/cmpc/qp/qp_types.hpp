@@ -1,7 +1,7 @@
 #pragma once
 // Common types of the project's dense QP solvers (dual active set and interior point).
 //
-// Problem form (DESIGN.md "QP dump"):
+// Problem form (docs/outputs.md, "The QP text file"):
 //   minimise 0.5 U'HU + g'U  subject to  lb <= C U <= ub
 // H (n x n) symmetric positive definite, g (n), C (m x n), lb/ub (m); lb may be -inf, ub +inf,
 // lb == ub makes a row an equality. Multiplier convention (as OSQP/HPIPM): the KKT conditions

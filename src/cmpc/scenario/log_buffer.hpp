@@ -1,5 +1,5 @@
 #pragma once
-// log.csv (DESIGN.md "log.csv"): one row per logged controller tick, buffered in memory that is
+// log.csv (docs/outputs.md): one row per logged controller tick, buffered in memory that is
 // allocated once before the run (no I/O or allocation while the simulation runs) and written
 // after it with fixed formatting, so that the same scenario and seed give byte-identical files.
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// A run's files (DESIGN.md "Outputs"): DIR/summary.json (the metrics, rounded), DIR/log.csv (the
+// A run's files (docs/outputs.md): DIR/summary.json (the metrics, rounded), DIR/log.csv (the
 // buffered log) and DIR/mpc_times.csv (the wall-clock time of every MPC update, apart from
 // log.csv so that the log stays byte-identical from run to run), and the human summary that
 // `cmpc run` prints.

@@ -1,5 +1,5 @@
 #pragma once
-// A scenario file (DESIGN.md "Scenario files") as data: what to simulate, what to command, what to
+// A scenario file (docs/scenarios.md) as data: what to simulate, what to command, what to
 // expect. Loaded and validated by src/cmpc/config/scenario_file.hpp; run by runner.hpp.
 #include <array>
 #include <cstdint>

@@ -13,7 +13,7 @@
 // x-y plane; the trunk's body frame x forward, y left, z up, origin at the trunk COM (robot_model.hpp);
 // SI units as the field names say (_m, _mps, _rad, _radps, _N, _Nm, _s).
 //
-// The fall test (DESIGN.md): the trunk COM lower than kFallHeightFraction x the nominal body height
+// The fall test (docs/scenarios.md, "Falls"): the trunk COM lower than kFallHeightFraction x the nominal body height
 // above the terrain under it, |roll| or |pitch| over kFallAngle_deg, or the trunk touching the
 // terrain. It is armed once the start-up controller has finished (telemetry.standing_up false)
 // for `initial: lying`, from the start for `initial: standing`; the first fall is kept.

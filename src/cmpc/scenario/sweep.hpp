@@ -5,7 +5,7 @@
 // worst cases. Variant i depends only on (base seed, i, the sweep spec), so any slice of a sweep
 // (--shard) reproduces exactly, and slices merge into the whole (--merge).
 //
-// Survival: the run completed its duration, did not fall (DESIGN.md's fall condition), did not
+// Survival: the run completed its duration, did not fall (the fall test of docs/scenarios.md), did not
 // diverge and never entered the safe damping mode. The scenario's `expect` is recorded too
 // (expect_passed) but is not part of survival.
 #include <array>

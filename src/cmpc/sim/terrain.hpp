@@ -1,5 +1,5 @@
 #pragma once
-// Terrain of a scenario (DESIGN.md "Terrain features"): flat ground plus features composed in
+// Terrain of a scenario (docs/scenarios.md): flat ground plus features composed in
 // order, their MuJoCo geometry (MJCF text and heightfield data) and an analytic height query.
 //
 // - slope:  rises along +x from start_x_m over length_m at angle_deg (negative descends), then
