@@ -16,7 +16,7 @@ DEBUG_O1 := -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="
 export ASAN_OPTIONS ?= abort_on_error=1:detect_leaks=1
 export UBSAN_OPTIONS ?= abort_on_error=1:print_stacktrace=1
 
-.PHONY: all deps configure build test demo bench sanitize fuzz clean
+.PHONY: all deps configure build test demo bench docs results sanitize fuzz clean
 
 all: build
 
@@ -45,6 +45,18 @@ demo: build
 
 bench: build
 	$(BUILD_DIR)/cmpc bench
+
+# The key tables of docs/ (scenario, robot and controller files) from what the binary prints
+# (tools/gen_docs.py; the test cli.docs_generated fails when they differ).
+docs: build
+	/usr/bin/python3 tools/gen_docs.py --cmpc $(BUILD_DIR)/cmpc
+
+# Every published figure re-run and rewritten in docs/results.md, README.md and the docs pages
+# (tools/results.py; about an hour on a quiet 2-core machine, not part of `make test`).
+# RESULTS_ONLY=suite,bench runs some of the parts: suite, top_speed, estimator, sweeps, bench.
+RESULTS_ONLY ?= suite,top_speed,estimator,sweeps,bench
+results: build
+	/usr/bin/python3 tools/results.py --cmpc $(BUILD_DIR)/cmpc --only $(RESULTS_ONLY)
 
 # ASan + UBSan: the unit tests (the controller library's and the simulation's), a short trot and the
 # forced-fault CLI test.

@@ -12,6 +12,8 @@ speed held; the sweep of a gait stops at its first fall (a speed tracked outside
 fall does not stop it: bound and gallop track loosely at walking speeds). Extra
 --set assignments go to every run (e.g. --set robot_overrides.joint_velocity_limit_radps=30
 or --set estimator=ground_truth). Runs are deterministic, so the table is reproducible.
+The defaults (build/cmpc, out/top_speed) are in the repository holding this script, so it runs from
+any directory.
 """
 import argparse
 import json
@@ -19,6 +21,7 @@ import os
 import subprocess
 import sys
 
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DEFAULT_SPEEDS = {
     "vx": [0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0],
     "vy": [0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0],
@@ -80,12 +83,12 @@ def run(cmpc, gait, axis, speed, sets, out_dir):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--cmpc", default="build/cmpc")
+    ap.add_argument("--cmpc", default=os.path.join(ROOT, "build", "cmpc"), help="the cmpc binary (default build/cmpc)")
     ap.add_argument("--gaits", default="trot,flying_trot,pace,bound,gallop,three_leg")
     ap.add_argument("--axis", choices=sorted(KEYS), default="vx")
     ap.add_argument("--speeds", help="comma-separated ascending speeds (m/s or deg/s)")
     ap.add_argument("--set", action="append", default=[], help="KEY=VALUE for every run (cmpc run --set)")
-    ap.add_argument("--out", default="out/top_speed")
+    ap.add_argument("--out", default=os.path.join(ROOT, "out", "top_speed"), help="run folders (default out/top_speed)")
     ap.add_argument("--markdown", help="also write the table as markdown")
     args = ap.parse_args()
     speeds = [float(v) for v in args.speeds.split(",")] if args.speeds else DEFAULT_SPEEDS[args.axis]

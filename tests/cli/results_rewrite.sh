@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# tools/results.py (`make results`) rewrites the measured figures between their marker comments
+# and nothing else: on canned raw outputs (a suite table and summaries, top-speed tables, sweep
+# runs.csv files) in a copy of README.md and docs/, then for real on its cheapest part
+# (`--only bench` with a short --bench-repeat). Run from a scratch folder: the script finds the
+# repository from its own path. The full `make results` takes about an hour and is not run here.
+# Usage (from any directory): bash tests/cli/results_rewrite.sh /path/to/cmpc
+set -u
+CMPC=$(realpath "${1:?usage: results_rewrite.sh /path/to/cmpc}")
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+cd "$TMP" || exit 1
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+mkdir -p root/docs && cp "$ROOT/README.md" root/ && cp "$ROOT"/docs/*.md root/docs/
+
+# Canned raw outputs, as tools/results.py leaves them under --out.
+/usr/bin/python3 - "$TMP/canned" <<'PY'
+import json, os, sys
+out = sys.argv[1]
+stamp = {"commit": "c0ffee1", "date": "2026-01-02", "machine": "machine speed: 9.876 ns per step of a dependent multiply-add chain"}
+def write(path, text):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        f.write(text)
+for part in ("suite", "top_speed", "estimator", "sweeps"):
+    write(f"{out}/{part}/stamp.json", json.dumps(stamp))
+write(f"{out}/suite/suite.md", "| scenario | result |\n|---|---|\n| canned_scenario | passed |\n")
+def summary(vx, roll, median, p99):
+    return json.dumps({"max_abs_roll_deg": roll, "windows": [{"vx_mps": vx, "vy_mps": 0.987}],
+                       "mpc": {"solve_us": {"median": median, "p99": p99}},
+                       "estimator": {"velocity_rms_error_mps": 0.0123, "height_rms_error_m": 0.0456,
+                                     "orientation_rms_error_deg": 0.0789, "position_drift_per_m": 0.0042}})
+names = ["gallop", "gallop_30radps", "gallop_15radps", "trot_kick", "trot_lateral", "bound", "trot_forward",
+         "rough_trot", "slope_trot", "stairs_flying_trot"]
+for i, n in enumerate(names):
+    write(f"{out}/suite/summaries/{n}.json", summary(2.777, 11.1 + i, 20 + i, 150 + i))
+    write(f"{out}/estimator/{n}.json", summary(2.777, 11.1, 20, 150))
+head = ("| gait | top vx held m/s | window mean m/s | peak m/s | max abs roll deg | max abs pitch deg | fell at m/s "
+        "| tracked outside 10% m/s |\n|---|---|---|---|---|---|---|---|\n")
+rows = {"vx": ["trot", "flying_trot", "pace", "bound", "gallop", "three_leg"], "gallop_15": ["gallop"],
+        "gallop_30": ["gallop"], "vy": ["trot", "flying_trot", "bound"], "yaw": ["trot", "flying_trot", "bound", "pace"]}
+for name, gaits in rows.items():
+    write(f"{out}/top_speed/{name}.md", head + "".join(f"| {g} | 7.5 | 7.25 | 7.75 | 1.0 | 2.0 | 8 | - |\n" for g in gaits))
+header = ("index,seed,push_t_s,push_impulse_Ns,push_direction,push_fx_body_N,push_fy_body_N,friction,payload_kg,"
+          "terrain_seed,survived,completed,fell,fall_time_s,fall_reason,diverged,safe_mode,expect_passed,error,"
+          "max_abs_roll_deg,max_abs_pitch_deg,mpc_failures,mpc_qp_failures,mpc_overruns,wall_time_s\n")
+row = lambda i, ok: f"{i},1,,,,,,,,,{ok},1,{1 - ok},,,0,0,{ok},0,1,1,0,0,0,1\n"
+for name in ("push_kalman", "friction_payload_kalman", "all_kalman", "push_ground_truth",
+             "friction_payload_ground_truth", "stairs"):
+    write(f"{out}/sweeps/{name}/runs.csv", header + row(0, 1) + row(1, 1) + row(2, 0))
+PY
+
+/usr/bin/python3 "$ROOT/tools/results.py" --render-only --out "$TMP/canned" --root "$TMP/root" > render.log 2>&1 \
+  || { fail "render exited $?"; cat render.log; }
+grep -q '| canned_scenario | passed |' root/docs/results.md || fail "the suite table was not rewritten"
+grep -q '_Measured by `make results` (tools/results.py): commit c0ffee1, 2026-01-02, machine speed: 9.876 ns' \
+  root/docs/results.md || fail "no stamp with the commit and the machine-speed line"
+[ "$(grep -c '| gallop | 7.5 | 7.25 |' root/docs/results.md)" -ge 3 ] || fail "the top-speed tables were not rewritten"
+grep -q 'survives 2 of 3 runs' root/docs/results.md || fail "the stairs sweep sentence was not rewritten"
+grep -q '| trot_forward (1 m/s) | 0.012 | 0.046 | 0.079 | 0.42% |' root/docs/estimation.md \
+  || fail "the estimator table was not rewritten"
+grep -q '| 2/3 | 20.8-93.9% |' root/docs/reliability.md || fail "the robustness sweeps were not rewritten"
+grep -q 'mean 2.78 m/s over the window, max roll 11.1 deg' root/README.md || fail "the README's paper table was not rewritten"
+grep -q 'p99 at most 159 us' root/README.md || fail "the README's MPC figure is not the largest p99 of the suite"
+grep -q 'trot 7.5, flying trot 7.5' root/README.md || fail "the README's top-speed line was not rewritten"
+# Nothing outside the markers changed, and a second rendering changes nothing.
+strip() { sed '/<!-- BEGIN GENERATED by tools\/results.py/,/<!-- END GENERATED/d' "$1"; }
+for page in README.md docs/results.md docs/estimation.md docs/reliability.md docs/benchmark.md; do
+  cmp -s <(strip "$ROOT/$page") <(strip "root/$page") || fail "$page changed outside its generated blocks"
+done
+/usr/bin/python3 "$ROOT/tools/results.py" --render-only --out "$TMP/canned" --root "$TMP/root" > render2.log 2>&1
+grep -q rewrote render2.log && fail "a second rendering rewrote a page"
+/usr/bin/python3 "$ROOT/tools/results.py" --render-only --only nothing --out "$TMP/canned" --root "$TMP/root" \
+  > bad.log 2>&1 && fail "an unknown part was accepted"
+grep -q "unknown part(s) nothing" bad.log || fail "no message naming the unknown part"
+
+# For real: the benchmark part, 20 updates per case (a rewrite check, not a timing figure).
+/usr/bin/python3 "$ROOT/tools/results.py" --only bench --bench-repeat 20 --cmpc "$CMPC" --out "$TMP/real" \
+  --root "$TMP/root" > bench.log 2>&1 || { fail "--only bench exited $?"; cat bench.log; }
+for c in stand trot bound gallop stand16; do
+  grep -Eq "^\| $c, k=[0-9]+ \([0-9]+ / [0-9]+\) \| [0-9.]+ \|" root/docs/benchmark.md || fail "no bench row for $c"
+done
+grep -q 'bench --repeat 20`, 3 runs back to back' root/docs/benchmark.md || fail "the bench command is not stated"
+grep -q '| canned_scenario | passed |' root/docs/results.md || fail "--only bench rewrote the suite table"
+
+[ "$failures" -eq 0 ] && echo "results_rewrite.sh: tools/results.py rewrites every block from its inputs and nothing else"
+exit $((failures > 0))
