@@ -3,6 +3,7 @@
 // `--scenario` lists a scenario file's keys, `--robot` a robot file's, from their tables
 // (config/scenario_file.hpp, config/robot_file.hpp). `--markdown` prints the same as a table with
 // the default (or, for config/controller.yaml, the value), which tools/gen_docs.py puts into docs/.
+#include <cctype>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -32,10 +33,18 @@ std::vector<config::FieldDoc> listed_docs(const ConfigOptions& o) {
   return docs;
 }
 
-/// A markdown table cell: '|' escaped, code spans for keys and values.
+/// A markdown table cell: '|' escaped, code spans for keys and values; outside a code span a '<'
+/// that would open an HTML tag ("robots/<robot>.yaml") is written as "&lt;".
 std::string cell(const std::string& text, bool code = false) {
   std::string out;
-  for (char c : text) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    const bool tag = c == '<' && i + 1 < text.size() && (std::isalpha(static_cast<unsigned char>(text[i + 1])) != 0 ||
+                                                        text[i + 1] == '/');
+    if (tag && !code) {
+      out += "&lt;";
+      continue;
+    }
     if (c == '|') out += '\\';
     out += c;
   }
