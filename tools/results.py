@@ -15,7 +15,7 @@ Usage: /usr/bin/python3 tools/results.py [--only PART,PART,...] [--cmpc build/cm
   sweeps     the robustness sweeps of docs/reliability.md (trot_forward, 200 runs each) and the
              stairs sweep of docs/results.md (100 runs)
   bench      `cmpc bench --repeat 3000`, three times back to back, pinned to core 0 with taskset
-             when it is there (docs/benchmark.md)
+             when it can be (docs/benchmark.md)
 
 Each part keeps its raw outputs under OUT/<part>/ (summaries, tables, runs.csv, bench JSON) with a
 stamp (commit, date, and the machine-speed line of `cmpc bench`, measured when the part ran), and
@@ -178,7 +178,9 @@ def run_sweeps(a, out):
 def run_bench(a, out):
     d = fresh_dir(os.path.join(out, "bench"))
     write_stamp(d, a.cmpc)
-    pin = ["taskset", "-c", "0"] if shutil.which("taskset") else []
+    pin = ["taskset", "-c", "0"]
+    if not shutil.which("taskset") or subprocess.run(pin + ["true"], capture_output=True).returncode != 0:
+        pin = []  # no taskset, or core 0 not ours (a container's CPU set): unpinned
     for i in range(BENCH_RUNS):
         run(pin + [a.cmpc, "bench", "--repeat", str(a.bench_repeat), "--json", os.path.join(d, f"run{i + 1}.json")],
             os.path.join(d, f"run{i + 1}.log"))
