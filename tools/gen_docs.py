@@ -59,6 +59,29 @@ SOURCES = [
     ("faults.*", "test switch: 0 injects nothing"),
 ]
 
+# Where each value of robots/cheetah3.yaml comes from (docs/robot.md, "Where the numbers come from").
+IDENTIFIED = "identified multibody model (MIT Cheetah-Software, Wensing et al.)"
+ROBOT_SOURCES = [
+    ("name", "-"),
+    ("gravity_mps2", "standard gravity"),
+    ("leg.links.abad.inertia_kgm2", IDENTIFIED + "; Ixx raised from 0.00013 to 0.00014 for MuJoCo's inertia check"),
+    ("leg.rotor.inertia_transverse_kgm2", "chosen here (the source gives the spin axis only)"),
+    ("trunk.*", IDENTIFIED), ("leg.*", IDENTIFIED),
+    ("joints.armature_kgm2", "rotor inertia x gear ratio^2 (identified model)"),
+    ("joints.range_rad.*", "chosen here (the leg's reachable range)"),
+    ("joints.*", IDENTIFIED),
+    ("motor.joint_torque_limit_Nm", "paper (250 N m)"),
+    ("motor.joint_velocity_limit_radps", "paper (21 rad/s nominal)"),
+    ("motor.*", IDENTIFIED),
+    ("foot.radius_m", IDENTIFIED),
+    ("foot.friction", "chosen here"),
+    ("nominal_stance.body_height_m", "identified model's nominal standing height (0.45 m)"),
+    ("nominal_stance.*", "geometry: the ab/ad axes and links"),
+    ("lying.*", "geometry: half the trunk box height + 0.5 mm, legs folded"),
+    ("sensors.*", "chosen here: typical IMU and encoder figures"),
+    ("simulation.*", "MuJoCo settings chosen here"),
+]
+
 
 
 def cmpc_output(cmpc, *args):
@@ -116,11 +139,11 @@ def grouped(header, rows, top_name):
     return "\n".join(parts)
 
 
-def source_of(key):
-    for pattern, source in SOURCES:
+def source_of(key, sources=SOURCES, what="config/controller.yaml", table="SOURCES"):
+    for pattern, source in sources:
         if fnmatch.fnmatchcase(key, pattern):
             return source
-    sys.exit(f"gen_docs.py: key {key} of config/controller.yaml has no source: add a line to SOURCES in {__file__}")
+    sys.exit(f"gen_docs.py: key {key} of {what} has no source: add a line to {table} in {__file__}")
 
 
 def blocks(cmpc):
@@ -139,8 +162,9 @@ def blocks(cmpc):
     out["scenario"] = ("Generated from `cmpc config --scenario --markdown`: regenerate with `make docs`.\n\n"
                        + grouped(header, rows, "top level"))
     header, rows = parse_table(cmpc_output(cmpc, "--robot"))
+    rows = [r + [source_of(key_of(r), ROBOT_SOURCES, "a robot file", "ROBOT_SOURCES")] for r in rows]
     out["robot"] = ("Generated from `cmpc config --robot --markdown`: regenerate with `make docs`.\n\n"
-                    + grouped(header, rows, "top level"))
+                    + grouped(header + ["source of robots/cheetah3.yaml's value"], rows, "top level"))
     return out
 
 
