@@ -48,8 +48,8 @@ TOOL = "results.py"
 # tools/top_speed.py option sets: name -> (arguments, what the table is)
 TOP_SPEED_SETS = {
     "vx": [],
-    "gallop_15": ["--gaits", "gallop", "--set", "robot_overrides.joint_velocity_limit_rad_s=15"],
-    "gallop_30": ["--gaits", "gallop", "--set", "robot_overrides.joint_velocity_limit_rad_s=30"],
+    "gallop_15": ["--gaits", "gallop", "--set", "robot_overrides.joint_velocity_limit_radps=15"],
+    "gallop_30": ["--gaits", "gallop", "--set", "robot_overrides.joint_velocity_limit_radps=30"],
     "vy": ["--axis", "vy", "--gaits", "trot,flying_trot,bound", "--speeds", "0.5,1.0,1.5,2.0,2.5,3.0,3.5"],
     "yaw": ["--axis", "yaw", "--gaits", "trot,flying_trot,bound,pace"],
 }

@@ -17,8 +17,8 @@ initial: lying                      # optional (default lying): lying stands up 
 robot_overrides:                    # optional: the simulated robot differs from the robot file
   payload_kg: 0.0                   # unmodeled mass fixed to the trunk (the MPC does not know it)
   payload_offset_body_m: [0.0, 0.0, 0.0]   # where the payload sits, body frame
-  joint_velocity_limit_rad_s: 21.0  # no-load joint speed of the torque-speed line (robot file: joint_velocity_limit_radps)
-  torque_limit_Nm: 250.0            # joint torque limit, both directions
+  joint_velocity_limit_radps: 21.0  # no-load joint speed of the torque-speed line, in (0, 500]
+  joint_torque_limit_Nm: 250.0      # joint torque limit, both directions, in (0, 5000]
   sensor_noise_scale: 1.0           # multiplies every noise and bias of the robot file's sensors (0: perfect sensors)
 
 controller_overrides:               # optional: any key of config/controller.yaml (`cmpc config` lists them)
@@ -76,7 +76,7 @@ disturbances:                       # optional: forces on the trunk
     frame: world                    # optional: world (default) or body, the frame of force_N
 
 expect:                             # optional: each key present is one check; exit 1 when one fails
-  no_fall: true                     # the trunk must not fall (below 40% of the nominal height, |roll| or |pitch| over 60 deg, trunk on the ground)
+  no_fall: true                     # default true: a fall fails the run (below 40% of the nominal height, |roll| or |pitch| over 60 deg, trunk on the ground); false allows one
   max_abs_roll_deg: 15              # over the whole run
   max_abs_pitch_deg: 15
   min_x_m: 0.5                      # final trunk position bounds

@@ -58,8 +58,9 @@ std::string stated_default(const std::string& doc) {
   const std::size_t at = doc.find("default ");
   if (at == std::string::npos) return "";
   std::string text = doc.substr(at + 8);
-  const std::size_t end = text.find_first_of(";)");
-  return end == std::string::npos ? text : text.substr(0, end);
+  text = text.substr(0, text.find_first_of(";()"));  // "default true (false: ...)" -> "true"
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
 }
 
 /// The default column: the controller's values (every key is required and the C++ defaults are
