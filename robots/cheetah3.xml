@@ -29,10 +29,10 @@
 <body name="FR_hip_rotor" pos="0 -0.045 0"><inertial pos="0 0 0" mass="0.5267" fullinertia="0.0005 0.001 0.0005 0 0 0"/></body>
 <body name="FR_knee_rotor" pos="0 -0.045 0"><inertial pos="0 0 0" mass="0.5267" fullinertia="0.0005 0.001 0.0005 0 0 0"/></body>
 <body name="FR_thigh" pos="0 -0.045 0">
-<joint name="FR_hip" type="hinge" axis="0 -1 0" range="-3.1 3.1" armature="0.06" damping="0.1" frictionloss="1"/><inertial pos="-0.001 0.03 -0.098" mass="1.071" fullinertia="0.009 0.0083 0.0022 0 0 0"/>
+<joint name="FR_hip" type="hinge" axis="0 -1 0" range="-3.1 3.1" armature="0.06" damping="0.1" frictionloss="1"/><inertial pos="0.001 -0.03 -0.098" mass="1.071" fullinertia="0.009 0.0083 0.0022 0 0 0"/>
 <geom class="visual" type="capsule" size="0.025" fromto="0 0 0 0 0 -0.342"/>
 <body name="FR_shank" pos="0 0 -0.342">
-<joint name="FR_knee" type="hinge" axis="0 -1 0" range="0 2.95" armature="0.068" damping="0.1" frictionloss="1"/><inertial pos="0.025 -0.004 -0.049" mass="0.902" fullinertia="0.0205 0.0244 0.005 0 0 0"/>
+<joint name="FR_knee" type="hinge" axis="0 -1 0" range="0 2.95" armature="0.068" damping="0.1" frictionloss="1"/><inertial pos="-0.025 0.004 -0.049" mass="0.902" fullinertia="0.0205 0.0244 0.005 0 0 0"/>
 <geom class="visual" type="capsule" size="0.018" fromto="0 0 0 0 0 -0.345"/>
 <geom name="FR_foot" class="robot_collision" contype="3" type="sphere" size="0.02" pos="0 0 -0.345" friction="0.8 0.005 0.0001"/>
 <site name="FR_foot" pos="0 0 -0.345" size="0.005"/>
@@ -46,10 +46,10 @@
 <body name="FL_hip_rotor" pos="0 0.045 0"><inertial pos="0 0 0" mass="0.5267" fullinertia="0.0005 0.001 0.0005 0 0 0"/></body>
 <body name="FL_knee_rotor" pos="0 0.045 0"><inertial pos="0 0 0" mass="0.5267" fullinertia="0.0005 0.001 0.0005 0 0 0"/></body>
 <body name="FL_thigh" pos="0 0.045 0">
-<joint name="FL_hip" type="hinge" axis="0 -1 0" range="-3.1 3.1" armature="0.06" damping="0.1" frictionloss="1"/><inertial pos="-0.001 -0.03 -0.098" mass="1.071" fullinertia="0.009 0.0083 0.0022 0 0 0"/>
+<joint name="FL_hip" type="hinge" axis="0 -1 0" range="-3.1 3.1" armature="0.06" damping="0.1" frictionloss="1"/><inertial pos="0.001 0.03 -0.098" mass="1.071" fullinertia="0.009 0.0083 0.0022 0 0 0"/>
 <geom class="visual" type="capsule" size="0.025" fromto="0 0 0 0 0 -0.342"/>
 <body name="FL_shank" pos="0 0 -0.342">
-<joint name="FL_knee" type="hinge" axis="0 -1 0" range="0 2.95" armature="0.068" damping="0.1" frictionloss="1"/><inertial pos="0.025 0.004 -0.049" mass="0.902" fullinertia="0.0205 0.0244 0.005 0 0 0"/>
+<joint name="FL_knee" type="hinge" axis="0 -1 0" range="0 2.95" armature="0.068" damping="0.1" frictionloss="1"/><inertial pos="-0.025 -0.004 -0.049" mass="0.902" fullinertia="0.0205 0.0244 0.005 0 0 0"/>
 <geom class="visual" type="capsule" size="0.018" fromto="0 0 0 0 0 -0.345"/>
 <geom name="FL_foot" class="robot_collision" contype="3" type="sphere" size="0.02" pos="0 0 -0.345" friction="0.8 0.005 0.0001"/>
 <site name="FL_foot" pos="0 0 -0.345" size="0.005"/>
@@ -63,10 +63,10 @@
 <body name="HR_hip_rotor" pos="0 -0.045 0"><inertial pos="0 0 0" mass="0.5267" fullinertia="0.0005 0.001 0.0005 0 0 0"/></body>
 <body name="HR_knee_rotor" pos="0 -0.045 0"><inertial pos="0 0 0" mass="0.5267" fullinertia="0.0005 0.001 0.0005 0 0 0"/></body>
 <body name="HR_thigh" pos="0 -0.045 0">
-<joint name="HR_hip" type="hinge" axis="0 -1 0" range="-3.1 3.1" armature="0.06" damping="0.1" frictionloss="1"/><inertial pos="-0.001 0.03 -0.098" mass="1.071" fullinertia="0.009 0.0083 0.0022 0 0 0"/>
+<joint name="HR_hip" type="hinge" axis="0 -1 0" range="-3.1 3.1" armature="0.06" damping="0.1" frictionloss="1"/><inertial pos="0.001 -0.03 -0.098" mass="1.071" fullinertia="0.009 0.0083 0.0022 0 0 0"/>
 <geom class="visual" type="capsule" size="0.025" fromto="0 0 0 0 0 -0.342"/>
 <body name="HR_shank" pos="0 0 -0.342">
-<joint name="HR_knee" type="hinge" axis="0 -1 0" range="0 2.95" armature="0.068" damping="0.1" frictionloss="1"/><inertial pos="0.025 -0.004 -0.049" mass="0.902" fullinertia="0.0205 0.0244 0.005 0 0 0"/>
+<joint name="HR_knee" type="hinge" axis="0 -1 0" range="0 2.95" armature="0.068" damping="0.1" frictionloss="1"/><inertial pos="-0.025 0.004 -0.049" mass="0.902" fullinertia="0.0205 0.0244 0.005 0 0 0"/>
 <geom class="visual" type="capsule" size="0.018" fromto="0 0 0 0 0 -0.345"/>
 <geom name="HR_foot" class="robot_collision" contype="3" type="sphere" size="0.02" pos="0 0 -0.345" friction="0.8 0.005 0.0001"/>
 <site name="HR_foot" pos="0 0 -0.345" size="0.005"/>
@@ -80,10 +80,10 @@
 <body name="HL_hip_rotor" pos="0 0.045 0"><inertial pos="0 0 0" mass="0.5267" fullinertia="0.0005 0.001 0.0005 0 0 0"/></body>
 <body name="HL_knee_rotor" pos="0 0.045 0"><inertial pos="0 0 0" mass="0.5267" fullinertia="0.0005 0.001 0.0005 0 0 0"/></body>
 <body name="HL_thigh" pos="0 0.045 0">
-<joint name="HL_hip" type="hinge" axis="0 -1 0" range="-3.1 3.1" armature="0.06" damping="0.1" frictionloss="1"/><inertial pos="-0.001 -0.03 -0.098" mass="1.071" fullinertia="0.009 0.0083 0.0022 0 0 0"/>
+<joint name="HL_hip" type="hinge" axis="0 -1 0" range="-3.1 3.1" armature="0.06" damping="0.1" frictionloss="1"/><inertial pos="0.001 0.03 -0.098" mass="1.071" fullinertia="0.009 0.0083 0.0022 0 0 0"/>
 <geom class="visual" type="capsule" size="0.025" fromto="0 0 0 0 0 -0.342"/>
 <body name="HL_shank" pos="0 0 -0.342">
-<joint name="HL_knee" type="hinge" axis="0 -1 0" range="0 2.95" armature="0.068" damping="0.1" frictionloss="1"/><inertial pos="0.025 0.004 -0.049" mass="0.902" fullinertia="0.0205 0.0244 0.005 0 0 0"/>
+<joint name="HL_knee" type="hinge" axis="0 -1 0" range="0 2.95" armature="0.068" damping="0.1" frictionloss="1"/><inertial pos="-0.025 -0.004 -0.049" mass="0.902" fullinertia="0.0205 0.0244 0.005 0 0 0"/>
 <geom class="visual" type="capsule" size="0.018" fromto="0 0 0 0 0 -0.345"/>
 <geom name="HL_foot" class="robot_collision" contype="3" type="sphere" size="0.02" pos="0 0 -0.345" friction="0.8 0.005 0.0001"/>
 <site name="HL_foot" pos="0 0 -0.345" size="0.005"/>

@@ -24,8 +24,11 @@ leg:
   links:                                  # mass; COM in the link frame (left leg); diagonal inertia about the COM
     # ab/ad Ixx: data sheet 0.00013, raised to 0.00014 so that Ixx + Izz > Iyy holds strictly (MuJoCo checks it)
     abad:  {mass_kg: 1.645, com_m: [0.0, 0.064, -0.004], inertia_kgm2: [0.00014, 0.00024, 0.00011]}
-    thigh: {mass_kg: 1.071, com_m: [-0.001, -0.030, -0.098], inertia_kgm2: [0.0090, 0.0083, 0.0022]}
-    shank: {mass_kg: 0.902, com_m: [0.025, 0.004, -0.049], inertia_kgm2: [0.0205, 0.0244, 0.0050]}
+    # thigh and shank: the identified COMs are published in the source's own link axes, the ab/ad
+    # frame turned by pi about z (x backward, y rightward); here in body-parallel link axes, x and y
+    # negated (the thigh's COM sits outboard of the hip). Diagonal inertias are the same in both.
+    thigh: {mass_kg: 1.071, com_m: [0.001, 0.030, -0.098], inertia_kgm2: [0.0090, 0.0083, 0.0022]}
+    shank: {mass_kg: 0.902, com_m: [-0.025, -0.004, -0.049], inertia_kgm2: [0.0205, 0.0244, 0.0050]}
   rotor:                                  # one per joint: ab/ad rotor on the trunk at the ab/ad axis,
     mass_kg: 0.5267                       # hip and knee rotors on the ab/ad link at the hip axis
     inertia_spin_kgm2: 0.001

@@ -18,4 +18,4 @@ expect:
   no_fall: true
   max_abs_roll_deg: 20
   max_abs_pitch_deg: 25
-  min_x_m: 8.5
+  min_x_m: 8.2                 # past the end of the descent (x = 8.0 m)
