@@ -32,6 +32,7 @@ import argparse
 import csv
 import datetime
 import json
+import re
 import math
 import os
 import shutil
@@ -197,13 +198,23 @@ def load_json(path):
 
 def stamp_text(*part_dirs):
     """One line naming the commit, date and machine speed of the parts' runs."""
-    stamps = []
+    commits, speeds, others = [], [], []
     for d in part_dirs:
         s = load_json(os.path.join(d, "stamp.json"))
-        text = f"commit {s['commit']}, {s['date']}, {s['machine'].rstrip('.')}"
-        if text not in stamps:
-            stamps.append(text)
-    return "_Measured by `make results` (tools/results.py): " + "; ".join(stamps) + "._\n"
+        text = f"commit {s['commit']}, {s['date']}"
+        if text not in commits:
+            commits.append(text)
+        m = re.match(r"machine speed: ([0-9.]+) ns per step", s["machine"])
+        if m:
+            speeds.append(float(m.group(1)))
+        elif s["machine"] not in others:
+            others.append(s["machine"].rstrip("."))
+    machine = []
+    if speeds:
+        span = f"{min(speeds):.2f}" if max(speeds) - min(speeds) < 0.005 else f"{min(speeds):.2f}-{max(speeds):.2f}"
+        machine.append(f"machine speed {span} ns per step of a dependent multiply-add chain (`cmpc bench`'s first "
+                       "line; compare runs at similar figures)")
+    return "_Measured by `make results` (tools/results.py): " + "; ".join(commits + machine + others) + "._\n"
 
 
 def have(out, *files):
