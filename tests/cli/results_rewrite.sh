@@ -55,7 +55,7 @@ PY
 /usr/bin/python3 "$ROOT/tools/results.py" --render-only --out "$TMP/canned" --root "$TMP/root" > render.log 2>&1 \
   || { fail "render exited $?"; cat render.log; }
 grep -q '| canned_scenario | passed |' root/docs/results.md || fail "the suite table was not rewritten"
-grep -q '_Measured by `make results` (tools/results.py): commit c0ffee1, 2026-01-02, machine speed: 9.876 ns' \
+grep -q '_Measured by `make results` (tools/results.py): commit c0ffee1, 2026-01-02; machine speed 9.88 ns per step' \
   root/docs/results.md || fail "no stamp with the commit and the machine-speed line"
 [ "$(grep -c '| gallop | 7.5 | 7.25 |' root/docs/results.md)" -ge 3 ] || fail "the top-speed tables were not rewritten"
 grep -q 'survives 2 of 3 runs' root/docs/results.md || fail "the stairs sweep sentence was not rewritten"
