@@ -49,8 +49,8 @@ motor:
   resistance_ohm: 0.45
   bus_voltage_V: 65.0
   motor_torque_max_Nm: 27.2               # informative; the joint torque limit below governs
-  joint_torque_limit_Nm: 250.0            # each joint, both directions
-  joint_velocity_limit_radps: 21.0        # no-load joint speed of the torque-speed line
+  joint_torque_limit_Nm: [250.0, 250.0, 250.0]    # [ab/ad, hip, knee], both directions
+  joint_velocity_limit_radps: [21.0, 21.0, 21.0]  # [ab/ad, hip, knee] no-load speeds of the torque-speed line
 
 foot:
   radius_m: 0.02

@@ -100,15 +100,16 @@ def load_summary(path):
 
 
 def robot_file_limits():
-    """(torque N m, speed rad/s) from robots/cheetah3.yaml next to this script, or the defaults."""
+    """(torque N m, speed rad/s) from robots/cheetah3.yaml next to this script (the largest joint's), or the defaults."""
     here = os.path.dirname(os.path.abspath(__file__))
     limits = {"joint_torque_limit_Nm": 250.0, "joint_velocity_limit_radps": 21.0}
     try:
         with open(os.path.join(here, "..", "robots", "cheetah3.yaml")) as f:
             for line in f:
-                m = re.match(r"\s*(joint_torque_limit_Nm|joint_velocity_limit_radps)\s*:\s*([0-9.eE+-]+)", line)
+                # a number or a list [ab/ad, hip, knee]: the largest (the plots draw one line)
+                m = re.match(r"\s*(joint_torque_limit_Nm|joint_velocity_limit_radps)\s*:\s*\[?([0-9.eE+, -]+)", line)
                 if m:
-                    limits[m.group(1)] = float(m.group(2))
+                    limits[m.group(1)] = max(float(x) for x in m.group(2).split(",") if x.strip())
     except OSError:
         pass
     return limits["joint_torque_limit_Nm"], limits["joint_velocity_limit_radps"]

@@ -79,7 +79,7 @@ void counted_trot(Controller& controller, const RobotModel& robot, bool pass_gro
     if (counted) counter.pause();
     if (counted && telemetry.mpc_solved_this_tick) ++out.mpc_updates;
     ASSERT_TRUE(torques.tau_Nm.allFinite()) << "t = " << t;
-    ASSERT_LE(torques.tau_Nm.cwiseAbs().maxCoeff(), robot.joint_torque_limit_Nm + 1e-9);
+    ASSERT_LE(torques.tau_Nm.cwiseAbs().maxCoeff(), robot.joint_torque_limit_Nm.maxCoeff() + 1e-9);
     ASSERT_FALSE(telemetry.safe_mode) << "t = " << t;
     simulation.set_torques(torques.tau_Nm);
     ASSERT_EQ(simulation.tick(), sim::TickStatus::kOk);

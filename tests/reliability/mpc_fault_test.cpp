@@ -39,7 +39,7 @@ struct Loop {
     simulation.true_state(truth);
     c.tick(sensors, &truth, command, torques, telemetry);
     ASSERT_TRUE(torques.tau_Nm.allFinite());
-    ASSERT_LE(torques.tau_Nm.cwiseAbs().maxCoeff(), robot.joint_torque_limit_Nm + 1e-9);
+    ASSERT_LE(torques.tau_Nm.cwiseAbs().maxCoeff(), robot.joint_torque_limit_Nm.maxCoeff() + 1e-9);
     simulation.set_torques(torques.tau_Nm);
     ASSERT_EQ(simulation.tick(), sim::TickStatus::kOk);
   }

@@ -63,7 +63,7 @@ struct GuardedLoop {
       guard.tick(sensors, kalman ? nullptr : &truth, command, torques, telemetry);
       if (counter) counter->pause();
       ASSERT_TRUE(torques.tau_Nm.allFinite()) << "tick " << i;
-      ASSERT_LE(torques.tau_Nm.cwiseAbs().maxCoeff(), robot.joint_torque_limit_Nm) << "tick " << i;
+      ASSERT_LE(torques.tau_Nm.cwiseAbs().maxCoeff(), robot.joint_torque_limit_Nm.maxCoeff()) << "tick " << i;
       if (kalman) check_estimate(i);
       if (telemetry.safe_mode && first_safe_tick < 0) first_safe_tick = i;
       simulation.set_torques(torques.tau_Nm);
@@ -289,7 +289,7 @@ TEST(SafetyGuard, TorquesAreAlwaysFiniteAndWithinLimits) {
   EXPECT_TRUE(tau.tau_Nm.allFinite());
   EXPECT_EQ(tau.tau_Nm[3], 0.0);
   EXPECT_EQ(tau.tau_Nm[4], 0.0);
-  EXPECT_EQ(tau.tau_Nm[0], robot.joint_torque_limit_Nm);
+  EXPECT_EQ(tau.tau_Nm[0], robot.joint_torque_limit_Nm[kAbad]);
   EXPECT_EQ(t.safety.torque_nonfinite, 1);
   EXPECT_EQ(t.safety.torque_clamped, 1);
 }

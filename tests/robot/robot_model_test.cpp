@@ -21,8 +21,8 @@ TEST(RobotModel, LoadsTheDataSheetValues) {
   EXPECT_EQ(r.name, "cheetah3");
   EXPECT_NEAR(r.total_mass_kg(), 47.4, 0.01);
   EXPECT_DOUBLE_EQ(r.trunk_mass_kg, 26.6);
-  EXPECT_DOUBLE_EQ(r.joint_torque_limit_Nm, 250.0);
-  EXPECT_DOUBLE_EQ(r.joint_velocity_limit_radps, 21.0);
+  EXPECT_EQ(r.joint_torque_limit_Nm, Vec3::Constant(250.0));
+  EXPECT_EQ(r.joint_velocity_limit_radps, Vec3::Constant(21.0));
   EXPECT_NEAR(r.thigh_m + r.shank_m, 0.687, 1e-12);
   EXPECT_EQ(r.p_abad_body_m[kFrontRight], Vec3(0.3, -0.128, 0.0));
   EXPECT_EQ(r.p_abad_body_m[kHindLeft], Vec3(-0.3, 0.128, 0.0));
@@ -105,6 +105,70 @@ TEST(RobotModel, NonScalarKeyNamesTheRobotFileLineAndField) {
       << error(top);
   const std::string map_key = write_variant("\ntrunk:", "\n{a: 1}: 2\ntrunk:", "cmpc_robot_map_key.yaml");
   EXPECT_NE(error(map_key).find("field `{a: 1}`: expected a name as the key"), std::string::npos) << error(map_key);
+}
+
+std::string load_error(const std::string& path) {
+  try {
+    load_robot_model(path);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// Cheetah 3's file leaves the optional keys out: today's behaviour (COM at the body origin, foot on
+// the shank axis, one hip range for every leg, the same limits on every joint).
+TEST(RobotModel, OptionalKeysDefaultToCheetah3sBehaviour) {
+  const RobotModel r = load_robot_model(kRobotYaml);
+  EXPECT_EQ(r.trunk_com_body_m, Vec3::Zero());
+  EXPECT_EQ(r.foot_offset_m, Vec3::Zero());
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    EXPECT_EQ(r.q_min_rad[leg], Vec3(-1.0, -3.1, 0.0)) << leg;
+    EXPECT_EQ(r.q_max_rad[leg], Vec3(1.0, 3.1, 2.95)) << leg;
+    EXPECT_EQ(foot_from_knee_m(r, leg), Vec3(0.0, 0.0, -0.345)) << leg;
+  }
+}
+
+TEST(RobotModel, PerJointLimitsHindHipRangeAndMirroredAbadRange) {
+  std::string path = write_variant("joint_torque_limit_Nm: [250.0, 250.0, 250.0]", "joint_torque_limit_Nm: [20, 21, 40]",
+                                   "cmpc_robot_limits.yaml");
+  const RobotModel limits = load_robot_model(path);
+  EXPECT_EQ(limits.joint_torque_limit_Nm, Vec3(20.0, 21.0, 40.0));
+  path = write_variant("abad: [-1.0, 1.0]", "abad: [-0.5, 1.0]\n    hip_hind: [-4.5, 0.5]", "cmpc_robot_ranges.yaml");
+  const RobotModel r = load_robot_model(path);
+  EXPECT_EQ(r.q_min_rad[kFrontLeft], Vec3(-0.5, -3.1, 0.0));
+  EXPECT_EQ(r.q_max_rad[kFrontLeft], Vec3(1.0, 3.1, 2.95));
+  EXPECT_EQ(r.q_min_rad[kFrontRight], Vec3(-1.0, -3.1, 0.0));   // ab/ad mirrored: [-max, -min]
+  EXPECT_EQ(r.q_max_rad[kFrontRight], Vec3(0.5, 3.1, 2.95));
+  EXPECT_EQ(r.q_min_rad[kHindLeft], Vec3(-0.5, -4.5, 0.0));     // the hind hip range
+  EXPECT_EQ(r.q_max_rad[kHindRight], Vec3(0.5, 0.5, 2.95));
+  path = write_variant("abad: [-1.0, 1.0]", "abad: [-1.0, 1.0]\n    hip_hind: [0.5, -4.5]", "cmpc_robot_bad_range.yaml");
+  EXPECT_NE(load_error(path).find("`joints.range_rad.hip_hind`: expected [min, max] with min <= max"), std::string::npos)
+      << load_error(path);
+  path = write_variant("joint_torque_limit_Nm: [250.0, 250.0, 250.0]", "joint_torque_limit_Nm: 250",
+                       "cmpc_robot_scalar_limit.yaml");
+  EXPECT_NE(load_error(path).find("`motor.joint_torque_limit_Nm`"), std::string::npos) << load_error(path);
+}
+
+// The foot offset (Mini Cheetah's foot 4 mm outboard, Go2's 2 mm behind the shank axis): forward
+// kinematics puts the foot there, and the IK inverts it on both sides.
+TEST(RobotModel, FootOffsetMovesTheFootAndTheIkInvertsIt) {
+  const std::string path = write_variant("shank_m: 0.345", "shank_m: 0.345\n  foot_offset_m: [-0.02, 0.01, 0.005]",
+                                         "cmpc_robot_foot.yaml");
+  const RobotModel r = load_robot_model(path);
+  EXPECT_EQ(r.foot_offset_m, Vec3(-0.02, 0.01, 0.005));
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const double side = leg_side_sign(leg);
+    // q = 0: straight down, the offset added (y mirrored)
+    const Vec3 p0 = foot_position_body(r, leg, Vec3::Zero());
+    const Vec3 expected = r.p_abad_body_m[leg] + Vec3(-0.02, side * (0.045 + 0.01), -(0.342 + 0.345) + 0.005);
+    EXPECT_NEAR((p0 - expected).norm(), 0.0, 1e-12) << leg;
+    for (const Vec3& q : {Vec3(0.1, -0.8, 1.5), Vec3(-0.2, -0.3, 0.6), Vec3(0.0, 0.4, 2.0)}) {
+      Vec3 q_ik;
+      ASSERT_TRUE(inverse_kinematics(r, leg, foot_position_body(r, leg, q), q_ik)) << leg;
+      EXPECT_NEAR((q_ik - q).norm(), 0.0, 1e-9) << leg << " " << q.transpose();
+    }
+  }
 }
 
 }  // namespace

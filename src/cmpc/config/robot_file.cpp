@@ -27,6 +27,8 @@ const config::FieldTable<R> kTrunk = {
     {"mass_kg", &R::trunk_mass_kg, "kg", closed(0.5, 500), "trunk mass"},
     {"size_m", &R::trunk_size_m, "m", left_open(0, 3), "full box extents [x, y, z]"},
     {"inertia_kgm2", &R::trunk_inertia_kgm2, "kg m^2", left_open(0, 100), "diagonal inertia about the COM"},
+    {"com_m", &R::trunk_com_body_m, "m", closed(-1, 1),
+     "trunk COM from the body origin (the box centre, which the leg axes are given from)", kOptional},
 };
 
 /// `leg:` as the file holds it (the left front leg; the others mirror it).
@@ -39,7 +41,9 @@ const config::FieldTable<LegFile> kLegAxis = {
 const config::FieldTable<R> kLegLengths = {
     {"abad_link_m", &R::abad_link_m, "m", closed(0, 1), "ab/ad axis -> hip axis"},
     {"thigh_m", &R::thigh_m, "m", left_open(0, 2), "hip -> knee"},
-    {"shank_m", &R::shank_m, "m", left_open(0, 2), "knee -> foot centre"},
+    {"shank_m", &R::shank_m, "m", left_open(0, 2), "knee -> foot centre, along -z at q = 0"},
+    {"foot_offset_m", &R::foot_offset_m, "m", closed(-0.2, 0.2),
+     "foot centre from the point shank_m below the knee, shank frame (left leg; right legs mirror y)", kOptional},
 };
 /// One link's inertial (`leg.links.<link>`), the inertia as its diagonal.
 struct InertialFile {
@@ -66,19 +70,23 @@ const config::FieldTable<R> kJoints = {
 /// `joints.range_rad`: [min, max] per joint (min < max).
 struct JointRangeFile {
   Pair abad{}, hip{}, knee{};
+  std::optional<Pair> hip_hind;
 };
 const config::FieldTable<JointRangeFile> kJointRange = {
-    {"abad", &JointRangeFile::abad, "rad", {}, "ab/ad joint range [min, max], min < max"},
-    {"hip", &JointRangeFile::hip, "rad", {}, "hip joint range [min, max], min < max"},
+    {"abad", &JointRangeFile::abad, "rad", {}, "ab/ad joint range [min, max], min < max (left legs; right legs [-max, -min])"},
+    {"hip", &JointRangeFile::hip, "rad", {}, "hip joint range [min, max], min < max (front legs; all legs without hip_hind)"},
     {"knee", &JointRangeFile::knee, "rad", {}, "knee joint range [min, max], min < max"},
+    {"hip_hind", &JointRangeFile::hip_hind, "rad", {}, "hind legs' hip range [min, max], min < max (absent: the hip range)"},
 };
 const config::FieldTable<R> kMotor = {
     {"torque_constant_Nm_per_A", &R::torque_constant_Nm_per_A, "N m/A", left_open(0, 100), "motor torque constant"},
     {"resistance_ohm", &R::resistance_ohm, "ohm", left_open(0, 1000), "winding resistance"},
     {"bus_voltage_V", &R::bus_voltage_V, "V", left_open(0, 2000), "supply voltage"},
     {"motor_torque_max_Nm", &R::motor_torque_max_Nm, "N m", left_open(0, 1000), "motor-side torque limit"},
-    {"joint_torque_limit_Nm", &R::joint_torque_limit_Nm, "N m", left_open(0, 5000), "joint-side torque limit"},
-    {"joint_velocity_limit_radps", &R::joint_velocity_limit_radps, "rad/s", left_open(0, 500), "joint speed limit"},
+    {"joint_torque_limit_Nm", &R::joint_torque_limit_Nm, "N m", left_open(0, 5000),
+     "[ab/ad, hip, knee] joint-side torque limits, both directions"},
+    {"joint_velocity_limit_radps", &R::joint_velocity_limit_radps, "rad/s", left_open(0, 500),
+     "[ab/ad, hip, knee] no-load joint speeds of the torque-speed line"},
 };
 const config::FieldTable<R> kFoot = {
     {"radius_m", &R::foot_radius_m, "m", left_open(0, 0.2), "foot sphere radius"},
@@ -89,14 +97,14 @@ struct StanceFile {
   double foot_x_m = 0.0, foot_y_m = 0.0, foot_z_m = 0.0;
 };
 const config::FieldTable<R> kNominalBody = {
-    {"body_height_m", &R::nominal_body_height_m, "m", left_open(0, 2), "trunk COM height when standing"},
+    {"body_height_m", &R::nominal_body_height_m, "m", left_open(0, 2), "body origin (the trunk COM unless trunk.com_m) height when standing"},
 };
 const config::FieldTable<StanceFile> kNominalFeet = {
     {"foot_x_m", &StanceFile::foot_x_m, "m", closed(0, 2), "|x| of the feet in the body frame when standing"},
     {"foot_y_m", &StanceFile::foot_y_m, "m", closed(0, 2), "|y| of the feet in the body frame"},
 };
 const config::FieldTable<R> kLyingBody = {
-    {"trunk_height_m", &R::lying_trunk_height_m, "m", left_open(0, 2), "trunk COM height when lying"},
+    {"trunk_height_m", &R::lying_trunk_height_m, "m", left_open(0, 2), "body origin height when lying"},
 };
 const config::FieldTable<StanceFile> kLyingFeet = {
     {"foot_z_m", &StanceFile::foot_z_m, "m", {}, "foot z in the body frame when lying"},
@@ -180,11 +188,16 @@ void read_joints(const YamlMap& j, RobotModel& r) {
   const YamlMap range = j.map("range_rad");
   JointRangeFile f;
   read_section(range, kJointRange, f);
-  const Pair limits[3] = {f.abad, f.hip, f.knee};
-  for (int k = 0; k < 3; ++k) {
+  const Pair hip_hind = f.hip_hind.value_or(f.hip);
+  const Pair limits[4] = {f.abad, f.hip, f.knee, hip_hind};
+  for (int k = 0; k < 4; ++k)
     if (!(limits[k][0] < limits[k][1])) range.fail(kJointRange[k].key, "expected [min, max] with min < max");
-    r.q_min_rad[k] = limits[k][0];
-    r.q_max_rad[k] = limits[k][1];
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const bool left = leg_side_sign(leg) > 0, front = leg_front_sign(leg) > 0;
+    const Pair& abad = f.abad;
+    const Pair& hip = front ? f.hip : hip_hind;
+    r.q_min_rad[leg] = Vec3(left ? abad[0] : -abad[1], hip[0], f.knee[0]);
+    r.q_max_rad[leg] = Vec3(left ? abad[1] : -abad[0], hip[1], f.knee[1]);
   }
 }
 

@@ -248,8 +248,8 @@ void LocomotionController::leg_torques(const BodyState& state, JointTorques& tor
       const Vec3 a_ref_body = R.transpose() * ref.a_world_mps2;
       tau = swing_leg_torque(l.dyn, p_ref_body, v_ref_body, a_ref_body, gains);
     }
-    const double limit = robot_.joint_torque_limit_Nm;
-    for (int j = 0; j < 3; ++j) tau[j] = std::isfinite(tau[j]) ? std::clamp(tau[j], -limit, limit) : 0.0;
+    const Vec3& limit = robot_.joint_torque_limit_Nm;
+    for (int j = 0; j < 3; ++j) tau[j] = std::isfinite(tau[j]) ? std::clamp(tau[j], -limit[j], limit[j]) : 0.0;
     torques.tau_Nm.segment<3>(3 * leg) = tau;
     l.tau_prev_Nm = tau;
   }

@@ -44,17 +44,17 @@ SafetyGuard::SafetyGuard(const RobotModel& robot, const SafetyParams& params, st
                          double tick_period_s)
     : params_((validate(params), params)),
       tick_s_(tick_period_s),
-      torque_limit_Nm_(robot.joint_torque_limit_Nm),
       inner_(std::move(inner)) {
   if (!inner_) throw std::invalid_argument("SafetyGuard: no inner controller");
   if (!(std::isfinite(tick_s_) && tick_s_ > 0.0))
     throw std::invalid_argument("SafetyGuard: the tick period must be a positive number of seconds");
-  if (!(std::isfinite(torque_limit_Nm_) && torque_limit_Nm_ > 0))
-    throw std::invalid_argument("SafetyGuard: the joint torque limit must be a positive number");
+  if (!(robot.joint_torque_limit_Nm.allFinite() && robot.joint_torque_limit_Nm.minCoeff() > 0))
+    throw std::invalid_argument("SafetyGuard: the joint torque limits must be positive numbers");
   for (int leg = 0; leg < kNumLegs; ++leg)
     for (int j = 0; j < kJointsPerLeg; ++j) {
-      q_min_rad_[joint_index(leg, j)] = robot.q_min_rad[j] - params_.joint_range_margin_rad;
-      q_max_rad_[joint_index(leg, j)] = robot.q_max_rad[j] + params_.joint_range_margin_rad;
+      torque_limit_Nm_[joint_index(leg, j)] = robot.joint_torque_limit_Nm[j];
+      q_min_rad_[joint_index(leg, j)] = robot.q_min_rad[leg][j] - params_.joint_range_margin_rad;
+      q_max_rad_[joint_index(leg, j)] = robot.q_max_rad[leg][j] + params_.joint_range_margin_rad;
     }
 }
 
@@ -120,8 +120,8 @@ void SafetyGuard::screen_torques(JointTorques& torques) {
     if (!std::isfinite(tau)) {
       tau = 0.0;
       nonfinite = true;
-    } else if (std::abs(tau) > torque_limit_Nm_) {
-      tau = std::clamp(tau, -torque_limit_Nm_, torque_limit_Nm_);
+    } else if (std::abs(tau) > torque_limit_Nm_[j]) {
+      tau = std::clamp(tau, -torque_limit_Nm_[j], torque_limit_Nm_[j]);
       clamped = true;
     }
   }

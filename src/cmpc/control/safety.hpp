@@ -65,7 +65,7 @@ class SafetyGuard final : public Controller {
 
   SafetyParams params_;
   double tick_s_;
-  double torque_limit_Nm_;
+  Vec12 torque_limit_Nm_;  ///< per joint, joint_index order
   Vec12 q_min_rad_, q_max_rad_;
   std::unique_ptr<Controller> inner_;
   SensorReadings held_;               ///< what the inner controller sees

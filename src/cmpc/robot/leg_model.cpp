@@ -33,7 +33,7 @@ Vec3 local_axis(int joint) { return joint == kAbad ? Vec3::UnitX() : Vec3(-Vec3:
 Vec3 joint_offset(const RobotModel& m, int leg, int joint) {
   if (joint == kHip) return Vec3(0.0, leg_side_sign(leg) * m.abad_link_m, 0.0);
   if (joint == kKnee) return Vec3(0.0, 0.0, -m.thigh_m);
-  return Vec3(0.0, 0.0, -m.shank_m);  // foot, from the knee
+  return foot_from_knee_m(m, leg);  // foot, from the knee
 }
 
 void chain_geometry(const RobotModel& m, int leg, const Vec3& q, ChainGeometry& g) {
@@ -141,7 +141,12 @@ void compute_leg_dynamics(const RobotModel& model, int leg, const Vec3& q, const
 
 bool inverse_kinematics(const RobotModel& model, int leg, const Vec3& p_foot_body_m, Vec3& q_out) {
   const double side = leg_side_sign(leg);
-  const double l1 = model.abad_link_m, l2 = model.thigh_m, l3 = model.shank_m;
+  // the foot offset's y lies along the hip and knee axes: it lengthens the ab/ad offset; its x and
+  // z turn the shank into an effective link of length l3 at angle alpha (forward) from its axis
+  const Vec3& off = model.foot_offset_m;
+  const double l1 = model.abad_link_m + off.y(), l2 = model.thigh_m;
+  const double l3 = std::hypot(off.x(), model.shank_m - off.z());
+  const double alpha = std::atan2(off.x(), model.shank_m - off.z());
   const Vec3 p = p_foot_body_m - model.p_abad_body_m[leg];
   bool reachable = true;
   // ab/ad: in the y-z plane the foot is Rx(q0) (side*l1, z_leg) with z_leg < 0 (leg below)
@@ -158,10 +163,10 @@ bool inverse_kinematics(const RobotModel& model, int leg, const Vec3& p_foot_bod
   if (dist > d_max || dist < d_min) reachable = false;
   dist = std::clamp(dist, d_min, d_max);
   const double cos_knee = std::clamp((dist * dist - l2 * l2 - l3 * l3) / (2.0 * l2 * l3), -1.0, 1.0);
-  const double q2 = std::acos(cos_knee);
+  const double q2 = std::acos(cos_knee);  // of the effective shank
   const double phi = std::atan2(p.x(), -z_leg);  // foot direction from straight down, forward positive
   const double q1 = phi - std::atan2(l3 * std::sin(q2), l2 + l3 * std::cos(q2));
-  q_out = Vec3(q0, q1, q2);
+  q_out = Vec3(q0, q1, q2 - alpha);
   return reachable;
 }
 

@@ -7,7 +7,7 @@
 
 namespace cmpc {
 
-/// Foot-centre position relative to the trunk COM, body frame (the paper's B_P_i in eq. 1).
+/// Foot-centre position relative to the body origin (the trunk COM for Cheetah 3), body frame (the paper's B_P_i in eq. 1).
 /// \param leg 0 FR, 1 FL, 2 HR, 3 HL.  \param q_rad [ab/ad, hip, knee].
 Vec3 foot_position_body(const RobotModel& model, int leg, const Vec3& q_rad);
 
@@ -35,7 +35,7 @@ struct LegDynamics {
 void compute_leg_dynamics(const RobotModel& model, int leg, const Vec3& q_rad, const Vec3& dq_radps,
                           const Vec3& gravity_body_mps2, LegDynamics& out);
 
-/// Analytic inverse kinematics, knee-backward branch (knee angle >= 0, the nominal stance's):
+/// Analytic inverse kinematics, knee-backward branch (knee angle >= 0, the nominal stance's; the foot offset included):
 /// joint angles that put the foot centre at p_foot_body_m (body frame). Returns false when the
 /// point is out of reach; q_out is then the solution for the nearest reachable point along the
 /// same direction (leg fully stretched, fully folded, or inside the ab/ad offset circle).

@@ -12,8 +12,8 @@ double joint_stall_torque_Nm(const RobotModel& robot, int joint) {
 double available_joint_torque_Nm(const RobotModel& robot, int joint, double dq_radps, double direction) {
   const double stall = joint_stall_torque_Nm(robot, joint);
   double line = stall;
-  if (direction * dq_radps > 0.0) line = stall * (1.0 - std::abs(dq_radps) / robot.joint_velocity_limit_radps);
-  return std::clamp(line, 0.0, robot.joint_torque_limit_Nm);
+  if (direction * dq_radps > 0.0) line = stall * (1.0 - std::abs(dq_radps) / robot.joint_velocity_limit_radps[joint]);
+  return std::clamp(line, 0.0, robot.joint_torque_limit_Nm[joint]);
 }
 
 double limit_joint_torque_Nm(const RobotModel& robot, int joint, double tau_cmd_Nm, double dq_radps) {

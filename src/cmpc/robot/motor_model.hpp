@@ -1,5 +1,5 @@
 #pragma once
-// The joint actuators' torque limits: a torque clamp (joint_torque_limit_Nm) and the torque-speed
+// The joint actuators' torque limits: a torque clamp (joint_torque_limit_Nm[j]) and the torque-speed
 // line of a voltage-limited motor. Used by the simulation to turn commanded into applied torque,
 // and available to controllers that want to respect the same limits. No MuJoCo here.
 #include "cmpc/math/types.hpp"
@@ -13,8 +13,8 @@ double joint_stall_torque_Nm(const RobotModel& robot, int joint);
 
 /// Largest torque magnitude the joint can apply in the direction `direction` (+1 or -1) at joint
 /// speed dq_radps. Driving (direction and speed of the same sign): the line from the stall torque at
-/// rest to zero at the no-load speed joint_velocity_limit_radps; braking or at rest: the stall
-/// torque. Both are capped by joint_torque_limit_Nm.
+/// rest to zero at the no-load speed joint_velocity_limit_radps[joint]; braking or at rest: the
+/// stall torque. Both are capped by joint_torque_limit_Nm[joint].
 double available_joint_torque_Nm(const RobotModel& robot, int joint, double dq_radps, double direction);
 
 /// Applied torque for a commanded torque at speed dq (the clamp and the torque-speed line);

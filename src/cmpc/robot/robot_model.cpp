@@ -29,6 +29,11 @@ double RobotModel::total_mass_kg() const {
   return m + kNumLegs * kJointsPerLeg * rotor_mass_kg;
 }
 
+Vec3 foot_from_knee_m(const RobotModel& r, int leg) {
+  const Vec3& o = r.foot_offset_m;
+  return Vec3(o.x(), o.y() == 0.0 ? 0.0 : leg_side_sign(leg) * o.y(), o.z() - r.shank_m);
+}
+
 std::array<Inertial, kJointsPerLeg> leg_link_inertials(const RobotModel& r, int leg) {
   const double side = leg_side_sign(leg);
   std::array<Inertial, kJointsPerLeg> links;
@@ -45,8 +50,8 @@ std::array<Inertial, kJointsPerLeg> leg_link_inertials(const RobotModel& r, int 
 
 RobotModel with_actuator_limits(const RobotModel& robot, double torque_limit_Nm, double velocity_limit_radps) {
   RobotModel r = robot;
-  r.joint_torque_limit_Nm = torque_limit_Nm;
-  r.joint_velocity_limit_radps = velocity_limit_radps;
+  r.joint_torque_limit_Nm = Vec3::Constant(torque_limit_Nm);
+  r.joint_velocity_limit_radps = Vec3::Constant(velocity_limit_radps);
   return r;
 }
 

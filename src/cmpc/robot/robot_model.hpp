@@ -3,15 +3,20 @@
 // nominal stance, sensors. MPC-independent and simulator-independent (no MuJoCo here).
 //
 // Frames and conventions (shared with the generated MJCF, src/cmpc/sim/mjcf_builder.hpp):
-// - Body frame: x forward, y left, z up, origin at the trunk COM (paper Fig. 3).
+// - Body frame: x forward, y left, z up, origin at the trunk's base point (paper Fig. 3: the trunk
+//   COM; a robot whose trunk COM is elsewhere gives it as trunk_com_body_m, e.g. Go2's 21 mm ahead).
 // - Legs: 0 FR, 1 FL, 2 HR, 3 HL; side sign -1 right, +1 left; fore-aft sign +1 front, -1 hind.
 // - Each leg is a chain trunk -> ab/ad link -> thigh -> shank, joints [ab/ad, hip, knee]:
 //     ab/ad: axis body +x through p_abad_body_m[leg]; positive q moves the foot to the left (+y).
 //     hip:   axis -y through the hip point, abad_link_m outward (side sign) from the ab/ad axis.
 //     knee:  axis -y through the knee point, thigh_m below the hip point (at q = 0).
-//   Positive hip/knee angles swing the foot forward. The foot centre is shank_m below the knee.
+//   Positive hip/knee angles swing the foot forward. The foot centre is shank_m below the knee
+//   plus foot_offset_m (shank frame, y mirrored for right legs; zero for Cheetah 3).
 // - q = 0 (all joints) is the leg hanging straight down, foot centre at
-//   p_abad + (0, side * abad_link_m, -(thigh_m + shank_m)).
+//   p_abad + (0, side * abad_link_m, -(thigh_m + shank_m)) + foot offset.
+// - Joint ranges are per leg: ab/ad given for the left legs and mirrored for the right ones
+//   ([min, max] -> [-max, -min]); the hind legs' hip range may differ from the front legs'.
+// - Torque and speed limits are per joint type [ab/ad, hip, knee], the same on every leg.
 // - The nominal stance is the "knee backward" branch: hip < 0, knee > 0 (knee behind the hip).
 // - Each link frame has its origin on its joint axis and is parallel to the body frame at q = 0.
 #include <array>
@@ -69,12 +74,14 @@ struct RobotModel {
   double trunk_mass_kg = 0.0;
   Vec3 trunk_size_m = Vec3::Zero();            ///< full box extents
   Vec3 trunk_inertia_kgm2 = Vec3::Zero();      ///< diagonal about the COM
+  Vec3 trunk_com_body_m = Vec3::Zero();        ///< trunk COM from the body origin (the trunk box's centre)
 
   // leg geometry
   std::array<Vec3, kNumLegs> p_abad_body_m{};  ///< ab/ad axis origin per leg, body frame
   double abad_link_m = 0.0;                    ///< ab/ad axis -> hip axis (along side * y)
   double thigh_m = 0.0;                        ///< hip -> knee
-  double shank_m = 0.0;                        ///< knee -> foot centre
+  double shank_m = 0.0;                        ///< knee -> foot centre, along -z at q = 0
+  Vec3 foot_offset_m = Vec3::Zero();           ///< foot centre from (0, 0, -shank_m), shank frame, left leg
 
   // link inertials as given (left leg, without rotors) and the rotor
   std::array<Inertial, kJointsPerLeg> link_left{};   ///< [ab/ad link, thigh, shank]
@@ -90,16 +97,16 @@ struct RobotModel {
   Vec3 armature_kgm2 = Vec3::Zero();
   double damping_Nms_per_rad = 0.0;
   double friction_loss_Nm = 0.0;
-  Vec3 q_min_rad = Vec3::Constant(-3.14);
-  Vec3 q_max_rad = Vec3::Constant(3.14);
+  std::array<Vec3, kNumLegs> q_min_rad{};      ///< per leg [ab/ad, hip, knee] (mirrored, see above)
+  std::array<Vec3, kNumLegs> q_max_rad{};
 
   // motors
   double torque_constant_Nm_per_A = 0.0;
   double resistance_ohm = 0.0;
   double bus_voltage_V = 0.0;
   double motor_torque_max_Nm = 0.0;
-  double joint_torque_limit_Nm = 250.0;
-  double joint_velocity_limit_radps = 21.0;
+  Vec3 joint_torque_limit_Nm = Vec3::Constant(250.0);     ///< [ab/ad, hip, knee], both directions
+  Vec3 joint_velocity_limit_radps = Vec3::Constant(21.0);  ///< [ab/ad, hip, knee] no-load speed
 
   // foot
   double foot_radius_m = 0.02;
@@ -118,13 +125,17 @@ struct RobotModel {
   double total_mass_kg() const;
 };
 
+/// Foot centre relative to the knee point, in the shank frame of leg `leg` (y mirrored for right legs).
+Vec3 foot_from_knee_m(const RobotModel& robot, int leg);
+
 /// The moving-link inertials of one leg [ab/ad link, thigh, shank], rotors included (the hip and
 /// knee rotors ride on the ab/ad link at the hip axis), mirrored for right legs: what
 /// RobotModel::link_inertial holds.
 std::array<Inertial, kJointsPerLeg> leg_link_inertials(const RobotModel& robot, int leg);
 
 /// The robot with other actuator limits (a scenario's robot_overrides): the joint torque limit
-/// and the speed at which the motor's torque falls to zero. Everything else is kept.
+/// and the speed at which the motor's torque falls to zero, the same for every joint. Everything
+/// else is kept.
 RobotModel with_actuator_limits(const RobotModel& robot, double torque_limit_Nm, double velocity_limit_radps);
 
 }  // namespace cmpc

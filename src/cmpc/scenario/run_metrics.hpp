@@ -91,7 +91,8 @@ struct RunMetrics {
   bool passed = false;      ///< completed (or fell and no_fall not required) and every check held
   std::vector<std::string> warnings;  ///< MuJoCo's
   std::vector<std::string> model_warnings;  ///< the controller's model against the robot (control/model_check.hpp)
-  double joint_torque_limit_Nm = 0.0, joint_velocity_limit_radps = 0.0;  ///< the true robot's
+  /// The true robot's largest joint torque and speed limits (over [ab/ad, hip, knee]; the plots' lines).
+  double joint_torque_limit_Nm = 0.0, joint_velocity_limit_radps = 0.0;
   std::vector<Disturbance> disturbances;  ///< the scenario's pushes (for the plots)
 };
 

@@ -264,8 +264,8 @@ RunResult run_scenario(const Scenario& sc_in, const RunOptions& opt) {
              std::all_of(m.checks.begin(), m.checks.end(), [](const CheckResult& c) { return c.passed; });
   m.warnings = session.warnings();
   m.model_warnings = session.model_warnings();
-  m.joint_torque_limit_Nm = session.robot().joint_torque_limit_Nm;
-  m.joint_velocity_limit_radps = session.robot().joint_velocity_limit_radps;
+  m.joint_torque_limit_Nm = session.robot().joint_torque_limit_Nm.maxCoeff();
+  m.joint_velocity_limit_radps = session.robot().joint_velocity_limit_radps.maxCoeff();
   m.disturbances = sc.disturbances;
   return r;
 }

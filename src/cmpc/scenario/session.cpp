@@ -19,8 +19,10 @@ namespace {
 RobotModel true_robot(const Scenario& sc) {
   const RobotModel nominal = load_robot_model(sc.robot_path);
   const RobotOverrides& ro = sc.robot_overrides;
-  return with_actuator_limits(nominal, ro.joint_torque_limit_Nm.value_or(nominal.joint_torque_limit_Nm),
-                              ro.joint_velocity_limit_radps.value_or(nominal.joint_velocity_limit_radps));
+  RobotModel r = nominal;  // an override sets every joint's limit
+  if (ro.joint_torque_limit_Nm) r.joint_torque_limit_Nm = Vec3::Constant(*ro.joint_torque_limit_Nm);
+  if (ro.joint_velocity_limit_radps) r.joint_velocity_limit_radps = Vec3::Constant(*ro.joint_velocity_limit_radps);
+  return r;
 }
 
 OperatorCommand initial_command(const RobotModel& robot) {

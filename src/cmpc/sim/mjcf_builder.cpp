@@ -36,11 +36,11 @@ std::string rotor_body(const RobotModel& r, const std::string& name, const Vec3&
   return "<body name=\"" + name + "\" pos=\"" + mjcf_vec(pos) + "\">" + inertial_xml(rotor) + "</body>\n";
 }
 
-std::string joint_xml(const RobotModel& r, const std::string& name, int j) {
+std::string joint_xml(const RobotModel& r, const std::string& name, int leg, int j) {
   const Vec3 axis = j == kAbad ? Vec3::UnitX() : Vec3(-Vec3::UnitY());
   std::ostringstream s;
   s << "<joint name=\"" << name << "\" type=\"hinge\" axis=\"" << mjcf_vec(axis) << "\" range=\""
-    << mjcf_number(r.q_min_rad[j]) << " " << mjcf_number(r.q_max_rad[j]) << "\" armature=\""
+    << mjcf_number(r.q_min_rad[leg][j]) << " " << mjcf_number(r.q_max_rad[leg][j]) << "\" armature=\""
     << mjcf_number(r.armature_kgm2[j]) << "\" damping=\"" << mjcf_number(r.damping_Nms_per_rad)
     << "\" frictionloss=\"" << mjcf_number(r.friction_loss_Nm) << "\"/>";
   return s.str();
@@ -50,26 +50,27 @@ std::string leg_xml(const RobotModel& r, int leg, double foot_friction) {
   const std::string L = kLegPrefix[leg];
   const double side = leg_side_sign(leg);
   const Vec3 hip(0.0, side * r.abad_link_m, 0.0);
+  const std::string foot = mjcf_vec(foot_from_knee_m(r, leg));
   // link inertials without rotors, mirrored for right legs (rotors are separate bodies here)
   auto link = [&](int j) { return side > 0 ? r.link_left[j] : mirror_y(r.link_left[j]); };
   std::ostringstream s;
   s << rotor_body(r, L + "_abad_rotor", r.p_abad_body_m[leg], 0);
   s << "<body name=\"" << L << "_abad\" pos=\"" << mjcf_vec(r.p_abad_body_m[leg]) << "\">\n"
-    << joint_xml(r, L + "_abad", kAbad) << inertial_xml(link(kAbad)) << "\n"
+    << joint_xml(r, L + "_abad", leg, kAbad) << inertial_xml(link(kAbad)) << "\n"
     << "<geom class=\"visual\" type=\"cylinder\" size=\"0.05 0.03\" pos=\"" << mjcf_vec(hip) << "\" zaxis=\"0 1 0\"/>\n"
     << rotor_body(r, L + "_hip_rotor", hip, 1) << rotor_body(r, L + "_knee_rotor", hip, 1)
     << "<body name=\"" << L << "_thigh\" pos=\"" << mjcf_vec(hip) << "\">\n"
-    << joint_xml(r, L + "_hip", kHip) << inertial_xml(link(kHip)) << "\n"
+    << joint_xml(r, L + "_hip", leg, kHip) << inertial_xml(link(kHip)) << "\n"
     << "<geom class=\"visual\" type=\"capsule\" size=\"0.025\" fromto=\"0 0 0 0 0 " << mjcf_number(-r.thigh_m)
     << "\"/>\n"
     << "<body name=\"" << L << "_shank\" pos=\"0 0 " << mjcf_number(-r.thigh_m) << "\">\n"
-    << joint_xml(r, L + "_knee", kKnee) << inertial_xml(link(kKnee)) << "\n"
+    << joint_xml(r, L + "_knee", leg, kKnee) << inertial_xml(link(kKnee)) << "\n"
     << "<geom class=\"visual\" type=\"capsule\" size=\"0.018\" fromto=\"0 0 0 0 0 " << mjcf_number(-r.shank_m)
     << "\"/>\n"
     << "<geom name=\"" << L << "_foot\" class=\"robot_collision\" contype=\"3\" type=\"sphere\" size=\""
-    << mjcf_number(r.foot_radius_m) << "\" pos=\"0 0 " << mjcf_number(-r.shank_m) << "\" friction=\""
+    << mjcf_number(r.foot_radius_m) << "\" pos=\"" << foot << "\" friction=\""
     << mjcf_number(foot_friction) << " 0.005 0.0001\"/>\n"
-    << "<site name=\"" << L << "_foot\" pos=\"0 0 " << mjcf_number(-r.shank_m) << "\" size=\"0.005\"/>\n"
+    << "<site name=\"" << L << "_foot\" pos=\"" << foot << "\" size=\"0.005\"/>\n"
     << "</body>\n</body>\n</body>\n";
   return s.str();
 }
@@ -88,6 +89,7 @@ std::string trunk_xml(const RobotModel& r, const MjcfOptions& o, double foot_fri
   const Quat& q = o.trunk_quat;
   Inertial trunk;
   trunk.mass_kg = r.trunk_mass_kg;
+  trunk.com_m = r.trunk_com_body_m;
   trunk.inertia_kgm2 = r.trunk_inertia_kgm2.asDiagonal();
   std::ostringstream s;
   s << "<body name=\"trunk\" pos=\"" << mjcf_vec(o.trunk_pos_m) << "\" quat=\"" << mjcf_number(q.w()) << " "
@@ -110,7 +112,7 @@ std::string actuators_and_sensors(const MjcfOptions& o) {
     for (int j = 0; j < kJointsPerLeg; ++j) {
       const std::string name = std::string(kLegPrefix[leg]) + "_" + kJointSuffix[j];
       s << "<motor name=\"" << name << "\" joint=\"" << name << "\" gear=\"1\" ctrlrange=\""
-        << mjcf_number(-o.torque_limit_Nm) << " " << mjcf_number(o.torque_limit_Nm) << "\"/>\n";
+        << mjcf_number(-o.torque_limit_Nm[j]) << " " << mjcf_number(o.torque_limit_Nm[j]) << "\"/>\n";
     }
   s << "</actuator>\n<sensor>\n"
     << "<framequat name=\"imu_quat\" objtype=\"site\" objname=\"imu\"/>\n"

@@ -21,7 +21,7 @@ std::string build_xml(const RobotModel& robot, const Terrain& terrain, const Sim
   m.payload_kg = o.payload_kg;
   m.payload_offset_body_m = o.payload_offset_body_m;
   m.ground_friction = o.terrain.friction;
-  m.torque_limit_Nm = robot.joint_torque_limit_Nm;
+  m.torque_limit_Nm = robot.joint_torque_limit_Nm;  // per joint type
   m.asset_xml = terrain.asset_xml();
   m.world_xml = terrain.world_xml();
   return build_mjcf(robot, m);
