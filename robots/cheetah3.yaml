@@ -81,3 +81,8 @@ simulation:
   iterations: 50
   nconmax: 300
   njmax: 1000
+
+vendor:                                   # MIT Cheetah-Software's leg controller (the identified model's code base)
+  name: mit_cheetah_software
+  leg_of_slot: [0, 1, 2, 3]               # its legs FR, FL, HR, HL: ours
+  joint_sign: [1, 1, 1]                   # its joint angles [ab/ad, hip, knee]: ours, same zero (leg straight down)

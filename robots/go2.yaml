@@ -98,3 +98,9 @@ simulation:
   iterations: 50
   nconmax: 300
   njmax: 1000
+
+vendor:                                   # [sdk] JointIndex: 0 FR_hip, 1 FR_thigh, 2 FR_calf, 3 FL_hip, .. 11 RL_calf
+  name: unitree_sdk2
+  leg_of_slot: [0, 1, 2, 3]               # SDK legs FR, FL, RR, RL: our 0 FR, 1 FL, 2 HR, 3 HL
+  joint_sign: [1, -1, -1]                 # [URDF] hip about +x as our ab/ad; thigh and calf about +y (ours: -y)
+  joint_offset_rad: [0.0, 0.0, 0.0]       # [URDF] zero with the leg straight down, as ours

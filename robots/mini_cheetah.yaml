@@ -92,3 +92,10 @@ simulation:
   iterations: 50
   nconmax: 300
   njmax: 1000
+
+vendor:                                   # [MC.h] frames: the joint vector of Cheetah-Software's leg controller
+  name: mit_cheetah_software
+  leg_of_slot: [0, 1, 2, 3]               # its legs FR, FL, HR, HL (withLegSigns): ours
+  joint_sign: [1, 1, 1]                   # its joint angles [ab/ad, hip, knee]: ours, same zero (leg straight down)
+  # (the motor encoders behind it have their own signs, offsets and the knee's 1.555 stage, [rt]:
+  # a matter for the motor driver, not for this joint vector)

@@ -83,6 +83,7 @@ ROBOT_SOURCES = [
     ("lying.*", "geometry: half the trunk box height + 0.5 mm, legs folded"),
     ("sensors.*", "chosen here: typical IMU and encoder figures"),
     ("simulation.*", "MuJoCo settings chosen here"),
+    ("vendor.*", "MIT Cheetah-Software's leg controller: our leg order and joint signs"),
 ]
 
 

@@ -1,5 +1,7 @@
 #include "cmpc/config/robot_file.hpp"
 
+#include <cmath>
+
 #include "cmpc/config/field_table.hpp"
 #include "cmpc/config/reader.hpp"
 
@@ -137,6 +139,23 @@ const config::FieldTable<P> kSimulation = {
     {"njmax", &P::njmax, "", {}, "constraint buffer size", kOptional},
 };
 
+/// `vendor` as the file holds it (leg indices as numbers).
+struct VendorFile {
+  std::string name;
+  std::array<double, 4> leg_of_slot{};
+  Vec3 joint_sign = Vec3::Ones();
+  Vec3 joint_offset_rad = Vec3::Zero();
+};
+const config::FieldTable<VendorFile> kVendor = {
+    {"name", &VendorFile::name, "", {}, "whose joint convention (the SDK or code base)"},
+    {"leg_of_slot", &VendorFile::leg_of_slot, "", closed(0, 3),
+     "our leg (0 FR, 1 FL, 2 HR, 3 HL) in each of the vendor's four leg slots: a permutation of 0..3"},
+    {"joint_sign", &VendorFile::joint_sign, "", closed(-1, 1),
+     "[ab/ad, hip, knee]: +1 or -1, vendor angle = sign x ours + offset"},
+    {"joint_offset_rad", &VendorFile::joint_offset_rad, "rad", {}, "[ab/ad, hip, knee] vendor angle at our q = 0",
+     kOptional},
+};
+
 /// The keys of several tables read from one section.
 template <class... T>
 std::vector<std::string> keys_of_all(const T&... tables) {
@@ -201,6 +220,24 @@ void read_joints(const YamlMap& j, RobotModel& r) {
   }
 }
 
+void read_vendor(const YamlMap& v, RobotModel& r) {
+  VendorFile f;
+  read_section(v, kVendor, f);
+  VendorJointMap& m = r.vendor;
+  m.name = f.name;
+  for (int s = 0; s < kNumLegs; ++s) {
+    if (f.leg_of_slot[s] != std::floor(f.leg_of_slot[s])) v.fail("leg_of_slot", "expected whole numbers 0..3");
+    m.leg_of_slot[s] = static_cast<int>(f.leg_of_slot[s]);
+  }
+  m.sign = f.joint_sign;
+  m.offset_rad = f.joint_offset_rad;
+  if (!is_valid(m)) {
+    for (int j = 0; j < kJointsPerLeg; ++j)
+      if (std::abs(m.sign[j]) != 1.0) v.fail("joint_sign", "expected each sign +1 or -1");
+    v.fail("leg_of_slot", "expected a permutation of 0, 1, 2, 3 (each leg once)");
+  }
+}
+
 void read_stances(const YamlMap& nominal, const YamlMap& lying, RobotModel& r) {
   StanceFile f;
   nominal.check_keys(keys_of_all(kNominalBody, kNominalFeet));
@@ -220,7 +257,8 @@ void read_stances(const YamlMap& nominal, const YamlMap& lying, RobotModel& r) {
 RobotModel load_robot_model_checked(const std::string& yaml_path) {
   const YamlMap root(load_yaml_file(yaml_path), yaml_path, "");
   std::vector<std::string> keys = config::keys_of(kTop);
-  keys.insert(keys.end(), {"trunk", "leg", "joints", "motor", "foot", "nominal_stance", "lying", "sensors", "simulation"});
+  keys.insert(keys.end(),
+              {"trunk", "leg", "joints", "motor", "foot", "nominal_stance", "lying", "sensors", "simulation", "vendor"});
   root.check_keys(keys);
   RobotModel r;
   r.source_path = yaml_path;
@@ -233,6 +271,7 @@ RobotModel load_robot_model_checked(const std::string& yaml_path) {
   read_stances(root.map("nominal_stance"), root.map("lying"), r);
   read_section(root.map("sensors"), kSensors, r.sensors);
   if (root.has("simulation")) read_section(root.map("simulation"), kSimulation, r.simulation);
+  if (root.has("vendor")) read_vendor(root.map("vendor"), r);  // absent: ours (the identity)
   for (int leg = 0; leg < kNumLegs; ++leg) r.link_inertial[leg] = leg_link_inertials(r, leg);
   return r;
 }
@@ -257,6 +296,7 @@ std::vector<config::FieldDoc> robot_field_docs() {
   config::document_fields(kLyingFeet, "lying", d);
   config::document_fields(kSensors, "sensors", d);
   config::document_fields(kSimulation, "simulation", d);
+  config::document_fields(kVendor, "vendor", d);
   return d;
 }
 

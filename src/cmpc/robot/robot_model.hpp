@@ -23,6 +23,7 @@
 #include <string>
 
 #include "cmpc/math/types.hpp"
+#include "cmpc/robot/vendor_joints.hpp"
 
 namespace cmpc {
 
@@ -120,6 +121,7 @@ struct RobotModel {
 
   SensorNoiseParams sensors;
   SimulationParams simulation;
+  VendorJointMap vendor;  ///< the vendor's joint order and signs (a hardware bridge's, robot/vendor_joints.hpp)
 
   /// Total mass: trunk + 4 legs (links and three rotors each).
   double total_mass_kg() const;
