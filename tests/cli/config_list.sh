@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `cmpc config` lists exactly the keys of config/controller.yaml (every leaf, dotted; the MPC
 # weights as one key) and the per-gait keys of config/gaits.yaml, each with a form and a doc;
-# `cmpc config --robot` lists exactly the keys of robots/cheetah3.yaml (which sets every key);
+# `cmpc config --robot` lists exactly the keys the robot files use together (robots/*.yaml: each
+# optional key is set by at least one of them);
 # `cmpc config --scenario` lists every key used in scenarios/*.yaml ("[]" for a list's entries,
 # "[type]" for a terrain feature's keys, controller_overrides as one entry).
 # Usage (from the repository root): bash tests/cli/config_list.sh /path/to/cmpc
@@ -41,8 +42,10 @@ expected += [f"gaits.<name>.{k}" for k in gait]
 check_equal("cmpc config", listed(sys.argv[1]), expected)
 check_lines("cmpc config", sys.argv[1])
 
-check_equal("cmpc config --robot", listed(sys.argv[2]),
-            list(leaves(yaml.safe_load(open("robots/cheetah3.yaml")), "")))
+robot_keys = set()
+for f in sorted(glob.glob("robots/*.yaml")):
+    robot_keys |= set(leaves(yaml.safe_load(open(f)), ""))
+check_equal("cmpc config --robot", listed(sys.argv[2]), list(robot_keys))
 check_lines("cmpc config --robot", sys.argv[2])
 
 scenario_keys = set(listed(sys.argv[3]))
