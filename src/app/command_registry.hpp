@@ -14,25 +14,22 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailed = 1;
 inline constexpr int kExitBadInput = 2;
 
-/// ">= 0" for a numeric option (CLI::NonNegativeNumber's message prints the whole double range,
-/// 300 digits): "--seed: expected a number >= 0, got -1".
-inline const CLI::Validator kNonNegative(
-    [](std::string& text) -> std::string {
-      char* end = nullptr;
-      const double v = std::strtod(text.c_str(), &end);
-      if (end == text.c_str() || *end != '\0' || !(v >= 0)) return "expected a number >= 0, got " + text;
-      return {};
-    },
-    ">= 0", "NONNEGATIVE");
-/// "> 0", the same way.
-inline const CLI::Validator kPositive(
-    [](std::string& text) -> std::string {
-      char* end = nullptr;
-      const double v = std::strtod(text.c_str(), &end);
-      if (end == text.c_str() || *end != '\0' || !(v > 0)) return "expected a number > 0, got " + text;
-      return {};
-    },
-    "> 0", "POSITIVE");
+/// A numeric option's lower bound, with a short message (CLI::NonNegativeNumber's prints the whole
+/// double range, 300 digits): "--seed: expected a number >= 0, got -1".
+inline CLI::Validator number_at_least_zero(bool strictly_positive) {
+  const std::string bound = strictly_positive ? "> 0" : ">= 0";
+  return CLI::Validator(
+      [strictly_positive, bound](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        const bool ok = strictly_positive ? v > 0 : v >= 0;  // false for NaN
+        if (end == text.c_str() || *end != '\0' || !ok) return "expected a number " + bound + ", got " + text;
+        return {};
+      },
+      bound, strictly_positive ? "POSITIVE" : "NONNEGATIVE");
+}
+inline const CLI::Validator kNonNegative = number_at_least_zero(false);
+inline const CLI::Validator kPositive = number_at_least_zero(true);
 
 /// Adds a subcommand to `app`; the subcommand's callback stores its exit code in *exit_code.
 using CommandAdder = void (*)(CLI::App& app, int* exit_code);
