@@ -79,6 +79,21 @@ ground_plane:
   max_slope: 0.7                    # clamp of the estimated |dz/dx| (35 deg)
   min_fore_aft_variance_m2: 0.01    # the stance feet must be spread this much fore-aft (variance, ~0.2 m apart) to measure the slope
 
+# The friction the feet feel (src/cmpc/estimate/friction_estimate.hpp): a stance foot that slides
+# (after settle_s, faster than slip_speed_mps for slip_time_s, while carrying min_load_fraction of
+# the weight) lowers the MPC's mu so that the pyramid's bound in the direction it
+# pushed is margin x the force ratio that slipped; without slips mu climbs back to mpc.mu.
+friction:
+  enabled: true
+  min_mu: 0.3                       # floor of the estimate; a slip that implies less is not friction (a foot off a step's edge) and is ignored
+  slip_speed_mps: 0.3               # a stance foot this fast (horizontal) is sliding (the estimator's own slip test uses 0.3)
+  slip_time_s: 0.01                 # ... for 10 ms in a row
+  min_load_fraction: 0.1            # judged only while the MPC has the foot carry a tenth of the weight or more (a barely loaded foot drags)
+  settle_s: 0.03                    # not in the first 30 ms after touch-down (the foot is still stopping) nor the last 30 ms before lift-off (it unloads and drags)
+  margin: 0.7                       # after a slip the pyramid holds 70% of the ratio that slipped, in the direction the foot pushed (0.8 and 0.9 left 3 and more of the Mini Cheetah sweep's 200 runs falling, 0.7 two)
+  max_step: 0.15                    # one slip lowers the estimate by at most 15% (a misjudged slip costs little; on a slippery floor they come one after another)
+  recovery_per_s: 0.05              # back from 0.4 to 0.6 in 4 s without a slip
+
 # Proprioceptive state estimator (`estimator: kalman`; src/cmpc/estimate/*.hpp give the
 # equations). Sensor figures are robots/cheetah3.yaml's `sensors:` section; the rest was tuned on
 # trot_forward / trot_turn / trot_kick with sensor noise on.

@@ -51,6 +51,7 @@ SOURCES = [
     ("locomotion.mpc_update_period_s", "paper, Sec. IV (25-50 Hz)"),
     ("locomotion.*", "tuned here"),
     ("ground_plane.*", "tuned here (slope and stairs scenarios)"),
+    ("friction.*", "tuned here on the robustness sweeps (friction 0.4-0.8; src/cmpc/estimate/friction_estimate.hpp)"),
     ("estimator.*", "from the sensor figures of robots/cheetah3.yaml, tuned on trot_forward, trot_turn, trot_kick"),
     ("standup.*", "tuned here"),
     ("safety.max_gyro_radps", "a typical IMU's range (2000 deg/s)"),

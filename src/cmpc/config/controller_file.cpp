@@ -188,6 +188,23 @@ const FieldTable<GroundPlaneParams>& ground_plane_fields() {
   return t;
 }
 
+const FieldTable<FrictionEstimateParams>& friction_fields() {
+  using P = FrictionEstimateParams;
+  static const FieldTable<P> t = {
+      {"enabled", &P::enabled, "", {}, "the MPC's mu follows the slips the feet feel (false: always mpc.mu)"},
+      {"min_mu", &P::min_mu, "", closed(0.05, 2), "the estimate never goes below this; a slip that implies less is ignored (a foot off an edge)"},
+      {"slip_speed_mps", &P::slip_speed_mps, "m/s", closed(0.01, 5), "horizontal stance-foot speed that counts as sliding"},
+      {"slip_time_s", &P::slip_time_s, "s", closed(0.001, 1), "... for this long in a row (one slip per this much sliding)"},
+      {"min_load_fraction", &P::min_load_fraction, "", closed(0, 1),
+       "a foot is judged only while the MPC has it carry this fraction of the weight (a barely loaded foot drags)"},
+      {"settle_s", &P::settle_s, "s", closed(0, 1), "not within this of a touch-down (the foot is still stopping) or of a scheduled lift-off (it drags)"},
+      {"margin", &P::margin, "", closed(0.1, 1), "after a slip the pyramid holds this fraction of the force ratio that slipped, in the direction the foot pushed"},
+      {"max_step", &P::max_step, "", closed(0, 1), "one slip lowers the estimate by at most this fraction of it"},
+      {"recovery_per_s", &P::recovery_per_s, "1/s", closed(0, 10), "rise of the estimate towards mpc.mu per second without slips"},
+  };
+  return t;
+}
+
 const FieldTable<OrientationFilterParams>& orientation_fields() {
   using P = OrientationFilterParams;
   static const FieldTable<P> t = {
@@ -362,8 +379,8 @@ LocomotionParams read_locomotion(const YamlMap& root) {
 }
 
 ControllerConfig read_controller_file(const YamlMap& root) {
-  root.check_keys({"mpc", "leg_control", "footholds", "contact", "locomotion", "ground_plane", "estimator", "standup",
-                   "safety", "faults"});
+  root.check_keys({"mpc", "leg_control", "footholds", "contact", "locomotion", "ground_plane", "friction", "estimator",
+                   "standup", "safety", "faults"});
   ControllerConfig c;
   c.mpc = read_mpc(root, c.mpc_model);
   c.leg = read_leg_control(root);
@@ -371,6 +388,7 @@ ControllerConfig read_controller_file(const YamlMap& root) {
   read_section(root, "contact", contact_fields(), c.contact);
   c.locomotion = read_locomotion(root);
   read_section(root, "ground_plane", ground_plane_fields(), c.ground_plane);
+  read_section(root, "friction", friction_fields(), c.friction);
   c.estimator = read_estimator(root);
   read_section(root, "standup", standup_fields(), c.standup);
   c.safety = read_safety(root);
@@ -420,6 +438,7 @@ std::vector<FieldDoc> controller_field_docs() {
   document_fields(locomotion_fields(), "locomotion", d);
   document_fields(command_filter_fields(), "locomotion", d);
   document_fields(ground_plane_fields(), "ground_plane", d);
+  document_fields(friction_fields(), "friction", d);
   document_fields(orientation_fields(), "estimator.orientation", d);
   document_fields(kalman_fields(), "estimator.kalman", d);
   document_fields(standup_fields(), "standup", d);
@@ -448,6 +467,7 @@ std::vector<std::string> differing_fields(const ControllerConfig& a, const Contr
   add("locomotion", differing_fields(locomotion_fields(), a.locomotion, b.locomotion));
   add("locomotion", differing_fields(command_filter_fields(), a.locomotion.command_filter, b.locomotion.command_filter));
   add("ground_plane", differing_fields(ground_plane_fields(), a.ground_plane, b.ground_plane));
+  add("friction", differing_fields(friction_fields(), a.friction, b.friction));
   add("estimator.orientation", differing_fields(orientation_fields(), a.estimator.orientation, b.estimator.orientation));
   add("estimator.kalman", differing_fields(kalman_fields(), a.estimator.kalman, b.estimator.kalman));
   add("standup", differing_fields(standup_fields(), a.standup, b.standup));

@@ -10,6 +10,7 @@
 #include "cmpc/control/standup.hpp"
 #include "cmpc/control/swing_trajectory.hpp"
 #include "cmpc/estimate/estimator_params.hpp"
+#include "cmpc/estimate/friction_estimate.hpp"
 #include "cmpc/estimate/ground_plane.hpp"
 #include "cmpc/gait/gait_schedule.hpp"
 #include "cmpc/mpc/mpc_params.hpp"
@@ -93,6 +94,7 @@ struct ControllerConfig {
   LocomotionParams locomotion;
   EstimatorParams estimator;  ///< `estimator:` section (src/cmpc/estimate/estimator_params.hpp)
   GroundPlaneParams ground_plane;  ///< `ground_plane:` the felt ground (src/cmpc/estimate/ground_plane.hpp)
+  FrictionEstimateParams friction;  ///< `friction:` the felt friction, the MPC's mu (src/cmpc/estimate/friction_estimate.hpp)
   StandupParams standup;      ///< `standup:` (the start-up controller, standup.hpp)
   SafetySettings safety;      ///< `safety:`
   FaultInjection faults;      ///< `faults:`

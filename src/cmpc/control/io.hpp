@@ -43,6 +43,8 @@ struct ControllerTelemetry {
   int mpc_consecutive_faults = 0;  ///< failed or overrun updates in a row (0 after a good one)
   int mpc_overruns = 0;        ///< updates slower than their time budget, since the start
   int mpc_qp_failures = 0;     ///< updates whose QP failed (or whose input was invalid), since the start
+  double friction_mu = 0.0;    ///< the MPC's friction coefficient now (the felt ground's, estimate/friction_estimate.hpp)
+  long friction_slips = 0;     ///< stance-foot slips felt since the start
   bool standing_up = false;    ///< the start-up controller is running
   bool safe_mode = false;      ///< damping-only fallback
   SafetyCounters safety;       ///< filled by the safety guard

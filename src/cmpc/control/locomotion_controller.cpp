@@ -44,7 +44,8 @@ LocomotionController::LocomotionController(const RobotModel& robot, const Contro
       startup_(std::move(startup)),
       scheduler_(config.gaits, GaitId::kStand),
       supervisor_(config.locomotion.mpc_update_period_s),
-      estimator_(robot, config.estimator) {
+      estimator_(robot, config.estimator),
+      friction_(initial_friction_estimate(config.friction, config.mpc.mu)) {
   for (int g = 0; g < kNumGaits; ++g) {
     MpcParams p = config_.mpc;
     p.horizon = config_.gaits[g].horizon_steps;
@@ -67,6 +68,7 @@ void LocomotionController::begin_locomotion(const BodyState& state) {
     l.foothold_world_m = l.p_foot_world_m;
   }
   ground_ = level_ground_under_feet(ground_feet());
+  friction_ = initial_friction_estimate(config_.friction, config_.mpc.mu);
   filter_.command.body_height_m = state.p_world_m.z() - ground_.z_m;
   time_since_mpc_s_ = kNever_s;
   supervisor_.forget_plan();
@@ -80,7 +82,19 @@ void LocomotionController::update_leg_models(const SensorReadings& s, const Body
     LegState& l = legs_[leg];
     l.dq_radps = leg_vec(s.dq_radps, leg);
     compute_leg_dynamics(robot_, leg, leg_vec(s.q_rad, leg), l.dq_radps, g_body, l.dyn);
-    l.p_foot_world_m = state.p_world_m + state.R_body_to_world * l.dyn.p_foot_body_m;
+    const Vec3 r_world_m = state.R_body_to_world * l.dyn.p_foot_body_m;
+    l.p_foot_world_m = state.p_world_m + r_world_m;
+    // the contact point's velocity: the foot centre's minus the rolling of the foot (a sphere of
+    // foot_radius_m turning with the shank, whose rate is the trunk's plus ab/ad about body x plus
+    // hip and knee about the ab/ad-rotated -y), as in the estimator's leg measurement
+    const Vec3 q = leg_vec(s.q_rad, leg);
+    const Vec3 w_shank_world = state.omega_world_radps +
+                               state.R_body_to_world * (Vec3::UnitX() * l.dq_radps[kAbad] +
+                                                        rot_x(q[kAbad]) * Vec3(-Vec3::UnitY()) *
+                                                            (l.dq_radps[kHip] + l.dq_radps[kKnee]));
+    const Vec3 v_centre_world = state.v_world_mps + state.omega_world_radps.cross(r_world_m) +
+                                state.R_body_to_world * l.dyn.v_foot_body_mps;
+    l.v_foot_world_mps = v_centre_world - w_shank_world.cross(Vec3(0.0, 0.0, robot_.foot_radius_m));
     l.observer.update(l.dyn, leg_vec(s.dq_radps, leg), l.tau_prev_Nm, state.R_body_to_world, tick_s_);
   }
 }
@@ -115,6 +129,7 @@ void LocomotionController::update_contacts(double dt) {
       l.force_missing_s = 0.0;
       l.observer.reset(l.dyn, l.dq_radps);
     }
+    l.time_in_contact_s = state.contact ? (l.contact ? l.time_in_contact_s + dt : 0.0) : 0.0;
     l.contact = state.contact;
     l.touchdown_detected = state.touchdown_detected;
     l.late_reach_m = state.late_reach_m;
@@ -129,6 +144,19 @@ GroundFeet LocomotionController::ground_feet() const {
   }
   feet.foot_radius_m = robot_.foot_radius_m;
   return feet;
+}
+
+void LocomotionController::update_friction(double dt) {
+  std::array<FrictionFoot, kNumLegs> feet;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const LegState& l = legs_[leg];
+    const LegPhase lp = scheduler_.leg(leg);
+    const bool sliding = contact_point_sliding(config_.friction, l.v_foot_world_mps);
+    feet[leg] = FrictionFoot{l.contact, l.time_in_contact_s, lp.stance ? lp.time_left_s : 0.0, sliding,
+                             f_cmd_world_N_[leg]};
+  }
+  update_friction_estimate(config_.friction, config_.mpc.mu, config_.mpc.body.mass_kg * config_.mpc.gravity_mps2, feet, dt,
+                           friction_);
 }
 
 void LocomotionController::update_ground_plane(double dt) {
@@ -207,6 +235,7 @@ void LocomotionController::run_mpc(const BodyState& state) {
   }
   build_mpc_input(gait, scheduler_.phase(), gait.horizon_steps, dt, config_.mpc.gravity_mps2, plan, mpc_input_);
   mpc_input_.warm_start_shift_steps = std::max(0, static_cast<int>(std::lround(time_since_mpc_s_ / dt)));
+  mpc_input_.friction_scale = std::min(1.0, friction_.mu / config_.mpc.mu);
   const MpcOutput& out = supervisor_.update(mpc, mpc_input_, gait.horizon_steps, dt, f_cmd_world_N_);
   mpc_gait_ = gid;
   mpc_solve_us_ = out.info.total_us;
@@ -267,6 +296,8 @@ void LocomotionController::fill_telemetry(const BodyState& state, ControllerTele
   t.gait = scheduler_.current();
   t.mpc_solved_this_tick = mpc_ran_;
   t.mpc_solve_us = mpc_ran_ ? mpc_solve_us_ : 0.0;
+  t.friction_mu = friction_.mu;
+  t.friction_slips = friction_.slips;
   supervisor_.report(t);
   t.standing_up = false;
   t.safe_mode = false;
@@ -280,11 +311,13 @@ void LocomotionController::tick(const SensorReadings& sensors, const BodyState* 
   for (int leg = 0; leg < kNumLegs; ++leg)
     contacts[leg] = {legs_[leg].contact && legs_[leg].force_missing_s <= 0.0, scheduler_.leg(leg).stance, scheduler_.leg(leg).time_left_s};
   state_ = ground_truth ? *ground_truth : estimator_.update(sensors, contacts, tick_s_);
+  using_ground_truth_ = ground_truth != nullptr;
   update_leg_models(sensors, state_);
   if (!locomotion_) {
     startup_->tick(sensors, ground_truth, command, torques, telemetry);
     for (int leg = 0; leg < kNumLegs; ++leg) legs_[leg].tau_prev_Nm = torques.tau_Nm.segment<3>(3 * leg);
     telemetry.estimate = state_;
+    telemetry.friction_mu = friction_.mu;
     if (telemetry.standing_up) return;
     begin_locomotion(state_);
   }
@@ -298,6 +331,7 @@ void LocomotionController::tick(const SensorReadings& sensors, const BodyState* 
   // A contact change within min_replan_interval_s of the last update stays pending until then.
   for (int leg = 0; leg < kNumLegs; ++leg) replan_pending_ |= contact_before[leg] != legs_[leg].contact;
   update_ground_plane(tick_s_);
+  update_friction(tick_s_);
   plan_footholds(state_);
   time_since_mpc_s_ += tick_s_;
   supervisor_.advance(tick_s_);

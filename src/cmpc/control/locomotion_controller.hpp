@@ -22,6 +22,7 @@
 #include "cmpc/plan/command_filter.hpp"
 #include "cmpc/plan/reference.hpp"
 #include "cmpc/robot/leg_model.hpp"
+#include "cmpc/estimate/friction_estimate.hpp"
 #include "cmpc/robot/robot_model.hpp"
 
 namespace cmpc {
@@ -39,6 +40,8 @@ struct LegState {
   ContactObserver observer;
   LegDynamics dyn;
   Vec3 p_foot_world_m = Vec3::Zero();
+  Vec3 v_foot_world_mps = Vec3::Zero();  ///< the ground contact point's (the foot's rolling taken out)
+  double time_in_contact_s = 0.0;  ///< since the foot's touch-down (0 in swing)
 };
 
 class LocomotionController final : public Controller {
@@ -66,6 +69,7 @@ class LocomotionController final : public Controller {
   void update_contacts(double dt_s);
   GroundFeet ground_feet() const;
   void update_ground_plane(double dt_s);
+  void update_friction(double dt_s);  ///< the felt friction from the stance feet (estimate/friction_estimate.hpp)
   BodyMotionCommand motion_command() const;
   void plan_footholds(const BodyState& state);
   void run_mpc(const BodyState& state);
@@ -87,11 +91,13 @@ class LocomotionController final : public Controller {
   std::array<LegState, kNumLegs> legs_{};
   CommandFilterState filter_;       ///< the rate-limited command and the x-y target
   GroundPlane ground_;              ///< the felt ground
+  FrictionEstimate friction_;       ///< the felt friction: the MPC's mu
   double time_since_mpc_s_ = kNever_s;
   double mpc_solve_us_ = 0.0;
   bool mpc_ran_ = false;
   bool replan_pending_ = false;  ///< a foot touched down or lifted off since the last update
   BodyState state_;
+  bool using_ground_truth_ = false;  ///< this tick's state is the simulator's, not the estimator's
   static constexpr double kNever_s = 1e9;  ///< time since an update that never ran: one is due
 };
 

@@ -150,7 +150,7 @@ void condense_gradient(const MpcParams& params, const HorizonModel& model, const
   }
 }
 
-void force_constraints(const MpcParams& params, CondensedQp& qp) {
+void force_constraints(const MpcParams& params, double mu, CondensedQp& qp) {
   // C is block diagonal, one 5 x 3 block per stance foot: only the blocks are written, the
   // rest of C stays zero from construction.
   const int n = qp.layout.num_variables;
@@ -169,31 +169,37 @@ void force_constraints(const MpcParams& params, CondensedQp& qp) {
     for (int axis = 0; axis < 2; ++axis) {  // -mu fz <= f_x,y <= mu fz   (23)-(24)
       const int ra = 1 + 2 * axis;
       block(ra, axis) = 1.0;
-      block(ra, 2) = -params.mu;
+      block(ra, 2) = -mu;
       qp.lb[r + ra] = -kInf;
       qp.ub[r + ra] = 0.0;
       block(ra + 1, axis) = 1.0;
-      block(ra + 1, 2) = params.mu;
+      block(ra + 1, 2) = mu;
       qp.lb[r + ra + 1] = 0.0;
       qp.ub[r + ra + 1] = kInf;
       qp.C_rows.begin_row();
       qp.C_rows.add(c + axis, 1.0);
-      qp.C_rows.add(c + 2, -params.mu);
+      qp.C_rows.add(c + 2, -mu);
       qp.C_rows.begin_row();
       qp.C_rows.add(c + axis, 1.0);
-      qp.C_rows.add(c + 2, params.mu);
+      qp.C_rows.add(c + 2, mu);
     }
   }
   qp.num_constraints = m;
 }
 
-void condense(const MpcParams& params, const HorizonModel& model, const ContactTable& contacts,
+void condense(const MpcParams& params, double mu, const HorizonModel& model, const ContactTable& contacts,
               const StateVec& x0, const std::array<StateVec, kMaxHorizon>& x_ref, CondenseWorkspace& ws,
               CondensedQp& qp) {
   condense_layout(contacts, model.horizon, qp.layout);
   condense_hessian(params, model, ws, qp);
   condense_gradient(params, model, x0, x_ref, ws, qp);
-  force_constraints(params, qp);
+  force_constraints(params, mu, qp);
+}
+
+void condense(const MpcParams& params, const HorizonModel& model, const ContactTable& contacts,
+              const StateVec& x0, const std::array<StateVec, kMaxHorizon>& x_ref, CondenseWorkspace& ws,
+              CondensedQp& qp) {
+  condense(params, params.mu, model, contacts, x0, x_ref, ws, qp);
 }
 
 void predict_states(const HorizonModel& model, const VariableLayout& layout, const StateVec& x0,

@@ -76,10 +76,15 @@ void condense_hessian(const MpcParams& params, const HorizonModel& model, Conden
 void condense_gradient(const MpcParams& params, const HorizonModel& model, const StateVec& x0,
                        const std::array<StateVec, kMaxHorizon>& x_ref, CondenseWorkspace& ws, CondensedQp& qp);
 
-/// Eqs. (22)-(24) for every stance foot at every step into qp.C, qp.lb, qp.ub.
-void force_constraints(const MpcParams& params, CondensedQp& qp);
+/// Eqs. (22)-(24) for every stance foot at every step into qp.C, qp.lb, qp.ub, with the friction
+/// coefficient mu of this update (params.mu, or the controller's estimate of the ground's).
+void force_constraints(const MpcParams& params, double mu, CondensedQp& qp);
 
-/// All of the above: the whole QP for one MPC update.
+/// All of the above: the whole QP for one MPC update, with friction mu.
+void condense(const MpcParams& params, double mu, const HorizonModel& model, const ContactTable& contacts,
+              const StateVec& x0, const std::array<StateVec, kMaxHorizon>& x_ref, CondenseWorkspace& ws,
+              CondensedQp& qp);
+/// The same with params.mu.
 void condense(const MpcParams& params, const HorizonModel& model, const ContactTable& contacts,
               const StateVec& x0, const std::array<StateVec, kMaxHorizon>& x_ref, CondenseWorkspace& ws,
               CondensedQp& qp);

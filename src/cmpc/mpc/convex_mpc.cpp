@@ -120,12 +120,12 @@ void ConvexMpc::clear_output(MpcStatus status) {
 const MpcOutput& ConvexMpc::update(const MpcInput& in) {
   const Clock::time_point t0 = Clock::now();
   out_.info = MpcSolveInfo{};
-  if (!input_is_finite(in) || in.warm_start_shift_steps < 0) {
+  if (!input_is_finite(in) || in.warm_start_shift_steps < 0 || !(in.friction_scale > 0.0 && in.friction_scale <= 1.0)) {
     clear_output(MpcStatus::kInvalidInput);
     return out_;
   }
   build_horizon_model(params_, in, model_);
-  condense(params_, model_, in.contacts, in.x0, in.x_ref, ws_, qp_);
+  condense(params_, params_.mu * in.friction_scale, model_, in.contacts, in.x0, in.x_ref, ws_, qp_);
   const int n = qp_.num_variables, m = qp_.num_constraints;
   out_.info.variables = n;
   out_.info.constraints = m;

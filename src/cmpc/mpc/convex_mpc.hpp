@@ -29,6 +29,9 @@ struct MpcInput {
   std::array<std::array<Vec3, kNumLegs>, kMaxHorizon> r_world_m{};
   /// Steps elapsed since the previous update, for the warm start's shift (usually 1).
   int warm_start_shift_steps = 1;
+  /// The friction of eqs. (23)-(24) for this update as a fraction of MpcParams::mu, in (0, 1]: the
+  /// controller's estimate of the ground's (estimate/friction_estimate.hpp); 1: the nominal mu.
+  double friction_scale = 1.0;
 };
 
 /// Builds the 13-state of eq. (17) from its parts; the gravity state is -gravity_mps2.

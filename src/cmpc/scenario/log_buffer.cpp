@@ -48,6 +48,7 @@ std::vector<std::string> make_columns(std::vector<ColumnFormat>* formats) {
   add("mpc_status", 0);
   add("standing_up", 0);
   add("terrain_z_m", 4);
+  add("mpc_mu", 3);
   return names;
 }
 
@@ -100,6 +101,7 @@ void LogBuffer::append(const LogSample& s) {
   *v++ = static_cast<double>(static_cast<int>(t.mpc_status));
   *v++ = t.standing_up;
   *v++ = s.terrain_z_m;
+  *v++ = t.friction_mu;
   ++rows_;
 }
 
