@@ -127,6 +127,23 @@ safety:
   max_accel_mps2: 160.0             # 16 g
   damping_Nms_per_rad: 4.0          # kd of the safe damping mode
 
+# The transition guard (src/cmpc/control/transition_guard.hpp): a command the running gait cannot
+# take safely is shaped. Stand with a velocity command steps in stepping_gait; a switch into a gait
+# waits until the measured speeds are within that gait's entry speeds (config/gaits.yaml), the
+# velocity command ramped towards them meanwhile; a standing robot whose capture point leaves its
+# support polygon steps; stand returns when the command is zero and the body still.
+transitions:
+  stepping_gait: trot               # a standing robot steps in this gait (a velocity command in stand, a push)
+  command_deadband_mps: 0.05        # forward and sideways commands up to this count as zero
+  command_deadband_dps: 3.0         # yaw rate commands up to this count as zero
+  decel_mps2: 1.5                   # a deferred switch ramps the velocity command towards the new gait's entry speeds this fast ...
+  yaw_decel_dps2: 180.0             # ... and the yaw rate command this fast ...
+  entry_margin: 0.8                 # ... towards this fraction of them (so the measured speed gets inside)
+  speed_filter_time_s: 0.1          # the measured speeds the entry rules compare are low-passed (trot sways within a cycle)
+  settle_time_s: 0.5                # stand is entered after the speeds have been within its entry speeds this long
+  push_recovery: true               # a standing robot whose capture point leaves the support polygon steps
+  capture_margin_m: 0.05            # ... the polygon of the four feet shrunk by this
+
 # Injected faults, for tests and demonstrations (LocomotionController::inject_infeasible_qps).
 faults:
   infeasible_qp_first_update: 0     # from this MPC update on (0-based) ...

@@ -71,7 +71,8 @@ def load_log(path):
         raise BadLog(f"{path}: {len(body)} data row(s), expected at least 2")
     width = len(header)
     gait_col = header.index("gait")
-    numeric = [i for i in range(width) if i != gait_col]
+    names = [i for i in (gait_col, header.index("guard_gait") if "guard_gait" in header else None) if i is not None]
+    numeric = [i for i in range(width) if i not in names]
     values = []
     for n, row in enumerate(body, start=2):
         if len(row) != width:
@@ -82,7 +83,8 @@ def load_log(path):
             raise BadLog(f"{path}: line {n}: {e}") from None
     table = np.array(values, dtype=float)
     log = {header[i]: table[:, k] for k, i in enumerate(numeric)}
-    log["gait"] = [row[gait_col] for row in body]
+    for i in names:  # gait names
+        log[header[i]] = [row[i] for row in body]
     if not np.all(np.diff(log["t_s"]) > 0):
         raise BadLog(f"{path}: t_s does not increase from row to row")
     return log

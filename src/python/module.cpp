@@ -103,6 +103,12 @@ py::dict telemetry_dict(const ControllerTelemetry& t) {
   d["mpc_consecutive_faults"] = t.mpc_consecutive_faults;
   d["mpc_overruns"] = t.mpc_overruns;
   d["mpc_qp_failures"] = t.mpc_qp_failures;
+  d["guard_flags"] = t.guard_flags;
+  d["guard_gait"] = std::string(gait_name(t.guard_gait));
+  d["guard_vx_mps"] = t.guard_vx_mps;
+  d["guard_vy_mps"] = t.guard_vy_mps;
+  d["guard_yaw_rate_radps"] = t.guard_yaw_rate_radps;
+  d["capture_margin_m"] = t.capture_margin_m;
   d["standing_up"] = t.standing_up;
   d["safe_mode"] = t.safe_mode;
   const SafetyCounters& s = t.safety;
@@ -205,7 +211,7 @@ py::list sweep(const sc::Scenario& scenario, int runs, const std::string& vary, 
   const auto flags = sc::parse_vary(vary);
   if (!flags)
     throw py::value_error("sweep: vary '" + vary +
-                          "': expected push, friction, payload, terrain_seed or all (comma-separated)");
+                          "': expected push, friction, payload, terrain_seed, noise or all (comma-separated)");
   if (runs < 1) throw py::value_error("sweep: runs: expected an integer >= 1");
   if (jobs < 1) throw py::value_error("sweep: jobs: expected an integer >= 1");
   sc::SweepSpec spec;

@@ -48,7 +48,8 @@ TEST(ControllerFile, GaitDefaultsAreTheStandGait) {
   const ControllerConfig loaded = load_controller_config(kConfigDir);
   EXPECT_TRUE(config::differing_fields(GaitParams{}, loaded.gaits[static_cast<int>(GaitId::kStand)]).empty());
   EXPECT_EQ(config::differing_fields(GaitParams{}, loaded.gaits[static_cast<int>(GaitId::kTrot)]),
-            (std::vector<std::string>{"offsets", "stance_fractions"}));
+            (std::vector<std::string>{"offsets", "stance_fractions", "entry_max_vx_mps", "entry_max_vy_mps",
+                                      "entry_max_yaw_rate_dps"}));
 }
 
 // The tables document every key the file has, and every documented key is in the file.
@@ -74,7 +75,7 @@ TEST(ControllerFile, TablesDocumentEveryKeyOfTheFile) {
     }
   }
   const std::vector<config::FieldDoc> gait = config::gait_field_docs();
-  ASSERT_EQ(gait.size(), 4u);
+  ASSERT_EQ(gait.size(), 8u);
   EXPECT_EQ(gait[0].key, "gaits.<name>.period_s");
   EXPECT_EQ(gait[0].unit, "s");
 }
@@ -116,7 +117,8 @@ TEST(ControllerFile, TheMpcBodyComesFromTheRobot) {
 }
 
 // Gait timing follows the robot's height by the Froude rule: Cheetah 3 (the reference) runs
-// gaits.yaml as written, a smaller robot every period x sqrt(h / 0.45 m), horizon steps kept.
+// gaits.yaml as written, a smaller robot every period x sqrt(h / 0.45 m), horizon steps kept; the
+// entry speeds by the same rule (speeds x sqrt(h / 0.45 m), yaw rates / sqrt(h / 0.45 m)).
 TEST(ControllerFile, GaitPeriodsScaleWithTheRobotsHeight) {
   const ControllerConfig shared = load_controller_config(kConfigDir);
   const RobotModel cheetah3 = load_robot_model(std::string(CMPC_SOURCE_DIR) + "/robots/cheetah3.yaml");
@@ -130,6 +132,11 @@ TEST(ControllerFile, GaitPeriodsScaleWithTheRobotsHeight) {
     EXPECT_DOUBLE_EQ(mc.gaits[g].period_s, shared.gaits[g].period_s * scale);
     EXPECT_EQ(mc.gaits[g].horizon_steps, shared.gaits[g].horizon_steps);
     EXPECT_EQ(mc.gaits[g].stance_fractions, shared.gaits[g].stance_fractions);
+    EXPECT_EQ(c3.gaits[g].entry_max_vx_mps, shared.gaits[g].entry_max_vx_mps);
+    EXPECT_EQ(c3.gaits[g].entry_max_yaw_rate_dps, shared.gaits[g].entry_max_yaw_rate_dps);
+    EXPECT_DOUBLE_EQ(mc.gaits[g].entry_max_vx_mps, shared.gaits[g].entry_max_vx_mps * scale);
+    EXPECT_DOUBLE_EQ(mc.gaits[g].entry_max_vy_mps, shared.gaits[g].entry_max_vy_mps * scale);
+    EXPECT_DOUBLE_EQ(mc.gaits[g].entry_max_yaw_rate_dps, shared.gaits[g].entry_max_yaw_rate_dps / scale);
   }
   // a robot so small that a gait's MPC step leaves [0.01, 0.1] s is named as the cause
   RobotModel tiny = mini;

@@ -268,6 +268,39 @@ const FieldTable<SafetyParams>& guard_fields() {
   return t;
 }
 
+/// The gaits but stand (the stepping gait's choices), index i + 1 of kGaitNames (literals: NUL-terminated).
+std::vector<const char*> stepping_gait_names() {
+  std::vector<const char*> names;
+  for (int i = 1; i < kNumGaits; ++i) names.push_back(kGaitNames[i].data());
+  return names;
+}
+
+const FieldTable<TransitionParams>& transition_fields() {
+  using P = TransitionParams;
+  static const FieldTable<P> t = {
+      {"stepping_gait",
+       Choice<P>{stepping_gait_names(),
+                 [](P& p, std::size_t i) { p.stepping_gait = static_cast<GaitId>(i + 1); }, "gait"},
+       "", {}, "a standing robot steps in this gait: a velocity command in stand, a push"},
+      {"command_deadband_mps", &P::command_deadband_mps, "m/s", closed(0, 1),
+       "forward and sideways commands up to this are zero (stand with a larger one steps)"},
+      {"command_deadband_dps", &P::command_deadband_dps, "deg/s", closed(0, 90), "yaw rate commands up to this are zero"},
+      {"decel_mps2", &P::decel_mps2, "m/s^2", closed(0.1, 20),
+       "a deferred gait switch ramps the forward and sideways commands towards the gait's entry speeds this fast"},
+      {"yaw_decel_dps2", &P::yaw_decel_dps2, "deg/s^2", closed(1, 5000), "... and the yaw rate command this fast"},
+      {"entry_margin", &P::entry_margin, "", closed(0, 1), "... towards this fraction of the entry speeds"},
+      {"speed_filter_time_s", &P::speed_filter_time_s, "s", closed(0, 2),
+       "the measured speeds the entry rules compare are low-passed with this time constant"},
+      {"settle_time_s", &P::settle_time_s, "s", closed(0, 10),
+       "stand is entered after the speeds have been within its entry speeds this long (and the command zero)"},
+      {"push_recovery", &P::push_recovery, "", {},
+       "a standing robot whose capture point leaves the support polygon steps (the stepping gait)"},
+      {"capture_margin_m", &P::capture_margin_m, "m", closed(-0.5, 0.5),
+       "the support polygon of the push test is shrunk by this"},
+  };
+  return t;
+}
+
 const FieldTable<FaultInjection>& fault_fields() {
   using P = FaultInjection;
   static const FieldTable<P> t = {
@@ -288,6 +321,13 @@ const FieldTable<GaitParams>& gait_fields() {
       {"offsets", &P::offsets, "", half_open(0, 1), "per leg [FR, FL, HR, HL]: touch-down phase, fraction of the cycle"},
       {"stance_fractions", &P::stance_fractions, "", closed(0, 1),
        "per leg: fraction of the cycle in stance (0: held up, 1: always down)"},
+      {"entry_max_vx_mps", &P::entry_max_vx_mps, "m/s", closed(0, 20),
+       "the gait is entered at a measured |forward speed| up to this (the transition guard brings it there first)"},
+      {"entry_max_vy_mps", &P::entry_max_vy_mps, "m/s", closed(0, 20), "... and |sideways speed| up to this"},
+      {"entry_max_yaw_rate_dps", &P::entry_max_yaw_rate_dps, "deg/s", closed(0, 2000),
+       "... and |yaw rate| up to this"},
+      {"max_accel_mps2", &P::max_accel_mps2, "m/s^2", closed(0.1, 100),
+       "rate limit of the forward and sideways commands while the gait runs (locomotion.max_accel_mps2 when lower)"},
   };
   return t;
 }
@@ -363,7 +403,7 @@ LocomotionParams read_locomotion(const YamlMap& root) {
 
 ControllerConfig read_controller_file(const YamlMap& root) {
   root.check_keys({"mpc", "leg_control", "footholds", "contact", "locomotion", "ground_plane", "estimator", "standup",
-                   "safety", "faults"});
+                   "safety", "transitions", "faults"});
   ControllerConfig c;
   c.mpc = read_mpc(root, c.mpc_model);
   c.leg = read_leg_control(root);
@@ -374,6 +414,7 @@ ControllerConfig read_controller_file(const YamlMap& root) {
   c.estimator = read_estimator(root);
   read_section(root, "standup", standup_fields(), c.standup);
   c.safety = read_safety(root);
+  read_section(root, "transitions", transition_fields(), c.transitions);
   read_section(root, "faults", fault_fields(), c.faults);
   return c;
 }
@@ -425,6 +466,7 @@ std::vector<FieldDoc> controller_field_docs() {
   document_fields(standup_fields(), "standup", d);
   document_fields(safety_fields(), "safety", d);
   document_fields(guard_fields(), "safety", d);
+  document_fields(transition_fields(), "transitions", d);
   document_fields(fault_fields(), "faults", d);
   return d;
 }
@@ -453,6 +495,7 @@ std::vector<std::string> differing_fields(const ControllerConfig& a, const Contr
   add("standup", differing_fields(standup_fields(), a.standup, b.standup));
   add("safety", differing_fields(safety_fields(), a.safety, b.safety));
   add("safety", differing_fields(guard_fields(), a.safety.guard, b.safety.guard));
+  add("transitions", differing_fields(transition_fields(), a.transitions, b.transitions));
   add("faults", differing_fields(fault_fields(), a.faults, b.faults));
   return out;
 }

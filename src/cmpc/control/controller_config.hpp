@@ -9,6 +9,7 @@
 #include "cmpc/control/safety.hpp"
 #include "cmpc/control/standup.hpp"
 #include "cmpc/control/swing_trajectory.hpp"
+#include "cmpc/control/transition_guard.hpp"
 #include "cmpc/estimate/estimator_params.hpp"
 #include "cmpc/estimate/ground_plane.hpp"
 #include "cmpc/gait/gait_schedule.hpp"
@@ -95,6 +96,7 @@ struct ControllerConfig {
   GroundPlaneParams ground_plane;  ///< `ground_plane:` the felt ground (src/cmpc/estimate/ground_plane.hpp)
   StandupParams standup;      ///< `standup:` (the start-up controller, standup.hpp)
   SafetySettings safety;      ///< `safety:`
+  TransitionParams transitions;  ///< `transitions:` the transition guard (control/transition_guard.hpp)
   FaultInjection faults;      ///< `faults:`
   GaitTable gaits;            ///< config/gaits.yaml
 };

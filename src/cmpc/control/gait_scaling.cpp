@@ -10,7 +10,12 @@ double gait_time_scale(const RobotModel& robot, const LocomotionParams& locomoti
 
 void scale_gait_timing(const RobotModel& robot, ControllerConfig& config) {
   const double scale = gait_time_scale(robot, config.locomotion);  // 1 for Cheetah 3: x 1.0 is exact
-  for (GaitParams& g : config.gaits) g.period_s *= scale;
+  for (GaitParams& g : config.gaits) {
+    g.period_s *= scale;
+    g.entry_max_vx_mps *= scale;
+    g.entry_max_vy_mps *= scale;
+    g.entry_max_yaw_rate_dps /= scale;
+  }
 }
 
 }  // namespace cmpc

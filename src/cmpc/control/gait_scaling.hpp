@@ -17,7 +17,9 @@ namespace cmpc {
 /// sqrt(robot.nominal_body_height_m / config.locomotion.gait_reference_body_height_m).
 double gait_time_scale(const RobotModel& robot, const LocomotionParams& locomotion);
 
-/// Scales every gait's period_s of config.gaits by gait_time_scale (1: unchanged, bit for bit).
+/// Scales every gait's period_s of config.gaits by gait_time_scale s (1: unchanged, bit for bit),
+/// and its entry speeds by the same rule (lengths scale by h / h_ref = s^2, times by s): the
+/// speeds entry_max_vx_mps, entry_max_vy_mps by s, the yaw rate entry_max_yaw_rate_dps by 1 / s.
 void scale_gait_timing(const RobotModel& robot, ControllerConfig& config);
 
 }  // namespace cmpc

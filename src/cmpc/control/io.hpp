@@ -4,6 +4,7 @@
 // Cheetah 3 measures) and, only when a scenario allows it (`estimator: ground_truth`), the true
 // BodyState; those types and the operator's command live on the ground floor (src/cmpc/common).
 #include <array>
+#include <cstdint>
 
 #include "cmpc/common/gait_id.hpp"
 #include "cmpc/common/operator_command.hpp"
@@ -43,6 +44,16 @@ struct ControllerTelemetry {
   int mpc_consecutive_faults = 0;  ///< failed or overrun updates in a row (0 after a good one)
   int mpc_overruns = 0;        ///< updates slower than their time budget, since the start
   int mpc_qp_failures = 0;     ///< updates whose QP failed (or whose input was invalid), since the start
+  /// The transition guard (control/transition_guard.hpp): what it did this tick (GuardFlag bits),
+  /// the gait it requests and the velocity command it shaped (the one the command filter follows).
+  std::uint32_t guard_flags = 0;
+  GaitId guard_gait = GaitId::kStand;
+  double guard_vx_mps = 0.0;
+  double guard_vy_mps = 0.0;
+  double guard_yaw_rate_radps = 0.0;
+  /// The push test's capture-point margin (m, < 0: outside the shrunk support polygon) while
+  /// the stand runs; 0 otherwise.
+  double capture_margin_m = 0.0;
   bool standing_up = false;    ///< the start-up controller is running
   bool safe_mode = false;      ///< damping-only fallback
   SafetyCounters safety;       ///< filled by the safety guard

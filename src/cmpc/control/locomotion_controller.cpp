@@ -71,6 +71,7 @@ void LocomotionController::begin_locomotion(const BodyState& state) {
   time_since_mpc_s_ = kNever_s;
   supervisor_.forget_plan();
   filter_.p_target_xy_m = state.p_world_m.head<2>();
+  guard_ = settled_guard_state(config_.transitions);
   for (auto& m : mpcs_) m->reset_warm_start();
 }
 
@@ -133,6 +134,28 @@ GroundFeet LocomotionController::ground_feet() const {
 
 void LocomotionController::update_ground_plane(double dt) {
   cmpc::update_ground_plane(config_.ground_plane, ground_feet(), state_.p_world_m, state_.rpy_rad.z(), dt, ground_);
+}
+
+void LocomotionController::guard(const OperatorCommand& raw) {
+  GuardInput in;
+  in.running = scheduler_.current();
+  const double yaw = state_.rpy_rad.z(), c = std::cos(yaw), s = std::sin(yaw);
+  const Vec3& v = state_.v_world_mps;
+  in.vx_mps = c * v.x() + s * v.y();  // heading frame
+  in.vy_mps = -s * v.x() + c * v.y();
+  in.yaw_rate_radps = state_.omega_world_radps.z();
+  capture_margin_m_ = 0.0;
+  if (in.running == GaitId::kStand) {
+    std::array<Vec3, kNumLegs> feet;
+    for (int leg = 0; leg < kNumLegs; ++leg) feet[leg] = legs_[leg].p_foot_world_m;
+    capture_margin_m_ = capture_point_margin_m(feet, state_.p_world_m, v, state_.p_world_m.z() - ground_.z_m,
+                                               robot_.gravity_mps2, config_.transitions.capture_margin_m);
+  }
+  in.capture_margin_m = capture_margin_m_;
+  in.followed_vx_mps = filter_.command.vx_mps;
+  in.followed_vy_mps = filter_.command.vy_mps;
+  in.followed_yaw_rate_radps = filter_.command.yaw_rate_radps;
+  guard_command(config_.transitions, config_.gaits, in, raw, tick_s_, guard_, guard_out_);
 }
 
 BodyMotionCommand LocomotionController::motion_command() const {
@@ -268,6 +291,12 @@ void LocomotionController::fill_telemetry(const BodyState& state, ControllerTele
   t.mpc_solved_this_tick = mpc_ran_;
   t.mpc_solve_us = mpc_ran_ ? mpc_solve_us_ : 0.0;
   supervisor_.report(t);
+  t.guard_flags = guard_out_.flags;
+  t.guard_gait = guard_out_.command.gait;
+  t.guard_vx_mps = guard_out_.command.vx_mps;
+  t.guard_vy_mps = guard_out_.command.vy_mps;
+  t.guard_yaw_rate_radps = guard_out_.command.yaw_rate_radps;
+  t.capture_margin_m = capture_margin_m_;
   t.standing_up = false;
   t.safe_mode = false;
 }
@@ -289,7 +318,10 @@ void LocomotionController::tick(const SensorReadings& sensors, const BodyState* 
     begin_locomotion(state_);
   }
   mpc_ran_ = false;
-  filter_command(config_.locomotion.command_filter, command, state_, tick_s_, filter_);
+  guard(command);
+  CommandFilterParams filter_params = config_.locomotion.command_filter;
+  filter_params.max_accel_mps2 = std::min(filter_params.max_accel_mps2, scheduler_.gait().max_accel_mps2);
+  filter_command(filter_params, guard_out_.command, state_, tick_s_, filter_);
   scheduler_.request(filter_.command.gait);
   scheduler_.advance(tick_s_);
   std::array<bool, kNumLegs> contact_before;

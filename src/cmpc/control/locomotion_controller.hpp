@@ -5,7 +5,7 @@
 // brings the robot from lying to standing first, then hands over.
 //
 // tick() is a script of the pipeline stages (like mj_forwardSkip):
-//   estimate -> leg models -> command filter (plan/command_filter.hpp) -> gait -> contact state
+//   estimate -> leg models -> transition guard (control/transition_guard.hpp) -> command filter (plan/command_filter.hpp) -> gait -> contact state
 //   -> ground plane (estimate/ground_plane.hpp) -> footholds -> MPC when due, supervised
 //   (control/mpc_supervisor.hpp) -> stance torques (eq. 4) / swing torques (eqs. 1-3) -> limits
 // It never allocates, throws or does I/O: everything is sized in the constructor.
@@ -15,6 +15,7 @@
 #include "cmpc/control/controller_config.hpp"
 #include "cmpc/control/io.hpp"
 #include "cmpc/control/mpc_supervisor.hpp"
+#include "cmpc/control/transition_guard.hpp"
 #include "cmpc/estimate/contact_detector.hpp"
 #include "cmpc/estimate/ground_plane.hpp"
 #include "cmpc/estimate/state_estimator.hpp"
@@ -66,6 +67,7 @@ class LocomotionController final : public Controller {
   void update_contacts(double dt_s);
   GroundFeet ground_feet() const;
   void update_ground_plane(double dt_s);
+  void guard(const OperatorCommand& raw);
   BodyMotionCommand motion_command() const;
   void plan_footholds(const BodyState& state);
   void run_mpc(const BodyState& state);
@@ -85,6 +87,9 @@ class LocomotionController final : public Controller {
   GaitId mpc_gait_ = GaitId::kStand;
   StateEstimator estimator_;        ///< `estimator: kalman` (unused with ground truth)
   std::array<LegState, kNumLegs> legs_{};
+  GuardState guard_;                ///< the transition guard's state
+  GuardOutput guard_out_;           ///< its shaped command and flags this tick
+  double capture_margin_m_ = 0.0;   ///< the push test's margin this tick (stand only)
   CommandFilterState filter_;       ///< the rate-limited command and the x-y target
   GroundPlane ground_;              ///< the felt ground
   double time_since_mpc_s_ = kNever_s;

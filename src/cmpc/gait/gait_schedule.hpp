@@ -21,6 +21,14 @@ struct GaitParams {
   int horizon_steps = 10;  ///< MPC steps over one cycle
   std::array<double, kNumLegs> offsets{};
   std::array<double, kNumLegs> stance_fractions{1.0, 1.0, 1.0, 1.0};
+  /// The measured speeds this gait may be entered at (control/transition_guard.hpp, rule 2):
+  /// |v_x|, |v_y| (heading frame) and |yaw rate| at most these; the defaults are stand's.
+  double entry_max_vx_mps = 0.15;
+  double entry_max_vy_mps = 0.15;
+  double entry_max_yaw_rate_dps = 20.0;
+  /// The velocity command's rate limit while this gait runs (the command filter's
+  /// locomotion.max_accel_mps2 when that is lower).
+  double max_accel_mps2 = 3.0;
   double mpc_dt_s() const { return period_s / horizon_steps; }
   double stance_duration_s(int leg) const { return stance_fractions[leg] * period_s; }
   double swing_duration_s(int leg) const { return (1.0 - stance_fractions[leg]) * period_s; }

@@ -48,6 +48,12 @@ std::vector<std::string> make_columns(std::vector<ColumnFormat>* formats) {
   add("mpc_status", 0);
   add("standing_up", 0);
   add("terrain_z_m", 4);
+  add("guard_flags", 0);
+  add("guard_gait", 0, true);
+  add("guard_vx_mps", 4);
+  add("guard_vy_mps", 4);
+  add("guard_yaw_rate_dps", 3);
+  add("capture_margin_m", 4);
   return names;
 }
 
@@ -100,6 +106,12 @@ void LogBuffer::append(const LogSample& s) {
   *v++ = static_cast<double>(static_cast<int>(t.mpc_status));
   *v++ = t.standing_up;
   *v++ = s.terrain_z_m;
+  *v++ = static_cast<double>(t.guard_flags);
+  *v++ = static_cast<double>(static_cast<int>(t.guard_gait));
+  *v++ = t.guard_vx_mps;
+  *v++ = t.guard_vy_mps;
+  *v++ = t.guard_yaw_rate_radps * kRadToDeg;
+  *v++ = t.capture_margin_m;
   ++rows_;
 }
 

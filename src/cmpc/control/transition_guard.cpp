@@ -1,0 +1,108 @@
+#include "cmpc/control/transition_guard.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "cmpc/math/units.hpp"
+
+namespace cmpc {
+
+namespace {
+
+// Times that are sums of ticks are compared with this slack (rounding of the sums).
+constexpr double kTimeTolerance_s = 1e-9;
+constexpr double kMinHeight_m = 1e-3;
+
+double approach(double value, double target, double max_step) {
+  return value + std::clamp(target - value, -max_step, max_step);
+}
+
+/// The low-passed speeds are within gait g's entry speeds.
+bool within_entry(const GaitParams& g, const GuardState& s) {
+  return std::abs(s.vx_f_mps) <= g.entry_max_vx_mps && std::abs(s.vy_f_mps) <= g.entry_max_vy_mps &&
+         std::abs(s.yaw_rate_f_radps) <= g.entry_max_yaw_rate_dps * kDegToRad;
+}
+
+}  // namespace
+
+GuardState settled_guard_state(const TransitionParams& params) {
+  GuardState s;
+  s.still_s = params.settle_time_s;
+  return s;
+}
+
+void guard_command(const TransitionParams& p, const GaitTable& gaits, const GuardInput& in, const OperatorCommand& raw,
+                   double dt_s, GuardState& s, GuardOutput& out) {
+  const double a = dt_s / (p.speed_filter_time_s + dt_s);
+  s.vx_f_mps += a * (in.vx_mps - s.vx_f_mps);
+  s.vy_f_mps += a * (in.vy_mps - s.vy_f_mps);
+  s.yaw_rate_f_radps += a * (in.yaw_rate_radps - s.yaw_rate_f_radps);
+  s.still_s = within_entry(gaits[static_cast<int>(GaitId::kStand)], s) ? s.still_s + dt_s : 0.0;
+
+  out.command = raw;
+  out.flags = 0;
+  const bool moving = std::abs(raw.vx_mps) > p.command_deadband_mps || std::abs(raw.vy_mps) > p.command_deadband_mps ||
+                      std::abs(raw.yaw_rate_radps) > p.command_deadband_dps * kDegToRad;
+  const bool push = p.push_recovery && in.running == GaitId::kStand && in.capture_margin_m < 0.0;
+  if (moving || push) s.still_s = 0.0;
+  const bool settled = s.still_s >= p.settle_time_s - kTimeTolerance_s;
+
+  // rules 1 and 3: which gait the command means
+  GaitId target = raw.gait;
+  if (raw.gait == GaitId::kStand) {
+    if (s.stepping && !moving && settled) s.stepping = s.pushed = false;
+    if (moving) s.stepping = true;
+    if (push) s.stepping = s.pushed = true;
+    if (s.stepping) {
+      target = p.stepping_gait;
+      out.flags |= s.pushed ? kGuardPushRecovery : kGuardStepping;
+    }
+  } else {
+    s.stepping = s.pushed = false;
+  }
+  out.command.gait = target;
+  if (target == in.running || (push && target == p.stepping_gait)) {  // running, or a push: at once
+    s.requested = target;
+    return;
+  }
+
+  // rule 2: the switch waits until the target gait can take over; the command is brought there
+  const GaitParams& g = gaits[static_cast<int>(target)];
+  const bool can_enter = s.requested == target || (within_entry(g, s) && (target != GaitId::kStand || settled));
+  const double m = p.entry_margin, dv = p.decel_mps2 * dt_s, dw = p.yaw_decel_dps2 * kDegToRad * dt_s;
+  const double vx_max = m * g.entry_max_vx_mps, vy_max = m * g.entry_max_vy_mps;
+  const double w_max = m * g.entry_max_yaw_rate_dps * kDegToRad;
+  out.command.vx_mps = approach(in.followed_vx_mps, std::clamp(raw.vx_mps, -vx_max, vx_max), dv);
+  out.command.vy_mps = approach(in.followed_vy_mps, std::clamp(raw.vy_mps, -vy_max, vy_max), dv);
+  out.command.yaw_rate_radps = approach(in.followed_yaw_rate_radps, std::clamp(raw.yaw_rate_radps, -w_max, w_max), dw);
+  if (out.command.vx_mps != raw.vx_mps || out.command.vy_mps != raw.vy_mps ||
+      out.command.yaw_rate_radps != raw.yaw_rate_radps)
+    out.flags |= kGuardClamped;
+  if (can_enter) {
+    out.flags |= kGuardSwitchPending;
+    s.requested = target;
+  } else {
+    out.flags |= kGuardDeferred;
+    out.command.gait = in.running;
+    s.requested = in.running;
+  }
+}
+
+double capture_point_margin_m(const std::array<Vec3, kNumLegs>& feet, const Vec3& p_com_world_m,
+                              const Vec3& v_com_world_mps, double height_m, double gravity_mps2, double margin_m) {
+  const double omega0 = std::sqrt(gravity_mps2 / std::max(height_m, kMinHeight_m));  // 1/s
+  const Eigen::Vector2d cp = p_com_world_m.head<2>() + v_com_world_mps.head<2>() / omega0;
+  constexpr std::array<int, kNumLegs> kRing = {kFrontRight, kFrontLeft, kHindLeft, kHindRight};
+  double d = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < kNumLegs; ++i) {
+    const Eigen::Vector2d a = feet[kRing[i]].head<2>(), b = feet[kRing[(i + 1) % kNumLegs]].head<2>();
+    const Eigen::Vector2d e = b - a, r = cp - a;
+    const double length = e.norm();
+    if (length <= 0.0) continue;
+    d = std::min(d, (e.x() * r.y() - e.y() * r.x()) / length);  // > 0 left of a -> b: inside
+  }
+  return d - margin_m;
+}
+
+}  // namespace cmpc
