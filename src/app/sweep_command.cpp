@@ -171,7 +171,7 @@ int run_sweep_command(const SweepArgs& a) {
   const auto vary = sc::parse_vary(a.vary);
   if (!vary) {
     std::cerr << "cmpc sweep: bad input: --vary '" << a.vary
-              << "': expected push, friction, payload, terrain_seed or all (comma-separated)\n";
+              << "': expected push, friction, payload, terrain_seed, noise or all (comma-separated)\n";
     return kExitBadInput;
   }
   sc::SweepSpec spec;
@@ -378,7 +378,7 @@ void add_sweep(CLI::App& app, int* exit_code) {
                                               "survival rate with a 95% confidence interval");
   cmd->add_option("scenario", a->scenario, "scenario file (YAML)");
   cmd->add_option("--runs", a->runs, "variants in the whole sweep")->capture_default_str()->check(CLI::Range(1, 10000000));
-  cmd->add_option("--vary", a->vary, "what varies: push, friction, payload, terrain_seed, all, or a comma list")
+  cmd->add_option("--vary", a->vary, "what varies: push, friction, payload, terrain_seed, noise (the sensor-noise seed alone: every variant has its own), all, or a comma list")
       ->capture_default_str();
   cmd->add_option("--jobs", a->jobs, "parallel runs (default: the number of cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("--out", a->out_dir, "write DIR/runs.csv, DIR/sweep.json and DIR/runs/<index>/ (summary, log)");

@@ -63,6 +63,7 @@ std::optional<unsigned> parse_vary(const std::string& text) {
     else if (word == "friction") flags |= kVaryFriction;
     else if (word == "payload") flags |= kVaryPayload;
     else if (word == "terrain_seed") flags |= kVaryTerrainSeed;
+    else if (word == "noise") flags |= kVaryNoise;
     else if (word == "all") flags |= kVaryAll;
     else return std::nullopt;
   }
@@ -82,6 +83,7 @@ std::string vary_name(unsigned vary) {
   add(kVaryFriction, "friction");
   add(kVaryPayload, "payload");
   add(kVaryTerrainSeed, "terrain_seed");
+  add(kVaryNoise, "noise");
   return s;
 }
 

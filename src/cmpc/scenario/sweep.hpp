@@ -25,7 +25,8 @@ enum SweepVary : unsigned {
   kVaryFriction = 1u << 1,     ///< terrain.friction uniform in friction_range
   kVaryPayload = 1u << 2,      ///< robot_overrides.payload_kg uniform in payload_range_kg
   kVaryTerrainSeed = 1u << 3,  ///< new seeds for every seeded terrain feature (rough, debris)
-  kVaryAll = kVaryPush | kVaryFriction | kVaryPayload | kVaryTerrainSeed,
+  kVaryNoise = 1u << 4,        ///< nothing more than every variant's own sensor-noise seed
+  kVaryAll = kVaryPush | kVaryFriction | kVaryPayload | kVaryTerrainSeed | kVaryNoise,
 };
 
 /// Parses "push", "friction,payload", "all", ...; nullopt on an unknown word.
