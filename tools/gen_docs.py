@@ -57,6 +57,8 @@ SOURCES = [
     ("safety.max_accel_mps2", "a typical IMU's range (16 g)"),
     ("safety.max_joint_speed_radps", "5x the 21 rad/s joint speed limit"),
     ("safety.*", "engineering choice (src/cmpc/control/safety.hpp)"),
+    ("transitions.capture_margin_m", "engineering choice (the capture point test, src/cmpc/control/transition_guard.hpp); 20/20 seeds of 60 N s pushes in 8 directions hold"),
+    ("transitions.*", "engineering choice (src/cmpc/control/transition_guard.hpp); the stand_*, three_leg_at_speed scenarios, 20/20 noise seeds"),
     ("faults.*", "test switch: 0 injects nothing"),
 ]
 
