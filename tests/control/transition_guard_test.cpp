@@ -117,6 +117,11 @@ TEST(TransitionGuard, CommandsWithinTheDeadBandKeepTheStand) {
   const double db = loop.params.command_deadband_mps, dw = loop.params.command_deadband_dps * kDegToRad;
   for (int i = 0; i < 100; ++i) loop.tick(command(GaitId::kStand, db, -db, dw));
   EXPECT_EQ(loop.out.command.gait, GaitId::kStand);
+  EXPECT_EQ(loop.out.flags, kGuardClamped);  // ... and zeroed: a stand follows no velocity
+  EXPECT_EQ(loop.out.command.vx_mps, 0.0);
+  EXPECT_EQ(loop.out.command.vy_mps, 0.0);
+  EXPECT_EQ(loop.out.command.yaw_rate_radps, 0.0);
+  loop.tick(command(GaitId::kStand));
   EXPECT_EQ(loop.out.flags, 0u);
   loop.tick(command(GaitId::kStand, 0.0, 1.01 * db));
   EXPECT_EQ(loop.out.command.gait, GaitId::kTrot);

@@ -40,10 +40,13 @@ void guard_command(const TransitionParams& p, const GaitTable& gaits, const Guar
   s.yaw_rate_f_radps += a * (in.yaw_rate_radps - s.yaw_rate_f_radps);
   s.still_s = within_entry(gaits[static_cast<int>(GaitId::kStand)], s) ? s.still_s + dt_s : 0.0;
 
-  out.command = raw;
-  out.flags = 0;
   const bool moving = std::abs(raw.vx_mps) > p.command_deadband_mps || std::abs(raw.vy_mps) > p.command_deadband_mps ||
                       std::abs(raw.yaw_rate_radps) > p.command_deadband_dps * kDegToRad;
+  // stand with a command within the dead band: zero (a stand cannot follow any velocity)
+  OperatorCommand cmd = raw;
+  if (raw.gait == GaitId::kStand && !moving) cmd.vx_mps = cmd.vy_mps = cmd.yaw_rate_radps = 0.0;
+  out.command = cmd;
+  out.flags = 0;
   const bool push = p.push_recovery && in.running == GaitId::kStand && in.capture_margin_m < 0.0;
   if (moving || push) s.still_s = 0.0;
   const bool settled = s.still_s >= p.settle_time_s - kTimeTolerance_s;
@@ -62,7 +65,9 @@ void guard_command(const TransitionParams& p, const GaitTable& gaits, const Guar
     s.stepping = s.pushed = false;
   }
   out.command.gait = target;
+  const bool shaped = cmd.vx_mps != raw.vx_mps || cmd.vy_mps != raw.vy_mps || cmd.yaw_rate_radps != raw.yaw_rate_radps;
   if (target == in.running || (push && target == p.stepping_gait)) {  // running, or a push: at once
+    if (shaped) out.flags |= kGuardClamped;
     s.requested = target;
     return;
   }
@@ -73,9 +78,9 @@ void guard_command(const TransitionParams& p, const GaitTable& gaits, const Guar
   const double m = p.entry_margin, dv = p.decel_mps2 * dt_s, dw = p.yaw_decel_dps2 * kDegToRad * dt_s;
   const double vx_max = m * g.entry_max_vx_mps, vy_max = m * g.entry_max_vy_mps;
   const double w_max = m * g.entry_max_yaw_rate_dps * kDegToRad;
-  out.command.vx_mps = approach(in.followed_vx_mps, std::clamp(raw.vx_mps, -vx_max, vx_max), dv);
-  out.command.vy_mps = approach(in.followed_vy_mps, std::clamp(raw.vy_mps, -vy_max, vy_max), dv);
-  out.command.yaw_rate_radps = approach(in.followed_yaw_rate_radps, std::clamp(raw.yaw_rate_radps, -w_max, w_max), dw);
+  out.command.vx_mps = approach(in.followed_vx_mps, std::clamp(cmd.vx_mps, -vx_max, vx_max), dv);
+  out.command.vy_mps = approach(in.followed_vy_mps, std::clamp(cmd.vy_mps, -vy_max, vy_max), dv);
+  out.command.yaw_rate_radps = approach(in.followed_yaw_rate_radps, std::clamp(cmd.yaw_rate_radps, -w_max, w_max), dw);
   if (out.command.vx_mps != raw.vx_mps || out.command.vy_mps != raw.vy_mps ||
       out.command.yaw_rate_radps != raw.yaw_rate_radps)
     out.flags |= kGuardClamped;

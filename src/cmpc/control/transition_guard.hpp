@@ -7,7 +7,8 @@
 // 1. Velocity in `stand` steps. A `stand` command with a velocity above the dead band
 //    (|v_x| or |v_y| > command_deadband_mps, |yaw rate| > command_deadband_dps) runs the stepping
 //    gait (transitions.stepping_gait, trot) with that velocity; stand returns once the command is
-//    zero and the body is still (rule 2's entry into stand).
+//    zero and the body is still (rule 2's entry into stand). A command within the dead band is
+//    zeroed in stand (a stand cannot follow any velocity: it drifts and falls).
 // 2. A switch into a gait G waits until G can take over. G's entry speeds (config/gaits.yaml,
 //    entry_max_vx_mps, entry_max_vy_mps, entry_max_yaw_rate_dps) bound the measured speeds at
 //    entry, low-passed with speed_filter_time_s:  v_f <- v_f + dt / (tau + dt) (v - v_f).
