@@ -9,6 +9,7 @@
 #include "cmpc/control/safety.hpp"
 #include "cmpc/control/standup.hpp"
 #include "cmpc/control/swing_trajectory.hpp"
+#include "cmpc/control/transition_guard.hpp"
 #include "cmpc/estimate/estimator_params.hpp"
 #include "cmpc/estimate/friction_estimate.hpp"
 #include "cmpc/estimate/ground_plane.hpp"
@@ -97,6 +98,7 @@ struct ControllerConfig {
   FrictionEstimateParams friction;  ///< `friction:` the felt friction, the MPC's mu (src/cmpc/estimate/friction_estimate.hpp)
   StandupParams standup;      ///< `standup:` (the start-up controller, standup.hpp)
   SafetySettings safety;      ///< `safety:`
+  TransitionParams transitions;  ///< `transitions:` the transition guard (control/transition_guard.hpp)
   FaultInjection faults;      ///< `faults:`
   GaitTable gaits;            ///< config/gaits.yaml
 };
