@@ -23,6 +23,7 @@ mpc:
     v: [1.0, 1.0, 1.0]
   # The horizon (steps) and step length come from each gait: one gait cycle (config/gaits.yaml).
   solver: least_distance                    # the QP solver: least_distance, active_set or ipm
+  structure: auto                           # the QP's form: condensed, stagewise or auto (stage-wise from 48 force variables on)
   qp_max_iterations: 500
   warm_start: true                          # seed each QP with the previous active set, shifted
 

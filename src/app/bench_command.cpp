@@ -1,5 +1,10 @@
 // `cmpc bench`: MPC update timing (build + solve) on the canonical cases of bench/cases.
 //
+// Each case is timed in both QP forms (`--structure both`, the default): the condensed H and the
+// stage-wise Riccati factor (mpc.structure, src/cmpc/mpc/stagewise_factor.hpp); a row says which
+// of the two the `auto` rule picks for the case (`*`), and the stage-wise row how far its optimum
+// is from the condensed one (`diff`: max |U_stagewise - U_condensed| / max(1, |U_condensed|)).
+//
 // Beside each case's percentiles it prints the machine's own floor: the p99 of a pure arithmetic
 // loop (no memory traffic, no branches to mispredict) timed the same way and calibrated to last as
 // long as the case's median update. Whatever that loop's p99 exceeds its median by is added to
@@ -80,6 +85,7 @@ struct BenchOptions {
   int repeat = 2000;
   bool cold = false;
   std::string solver;  // empty: the configured one (mpc.solver)
+  std::string structure = "both";  // condensed, stagewise, auto or both
   std::string json_path;
 };
 
@@ -99,44 +105,85 @@ int run_bench(const BenchOptions& opt) {
   std::printf("machine speed: %.3f ns per step of a dependent multiply-add chain (compare runs at similar figures)\n",
               1e3 * us_per_step);
   report["machine_ns_per_chain_step"] = 1e3 * us_per_step;
-  std::printf("%-8s %3s %5s %5s %6s %5s | %24s | %24s | %24s | %16s\n", "case", "k", "vars", "rows", "active", "iter",
-              "build us (med/p90/p99)", "solve us (med/p90/p99)", "total us (med/p90/p99)", "machine (med/p99)");
+  std::printf("%-9s %3s %5s %5s %6s %5s %-11s | %24s | %24s | %24s | %16s | %7s\n", "case", "k", "vars", "rows",
+              "active", "iter", "form (*auto)", "build us (med/p90/p99)", "solve us (med/p90/p99)",
+              "total us (med/p90/p99)", "machine (med/p99)", "diff");
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const std::string& name = names[i];
     const MpcCase& c = cases[i];
-    MpcParams params = c.params;
-    params.warm_start = !opt.cold;
-    if (!opt.solver.empty()) parse_qp_solver_name(opt.solver, &params.solver);  // checked by CLI11
-    ConvexMpc mpc(params);
-    std::vector<double> build, solve, total;
-    MpcSolveInfo info;
-    // Warm start: each update is warm-started from the previous one's working set shifted by one
-    // step, as in the control loop (the case does not move, so the shifted set is a prediction,
-    // not the answer). Cold: every update starts empty.
-    for (int i = 0; i < opt.repeat + 50; ++i) {
-      const MpcOutput& out = mpc.update(c.input);
-      info = out.info;
-      if (info.status != MpcStatus::kOk) {
-        std::fprintf(stderr, "cmpc bench: case %s: MPC status %s\n", name.c_str(), mpc_status_name(info.status));
-        return kExitFailed;
+    MpcParams base = c.params;
+    base.warm_start = !opt.cold;
+    if (!opt.solver.empty()) parse_qp_solver_name(opt.solver, &base.solver);  // checked by CLI11
+    // The forms to time: both (the stage-wise one only with the least-distance solver), or one.
+    std::vector<QpStructure> forms;
+    if (opt.structure == "both") {
+      forms.push_back(QpStructure::kCondensed);
+      if (base.solver == QpSolverKind::kLeastDistance) forms.push_back(QpStructure::kStagewise);
+    } else {
+      QpStructure s = QpStructure::kAuto;
+      parse_qp_structure_name(opt.structure, &s);  // checked by CLI11
+      if (s == QpStructure::kStagewise && base.solver != QpSolverKind::kLeastDistance) {
+        std::fprintf(stderr, "cmpc bench: --structure stagewise needs the least_distance solver\n");
+        return kExitBadInput;
       }
-      if (i < 50) continue;  // warm-up
-      build.push_back(info.build_us);
-      solve.push_back(info.solve_us);
-      total.push_back(info.total_us);
+      forms.push_back(s);
     }
-    const Percentiles b = percentiles(build), s = percentiles(solve), t = percentiles(total);
-    const Percentiles floor = machine_floor(t.median, us_per_step, opt.repeat);
-    std::printf("%-8s %3d %5d %5d %6d %5d | %7.1f %7.1f %8.1f | %7.1f %7.1f %8.1f | %7.1f %7.1f %8.1f | %7.1f %8.1f\n",
-                name.c_str(), params.horizon, info.variables, info.constraints, info.active_constraints, info.iterations,
-                b.median, b.p90, b.p99, s.median, s.p90, s.p99, t.median, t.p90, t.p99, floor.median, floor.p99);
-    report["cases"].push_back({{"name", name}, {"horizon", params.horizon}, {"variables", info.variables},
-                               {"constraints", info.constraints}, {"active", info.active_constraints},
-                               {"iterations", info.iterations}, {"warm_start", !opt.cold},
-                               {"solver", qp_solver_name(params.solver)},
-                               {"build_us", to_json(b)},
-                               {"solve_us", to_json(s)}, {"total_us", to_json(t)},
-                               {"machine_floor_us", to_json(floor)}});
+    // The condensed optimum (one cold update) for the stage-wise rows' `diff`.
+    MpcParams reference_params = base;
+    reference_params.structure = QpStructure::kCondensed;
+    ConvexMpc reference(reference_params);
+    if (reference.update(c.input).info.status != MpcStatus::kOk) {
+      std::fprintf(stderr, "cmpc bench: case %s: condensed MPC status %s\n", name.c_str(),
+                   mpc_status_name(reference.last_output().info.status));
+      return kExitFailed;
+    }
+    const int n_ref = reference.last_output().info.variables;
+    const Eigen::VectorXd U_ref = reference.last_solution().head(n_ref);
+    for (const QpStructure form : forms) {
+      MpcParams params = base;
+      params.structure = form;
+      ConvexMpc mpc(params);
+      std::vector<double> build, solve, total;
+      MpcSolveInfo info;
+      double diff = 0.0;
+      // Warm start: each update is warm-started from the previous one's working set shifted by one
+      // step, as in the control loop (the case does not move, so the shifted set is a prediction,
+      // not the answer). Cold: every update starts empty.
+      for (int r = 0; r < opt.repeat + 50; ++r) {
+        const MpcOutput& out = mpc.update(c.input);
+        info = out.info;
+        if (info.status != MpcStatus::kOk) {
+          std::fprintf(stderr, "cmpc bench: case %s: MPC status %s\n", name.c_str(), mpc_status_name(info.status));
+          return kExitFailed;
+        }
+        if (r == 0)
+          diff = (mpc.last_solution().head(n_ref) - U_ref).lpNorm<Eigen::Infinity>() /
+                 std::max(1.0, U_ref.lpNorm<Eigen::Infinity>());
+        if (r < 50) continue;  // warm-up
+        build.push_back(info.build_us);
+        solve.push_back(info.solve_us);
+        total.push_back(info.total_us);
+      }
+      const bool stagewise = info.stagewise;
+      const bool auto_pick = use_stagewise([&] { MpcParams a = base; a.structure = QpStructure::kAuto; return a; }(),
+                                           info.variables) == stagewise;
+      const Percentiles b = percentiles(build), s = percentiles(solve), t = percentiles(total);
+      const Percentiles floor = machine_floor(t.median, us_per_step, opt.repeat);
+      std::printf("%-9s %3d %5d %5d %6d %5d %-10s%c | %7.1f %7.1f %8.1f | %7.1f %7.1f %8.1f | %7.1f %7.1f %8.1f | %7.1f %8.1f"
+                  " | %7.1e\n",
+                  name.c_str(), params.horizon, info.variables, info.constraints, info.active_constraints,
+                  info.iterations, stagewise ? "stagewise" : "condensed", auto_pick ? '*' : ' ', b.median, b.p90,
+                  b.p99, s.median, s.p90, s.p99, t.median, t.p90, t.p99, floor.median, floor.p99, diff);
+      report["cases"].push_back({{"name", name}, {"horizon", params.horizon}, {"variables", info.variables},
+                                 {"constraints", info.constraints}, {"active", info.active_constraints},
+                                 {"iterations", info.iterations}, {"warm_start", !opt.cold},
+                                 {"solver", qp_solver_name(params.solver)},
+                                 {"structure", stagewise ? "stagewise" : "condensed"}, {"auto_choice", auto_pick},
+                                 {"difference_to_condensed", diff},
+                                 {"build_us", to_json(b)},
+                                 {"solve_us", to_json(s)}, {"total_us", to_json(t)},
+                                 {"machine_floor_us", to_json(floor)}});
+    }
   }
   if (!opt.json_path.empty()) {
     std::ofstream f(opt.json_path);
@@ -159,6 +206,10 @@ void add_bench_command(CLI::App& app, int* exit_code) {
   cmd->add_flag("--cold", opt->cold, "start every QP cold (no warm start)");
   cmd->add_option("--solver", opt->solver, "QP solver (default: config mpc.solver)")
       ->check(CLI::IsMember({"least_distance", "active_set", "ipm"}));
+  cmd->add_option("--structure", opt->structure,
+                  "QP form: condensed, stagewise (least_distance only), auto (mpc.structure's rule) or both")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"condensed", "stagewise", "auto", "both"}));
   cmd->add_option("--json", opt->json_path, "also write the results as JSON");
   cmd->callback([opt, exit_code] { *exit_code = run_bench(*opt); });
 }

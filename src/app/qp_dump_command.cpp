@@ -25,6 +25,7 @@ int run_dump(const DumpOptions& opt) {
     std::fprintf(stderr, "cmpc qp dump: %s\n", e.what());
     return kExitBadInput;
   }
+  c.params.structure = QpStructure::kCondensed;  // the dump writes H: the condensed form builds it
   ConvexMpc mpc(c.params);
   const MpcOutput& out = mpc.update(c.input);
   const CondensedQp& qp = mpc.last_qp();

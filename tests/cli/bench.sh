@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # `cmpc bench` runs every canonical case with every solver and reports what it claims to: a row
-# per case with the problem's size, the update's percentiles and the machine's noise floor, the
-# same in --json; unknown cases and solvers exit 2. No timing is asserted (that is the bench's
+# per case and QP form (condensed, and stage-wise with the least-distance solver) with the
+# problem's size, the update's percentiles and the machine's noise floor, the same in --json;
+# the stage-wise optimum equals the condensed one to 1e-8 on every case (at the case's horizon and
+# at k = 30), `auto` picks one form per case; unknown cases, solvers and forms exit 2. No timing is asserted (that is the bench's
 # job, not a test's): only that the numbers are there, positive and ordered.
 # Usage (from the repository root): bash tests/cli/bench.sh /path/to/cmpc
 set -u
@@ -20,13 +22,22 @@ for solver in least_distance active_set ipm; do
 import json, sys
 report = json.load(open(sys.argv[1]))
 solver = sys.argv[2]
-names = sorted(c["name"] for c in report["cases"])
 expected = ["bound", "gallop", "go2_trot", "mini_trot", "stand", "stand16", "trot"]
+forms = ["condensed", "stagewise"] if solver == "least_distance" else ["condensed"]
 bad = []
 if not report.get("machine_ns_per_chain_step", 0) > 0:
     bad.append("no machine_ns_per_chain_step")
-if names != expected:
-    bad.append(f"cases {names}, expected {expected}")
+for form in forms:
+    names = sorted(c["name"] for c in report["cases"] if c["structure"] == form)
+    if names != expected:
+        bad.append(f"{form}: cases {names}, expected {expected}")
+for name in expected:
+    picks = [c["structure"] for c in report["cases"] if c["name"] == name and c["auto_choice"]]
+    if len(picks) != 1:
+        bad.append(f"{name}: auto picks {picks}, expected exactly one form")
+for c in report["cases"]:
+    if not c["difference_to_condensed"] <= 1e-8:
+        bad.append(f"{c['name']} {c['structure']}: optimum {c['difference_to_condensed']} from the condensed one")
 sizes = {"stand": (120, 200, 10), "stand16": (192, 320, 16), "trot": (60, 100, 10)}
 for c in report["cases"]:
     if c["solver"] != solver:
@@ -50,8 +61,31 @@ done
 grep -q "no_such_case" "$TMP/bad.txt" || fail "unknown case: the message does not name the case"
 "$CMPC" bench --solver simplex --repeat 5 > "$TMP/bad2.txt" 2>&1
 [ $? -ne 0 ] || fail "unknown solver accepted"
+"$CMPC" bench --structure pyramid --repeat 5 > "$TMP/bad4.txt" 2>&1
+[ $? -ne 0 ] || fail "unknown structure accepted"
+"$CMPC" bench --case stand --structure stagewise --solver active_set --repeat 5 > "$TMP/bad5.txt" 2>&1
+[ $? -eq 2 ] || fail "stagewise with active_set: expected exit 2"
+grep -q "least_distance" "$TMP/bad5.txt" || fail "stagewise with active_set: the message does not name the solver it needs"
+# k = 30 (the long-horizon goal of issue 21): both forms, the same optimum on every case
+"$CMPC" bench --horizon 30 --repeat 5 --json "$TMP/k30.json" > "$TMP/k30.txt" 2>&1 || fail "bench --horizon 30"
+python3 - "$TMP/k30.json" <<'PY' || failures=$((failures + 1))
+import json, sys
+cases = json.load(open(sys.argv[1]))["cases"]
+bad = [f"{c['name']} {c['structure']}: k={c['horizon']}, diff {c['difference_to_condensed']}" for c in cases
+       if c["horizon"] != 30 or not c["difference_to_condensed"] <= 1e-8]
+if sorted({c["structure"] for c in cases}) != ["condensed", "stagewise"] or len(cases) != 14:
+    bad.append(f"{len(cases)} rows, forms {sorted({c['structure'] for c in cases})}")
+for b in bad:
+    print(f"FAIL: --horizon 30: {b}")
+sys.exit(1 if bad else 0)
+PY
+for form in condensed stagewise auto; do
+  "$CMPC" bench --case gallop --structure $form --repeat 5 --json "$TMP/$form.json" > /dev/null 2>&1 || fail "--structure $form"
+  python3 -c "import json,sys; c=json.load(open('$TMP/$form.json'))['cases']; sys.exit(0 if len(c)==1 and ('$form'=='auto' or c[0]['structure']=='$form') else 1)" \
+    || fail "--structure $form: not one row of that form"
+done
 "$CMPC" bench --case trot --horizon 16 --repeat 5 --json "$TMP/k16.json" > /dev/null 2>&1 || fail "trot --horizon 16"
-python3 -c "import json,sys; c=json.load(open('$TMP/k16.json'))['cases'][0]; sys.exit(0 if c['horizon']==16 else 1)" \
+python3 -c "import json,sys; c=json.load(open('$TMP/k16.json'))['cases']; sys.exit(0 if all(x['horizon']==16 for x in c) else 1)" \
   || fail "--horizon 16 not applied"
 
 # a case poses its robot's problem: the Mini Cheetah's trot is not Cheetah 3's (its own MPC body and

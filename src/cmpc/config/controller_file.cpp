@@ -47,6 +47,13 @@ void read_solver(const YamlMap& m, const std::string& key, MpcParams& out) {
 }
 bool same_solver(const MpcParams& a, const MpcParams& b) { return a.solver == b.solver; }
 
+void read_structure(const YamlMap& m, const std::string& key, MpcParams& out) {
+  const std::string name = m.string(key);
+  if (!parse_qp_structure_name(name, &out.structure))
+    m.fail(key, std::string("expected ") + kQpStructureNames + ", got '" + name + "'");
+}
+bool same_structure(const MpcParams& a, const MpcParams& b) { return a.structure == b.structure; }
+
 // --- the tables -----------------------------------------------------------------------------------
 
 const FieldTable<MpcModelSettings>& mpc_model_fields() {
@@ -79,6 +86,9 @@ const FieldTable<MpcParams>& mpc_fields() {
        {}, "diagonal state weights L (eq. 28), order [Theta, p, omega, v]"},
       {"solver", CustomField<MpcParams>{read_solver, same_solver, "least_distance, active_set or ipm"}, "", {},
        "the QP solver"},
+      {"structure", CustomField<MpcParams>{read_structure, same_structure, "condensed, stagewise or auto"}, "", {},
+       "the QP's form: the condensed H, the stage-wise Riccati factor (least_distance only), or auto: stage-wise "
+       "from 48 force variables on (docs/benchmark.md)"},
       {"qp_max_iterations", &MpcParams::qp_max_iterations, "", at_least(1), "iteration limit of the QP solver"},
       {"warm_start", &MpcParams::warm_start, "", {}, "seed each QP with the previous active set, shifted"},
   };

@@ -108,13 +108,17 @@ void hessian_column(const MpcParams& params, const HorizonModel& model, int j, C
 
 }  // namespace
 
+void prepare_condense_inputs(const HorizonModel& model, const VariableLayout& layout, CondenseWorkspace& ws) {
+  compact_inputs(model, layout, ws);
+  transition_nonzeros(model.A_d, ws);
+}
+
 void condense_hessian(const MpcParams& params, const HorizonModel& model, CondenseWorkspace& ws,
                       CondensedQp& qp) {
   const VariableLayout& layout = qp.layout;
   const int k = model.horizon;
   const int n = layout.num_variables;
-  compact_inputs(model, layout, ws);
-  transition_nonzeros(model.A_d, ws);
+  prepare_condense_inputs(model, layout, ws);
   for (int j = 0; j < k; ++j) {  // column block j of H: forces of step j
     switch (layout.num_feet[j]) {
       case 0: break;

@@ -68,11 +68,16 @@ struct CondenseWorkspace {
 /// Variable layout of U from the contact table (eq. 21 by elimination).
 void condense_layout(const ContactTable& contacts, int horizon, VariableLayout& layout);
 
+/// The stance columns of every B_d[n] (ws.B_compact, ws.B_compact_t) and the nonzeros of A_d - I
+/// (ws.transition_*): what condense_hessian, condense_gradient and the stage-wise factor
+/// (stagewise_factor.hpp) read. condense_hessian runs it itself.
+void prepare_condense_inputs(const HorizonModel& model, const VariableLayout& layout, CondenseWorkspace& ws);
+
 /// Eq. (31) into qp.H (lower and upper triangle), using qp.layout.
 void condense_hessian(const MpcParams& params, const HorizonModel& model, CondenseWorkspace& ws,
                       CondensedQp& qp);
 
-/// Eq. (32) into qp.g. x_ref[i] is the reference of the state after step i (i = 0..k-1).
+/// Eq. (32) into qp.g (after prepare_condense_inputs). x_ref[i] is the reference of the state after step i (i = 0..k-1).
 void condense_gradient(const MpcParams& params, const HorizonModel& model, const StateVec& x0,
                        const std::array<StateVec, kMaxHorizon>& x_ref, CondenseWorkspace& ws, CondensedQp& qp);
 

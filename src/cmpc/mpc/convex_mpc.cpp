@@ -125,8 +125,20 @@ const MpcOutput& ConvexMpc::update(const MpcInput& in) {
     return out_;
   }
   build_horizon_model(params_, in, model_);
-  condense(params_, model_, in.contacts, in.x0, in.x_ref, ws_, qp_);
+  condense_layout(in.contacts, model_.horizon, qp_.layout);
+  const bool stagewise = use_stagewise(params_, qp_.layout.num_variables);
+  bool factored = true;
+  if (stagewise) {  // H never formed: the Riccati factor stands for it
+    prepare_condense_inputs(model_, qp_.layout, ws_);
+    qp_.num_variables = qp_.layout.num_variables;
+    if (qp_.num_variables > 0) factored = factor_.factorize(params_, model_, qp_.layout, ws_);
+  } else {
+    condense_hessian(params_, model_, ws_, qp_);
+  }
+  condense_gradient(params_, model_, in.x0, in.x_ref, ws_, qp_);
+  force_constraints(params_, qp_);
   const int n = qp_.num_variables, m = qp_.num_constraints;
+  out_.info.stagewise = stagewise;
   out_.info.variables = n;
   out_.info.constraints = m;
   const Clock::time_point t1 = Clock::now();
@@ -145,8 +157,14 @@ const MpcOutput& ConvexMpc::update(const MpcInput& in) {
   }
   const bool warm = params_.warm_start && have_previous_;
   if (warm) build_warm_start(in.warm_start_shift_steps);
-  const QpInfo qi = solver_.solve(qp_, U_.head(n), warm ? std::span<const std::int8_t>(warm_.data(), m)
-                                                        : std::span<const std::int8_t>());
+  const std::span<const std::int8_t> warm_rows =
+      warm ? std::span<const std::int8_t>(warm_.data(), m) : std::span<const std::int8_t>();
+  QpInfo qi;
+  if (!factored) {
+    qi.status = QpStatus::kNumericalFailure;
+  } else {
+    qi = stagewise ? solver_.solve(factor_, qp_, U_.head(n), warm_rows) : solver_.solve(qp_, U_.head(n), warm_rows);
+  }
   const Clock::time_point t2 = Clock::now();
   out_.info.solve_us = elapsed_us(t1, t2);
   out_.info.qp_status = qi.status;

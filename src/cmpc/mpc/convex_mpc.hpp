@@ -7,7 +7,8 @@
 // feet in stance at every step). update() then never allocates, throws or does I/O.
 //
 // One update (mirrors the paper's pipeline):
-//   srbd model (eqs. 16-17)  ->  discretise (eq. 25)  ->  condense (eqs. 27-32, 21-24)
+//   srbd model (eqs. 16-17)  ->  discretise (eq. 25)  ->  condense (eqs. 27-32, 21-24), or for
+//   long horizons the stage-wise Riccati factor in place of H (stagewise_factor.hpp)
 //   ->  QP solve (our dual active set, warm-started from the previous working set shifted)
 //   ->  forces of the first step, predicted forces and states.
 #include <array>
@@ -16,6 +17,7 @@
 #include "cmpc/mpc/condense.hpp"
 #include "cmpc/mpc/mpc_status.hpp"
 #include "cmpc/mpc/qp_backend.hpp"
+#include "cmpc/mpc/stagewise_factor.hpp"
 
 namespace cmpc {
 
@@ -42,7 +44,8 @@ struct MpcSolveInfo {
   int constraints = 0;
   int active_constraints = 0;
   int iterations = 0;
-  double build_us = 0.0;   ///< model, discretisation and condensing
+  bool stagewise = false;  ///< the update used the stage-wise form (MpcParams::structure)
+  double build_us = 0.0;   ///< model, discretisation and condensing (or the stage-wise factorisation)
   double solve_us = 0.0;   ///< QP solve
   double total_us = 0.0;
   double stationarity = 0.0;
@@ -74,7 +77,8 @@ class ConvexMpc {
   const MpcOutput& update(const MpcInput& input);
 
   const MpcParams& params() const { return params_; }
-  /// The QP of the last update (for `cmpc qp dump` and debugging).
+  /// The QP of the last update (for `cmpc qp dump` and debugging). Its H is formed only by a
+  /// condensed update (info.stagewise false): a stage-wise one leaves H as it was.
   const CondensedQp& last_qp() const { return qp_; }
   const Eigen::VectorXd& last_solution() const { return U_; }
   const MpcOutput& last_output() const { return out_; }
@@ -97,6 +101,7 @@ class ConvexMpc {
   HorizonModel model_;
   CondenseWorkspace ws_;
   CondensedQp qp_;
+  StagewiseFactor factor_;
   QpBackend solver_;
   Eigen::VectorXd U_;
   std::array<std::int8_t, kMaxHorizon * kNumLegs * kRowsPerFoot> warm_{};     ///< per QP row

@@ -26,6 +26,30 @@ bool parse_qp_solver_name(std::string_view name, QpSolverKind* kind) {
   return false;
 }
 
+const char* qp_structure_name(QpStructure structure) {
+  switch (structure) {
+    case QpStructure::kCondensed: return "condensed";
+    case QpStructure::kStagewise: return "stagewise";
+    case QpStructure::kAuto: return "auto";
+  }
+  return "unknown";
+}
+
+bool parse_qp_structure_name(std::string_view name, QpStructure* structure) {
+  for (QpStructure s : {QpStructure::kCondensed, QpStructure::kStagewise, QpStructure::kAuto}) {
+    if (name == qp_structure_name(s)) {
+      *structure = s;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool use_stagewise(const MpcParams& params, int num_variables) {
+  if (params.solver != QpSolverKind::kLeastDistance) return false;
+  if (params.structure == QpStructure::kAuto) return num_variables >= kStagewiseFromVariables;
+  return params.structure == QpStructure::kStagewise;
+}
 
 namespace {
 
@@ -53,6 +77,8 @@ void validate(const MpcParams& p) {
           "horizon must be in [1, " + std::to_string(kMaxHorizon) + "]");
   require(std::isfinite(p.dt_s) && p.dt_s > 0 && p.dt_s <= 0.2, "dt_s must be in (0, 0.2]");
   require(p.qp_max_iterations >= 1, "qp_max_iterations must be >= 1");
+  require(p.structure != QpStructure::kStagewise || p.solver == QpSolverKind::kLeastDistance,
+          "structure stagewise needs solver least_distance");
 }
 
 }  // namespace cmpc

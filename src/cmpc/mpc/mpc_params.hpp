@@ -24,6 +24,24 @@ const char* qp_solver_name(QpSolverKind kind);
 bool parse_qp_solver_name(std::string_view name, QpSolverKind* kind);
 inline constexpr const char* kQpSolverNames = "least_distance, active_set or ipm";
 
+/// How the MPC poses its QP to the solver (config key mpc.structure: condensed, stagewise or auto).
+/// Both give the same optimum (tests/mpc/stagewise_factor_test.cpp); they differ in cost.
+enum class QpStructure {
+  kCondensed,  ///< the dense condensed H of eq. (31), O(k^2) to build, O(n^3) to factor
+  kStagewise,  ///< H never formed: a Riccati factor, O(k) (stagewise_factor.hpp); least_distance only
+  kAuto,       ///< per update by the number of force variables (stagewise_from_variables)
+};
+
+/// The structure's config / command-line name: condensed, stagewise or auto.
+const char* qp_structure_name(QpStructure structure);
+/// Inverse of qp_structure_name; false (structure unchanged) for any other string.
+bool parse_qp_structure_name(std::string_view name, QpStructure* structure);
+inline constexpr const char* kQpStructureNames = "condensed, stagewise or auto";
+
+/// The measured rule of QpStructure::kAuto (docs/benchmark.md, "Condensed or stage-wise"): the
+/// stage-wise form from this many force variables on, the condensed one below.
+inline constexpr int kStagewiseFromVariables = 48;
+
 struct MpcParams {
   SrbdBody body;                   ///< Table I: m = 43 kg, I = diag(0.41, 2.1, 2.1)
   double gravity_mps2 = 9.8;       ///< |g_z|; the gravity state holds -gravity_mps2
@@ -35,12 +53,17 @@ struct MpcParams {
   int horizon = 10;                ///< k, steps (not a file key: each gait's horizon_steps)
   double dt_s = 0.03;              ///< step length (not a file key: each gait's period_s / horizon_steps)
   QpSolverKind solver = QpSolverKind::kLeastDistance;
+  QpStructure structure = QpStructure::kAuto;  ///< stagewise needs solver least_distance (auto falls back)
   int qp_max_iterations = 500;
   bool warm_start = true;          ///< seed the QP with the previous active set, shifted
 };
 
+/// Whether an update with this layout's `num_variables` force variables uses the stage-wise form.
+bool use_stagewise(const MpcParams& params, int num_variables);
+
 /// Throws std::invalid_argument naming the first invalid parameter (mass <= 0, mu <= 0,
-/// horizon outside [1, kMaxHorizon], f_min > f_max, negative weights, non-finite values, ...).
+/// horizon outside [1, kMaxHorizon], f_min > f_max, negative weights, non-finite values,
+/// structure stagewise with a solver other than least_distance, ...).
 void validate(const MpcParams& params);
 
 }  // namespace cmpc

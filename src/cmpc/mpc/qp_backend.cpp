@@ -34,6 +34,14 @@ QpInfo QpBackend::solve(const CondensedQp& qp, Eigen::Ref<Eigen::VectorXd> U, st
   return interior_point_->solve(H, qp.g.head(n), C, qp.lb.head(m), qp.ub.head(m), U, lambda_.head(m));
 }
 
+QpInfo QpBackend::solve(HessianFactor& factor, const CondensedQp& qp, Eigen::Ref<Eigen::VectorXd> U,
+                        std::span<const std::int8_t> warm) {
+  if (!least_distance_) return QpInfo{};
+  const int n = qp.num_variables, m = qp.num_constraints;
+  return least_distance_->solve(factor, qp.g.head(n), qp.C_rows.head(m, n), qp.lb.head(m), qp.ub.head(m), U,
+                                lambda_.head(m), warm);
+}
+
 std::span<const std::int8_t> QpBackend::working_set() const {
   if (least_distance_) return least_distance_->working_set();
   if (active_set_) return active_set_->working_set();

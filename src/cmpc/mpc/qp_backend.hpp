@@ -17,6 +17,7 @@ struct CondensedQp;
 class DualActiveSetSolver;
 class InteriorPointSolver;
 class LeastDistanceSolver;
+class HessianFactor;
 
 class QpBackend {
  public:
@@ -27,6 +28,10 @@ class QpBackend {
 
   /// Solves qp (its used top-left part). `warm` is empty (cold start) or one int8 per row.
   QpInfo solve(const CondensedQp& qp, Eigen::Ref<Eigen::VectorXd> U, std::span<const std::int8_t> warm);
+  /// The same QP with H given by a factor instead of qp.H (the stage-wise form, least_distance
+  /// only; another backend returns kInvalidInput).
+  QpInfo solve(HessianFactor& factor, const CondensedQp& qp, Eigen::Ref<Eigen::VectorXd> U,
+               std::span<const std::int8_t> warm);
   /// Working set of the last solve, one int8 per row (kRowInactive / kRowAtLower / kRowAtUpper).
   std::span<const std::int8_t> working_set() const;
   QpSolverKind kind() const { return kind_; }

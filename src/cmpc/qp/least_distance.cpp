@@ -1,6 +1,5 @@
 #include "cmpc/qp/least_distance.hpp"
 
-#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -13,46 +12,6 @@ namespace {
 
 // Dual-direction entries below this (relative to max |r|) count as zero in the ratio test.
 constexpr double kRatioTolerance = 1e-14;
-// Panel width of the blocked Cholesky, measured on the target machine: 24 fastest for n = 120..192,
-// 32 for n <= 64 (Eigen's LLT picks n/8 rounded to 16, i.e. 8 here, and was 1.3-1.5x slower).
-constexpr int kCholeskyBlock = 24;
-constexpr int kCholeskyBlockSmall = 32;
-constexpr int kSmallCholesky = 64;
-// Unblocked left-looking Cholesky of a small diagonal block in place (lower). False when a
-// pivot is not positive (or not a number).
-bool cholesky_unblocked(Eigen::Ref<Eigen::MatrixXd> A) {
-  const Eigen::Index n = A.rows();
-  for (Eigen::Index k = 0; k < n; ++k) {
-    const Eigen::Index rest = n - k - 1;
-    double pivot = A(k, k) - A.row(k).head(k).squaredNorm();
-    if (!(pivot > 0.0)) return false;
-    pivot = std::sqrt(pivot);
-    A(k, k) = pivot;
-    if (rest == 0) continue;
-    if (k > 0) A.col(k).tail(rest).noalias() -= A.bottomLeftCorner(rest, k) * A.row(k).head(k).transpose();
-    A.col(k).tail(rest) /= pivot;
-  }
-  return true;
-}
-
-// Right-looking blocked Cholesky H = L L' in place on the lower triangle of A (the upper one is
-// not read): factor a panel's diagonal block, solve the panel below it, update the trailing
-// lower triangle with one symmetric rank-b product.
-bool cholesky_blocked(Eigen::Ref<Eigen::MatrixXd> A) {
-  const int n = static_cast<int>(A.rows());
-  const int block = n <= kSmallCholesky ? kCholeskyBlockSmall : kCholeskyBlock;
-  for (int k = 0; k < n; k += block) {
-    const int b = std::min(block, n - k), rest = n - k - b;
-    if (!cholesky_unblocked(A.block(k, k, b, b))) return false;
-    if (rest == 0) break;
-    const auto A11 = A.block(k, k, b, b);
-    auto A21 = A.block(k + b, k, rest, b);
-    A11.triangularView<Eigen::Lower>().adjoint().solveInPlace<Eigen::OnTheRight>(A21);
-    A.block(k + b, k + b, rest, rest).selfadjointView<Eigen::Lower>().rankUpdate(A21, -1.0);
-  }
-  return true;
-}
-
 }  // namespace
 
 // --- LeastDistanceSolver -------------------------------------------------------------------------
@@ -64,7 +23,7 @@ LeastDistanceSolver::LeastDistanceSolver(int max_variables, int max_constraints,
       max_m_(std::max(0, max_constraints)),
       dense_rows_(input == ConstraintInput::kCompressed ? 0 : max_m_,
                   input == ConstraintInput::kCompressed ? 0 : max_m_ * max_n_),
-      L_(max_n_, max_n_),
+      dense_(max_n_),
       M_(max_n_, max_n_),
       R_(max_n_, max_n_),
       x0_(max_n_),
@@ -86,7 +45,6 @@ LeastDistanceSolver::LeastDistanceSolver(int max_variables, int max_constraints,
       lam_saved_(max_n_),
       active_row_(max_n_),
       active_side_(max_n_),
-      active_start_(max_n_),
       working_set_(max_m_),
       ignored_row_(max_m_),
       equality_row_(max_m_) {}
@@ -118,32 +76,41 @@ QpInfo LeastDistanceSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
   return solve(H, g, view, lb, ub, U, lambda, warm_start);
 }
 
+bool LeastDistanceSolver::accept_problem(Eigen::Index n, const Eigen::Ref<const Eigen::VectorXd>& g,
+                                         const CompressedRowsView& C, const Eigen::Ref<const Eigen::VectorXd>& lb,
+                                         const Eigen::Ref<const Eigen::VectorXd>& ub, Eigen::Index U_size,
+                                         Eigen::Index lambda_size, WorkingSetView warm_start) {
+  // sizes, capacity and finiteness (g, the nonzeros of C, the bounds)
+  n_ = m_ = q_ = 0;
+  const Eigen::Index m = C.rows;
+  if (n < 1 || g.size() != n || U_size != n || n > max_n_ || m > max_m_ || m < 0) return false;
+  if ((m > 0 && C.cols != n) || lb.size() != m || ub.size() != m || lambda_size != m) return false;
+  if (!warm_start.empty() && static_cast<Eigen::Index>(warm_start.size()) != m) return false;
+  if (!g.allFinite()) return false;
+  for (Eigen::Index i = 0; i < m; ++i) {
+    if (!(lb[i] < HUGE_VAL) || !(ub[i] > -HUGE_VAL)) return false;
+    for (int t = C.row_start[i]; t < C.row_start[i + 1]; ++t)
+      if (!std::isfinite(C.value[t]) || C.col[t] < 0 || C.col[t] >= n) return false;
+  }
+  n_ = static_cast<int>(n);
+  m_ = static_cast<int>(m);
+  C_ = C;
+  std::fill_n(working_set_.begin(), m_, kRowInactive);
+  return true;
+}
+
 QpInfo LeastDistanceSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
                                   const Eigen::Ref<const Eigen::VectorXd>& g, const CompressedRowsView& C,
                                   const Eigen::Ref<const Eigen::VectorXd>& lb,
                                   const Eigen::Ref<const Eigen::VectorXd>& ub, Eigen::Ref<Eigen::VectorXd> U,
                                   Eigen::Ref<Eigen::VectorXd> lambda, WorkingSetView warm_start) {
   QpInfo info;
-  n_ = m_ = q_ = 0;
-  // sizes, capacity and finiteness (the lower triangle of H, g, the nonzeros of C, the bounds)
-  const Eigen::Index n = H.rows(), m = C.rows;
-  if (n < 1 || H.cols() != n || g.size() != n || U.size() != n || n > max_n_ || m > max_m_ || m < 0) return info;
-  if ((m > 0 && C.cols != n) || lb.size() != m || ub.size() != m || lambda.size() != m) return info;
-  if (!warm_start.empty() && static_cast<Eigen::Index>(warm_start.size()) != m) return info;
+  const Eigen::Index n = H.rows();
+  if (H.cols() != n || !accept_problem(n, g, C, lb, ub, U.size(), lambda.size(), warm_start)) return info;
   // H's lower triangle is checked for NaN/inf only when the factorisation fails: a non-finite
   // entry there always reaches a pivot (L_ii^2 = H_ii - sum_k L_ik^2) or fails it
-  if (!g.allFinite()) return info;
-  for (Eigen::Index i = 0; i < m; ++i) {
-    if (!(lb[i] < HUGE_VAL) || !(ub[i] > -HUGE_VAL)) return info;
-    for (int t = C.row_start[i]; t < C.row_start[i + 1]; ++t)
-      if (!std::isfinite(C.value[t]) || C.col[t] < 0 || C.col[t] >= n) return info;
-  }
-  n_ = static_cast<int>(n);
-  m_ = static_cast<int>(m);
-  C_ = C;
-  std::fill_n(working_set_.begin(), m_, kRowInactive);
-  info.status = prepare(H, g, lb, ub);
-  if (info.status == QpStatus::kNumericalFailure) {
+  if (!dense_.factorize(H)) {
+    info.status = QpStatus::kNumericalFailure;
     U.setZero();
     lambda.setZero();
     for (Eigen::Index j = 0; j < n; ++j)
@@ -151,27 +118,42 @@ QpInfo LeastDistanceSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
     if (info.status == QpStatus::kInvalidInput) n_ = m_ = 0;
     return info;
   }
+  return run(dense_, g, lb, ub, U, lambda, warm_start);
+}
+
+QpInfo LeastDistanceSolver::solve(HessianFactor& factor, const Eigen::Ref<const Eigen::VectorXd>& g,
+                                  const CompressedRowsView& C, const Eigen::Ref<const Eigen::VectorXd>& lb,
+                                  const Eigen::Ref<const Eigen::VectorXd>& ub, Eigen::Ref<Eigen::VectorXd> U,
+                                  Eigen::Ref<Eigen::VectorXd> lambda, WorkingSetView warm_start) {
+  if (!accept_problem(factor.size(), g, C, lb, ub, U.size(), lambda.size(), warm_start)) return QpInfo{};
+  return run(factor, g, lb, ub, U, lambda, warm_start);
+}
+
+QpInfo LeastDistanceSolver::run(HessianFactor& factor, const Eigen::Ref<const Eigen::VectorXd>& g,
+                                const Eigen::Ref<const Eigen::VectorXd>& lb, const Eigen::Ref<const Eigen::VectorXd>& ub,
+                                Eigen::Ref<Eigen::VectorXd> U, Eigen::Ref<Eigen::VectorXd> lambda,
+                                WorkingSetView warm_start) {
+  QpInfo info;
+  factor_ = &factor;
+  info.status = prepare(g, lb, ub);
   int iterations = 0;
   if (info.status == QpStatus::kOptimal) {
     if (!warm_start.empty()) apply_warm_start(lb, ub, warm_start, &iterations);
     info.status = iterate(lb, ub, &iterations);
   }
   info.iterations = iterations;
-  finish(H, g, lb, ub, U, lambda, &info);
+  finish(g, lb, ub, U, lambda, &info);
   return info;
 }
 
-QpStatus LeastDistanceSolver::prepare(const Eigen::Ref<const Eigen::MatrixXd>& H,
-                                      const Eigen::Ref<const Eigen::VectorXd>& g,
+QpStatus LeastDistanceSolver::prepare(const Eigen::Ref<const Eigen::VectorXd>& g,
                                       const Eigen::Ref<const Eigen::VectorXd>& lb,
                                       const Eigen::Ref<const Eigen::VectorXd>& ub) {
   const int n = n_, m = m_;
-  if (!factorize(H)) return QpStatus::kNumericalFailure;
   // unconstrained minimiser x0 = -L^-T L^-1 g; the iterate starts there (u = 0)
-  const auto L = L_.topLeftCorner(n, n);
   x0_.head(n) = -g;
-  L.triangularView<Eigen::Lower>().solveInPlace(x0_.head(n));
-  L.triangularView<Eigen::Lower>().transpose().solveInPlace(x0_.head(n));
+  factor_->lower_solve(x0_.head(n), {0, n});
+  factor_->upper_solve(x0_.head(n));
   x_.head(n) = x0_.head(n);
   u_.head(n).setZero();
   QpStatus status = QpStatus::kOptimal;
@@ -190,27 +172,20 @@ QpStatus LeastDistanceSolver::prepare(const Eigen::Ref<const Eigen::MatrixXd>& H
   return status;
 }
 
-bool LeastDistanceSolver::factorize(const Eigen::Ref<const Eigen::MatrixXd>& H) {
-  const int n = n_;
-  Eigen::Ref<Eigen::MatrixXd> L(L_.topLeftCorner(n, n));
-  for (int j = 0; j < n; ++j) L.col(j).tail(n - j) = H.col(j).tail(n - j);
-  return cholesky_blocked(L) && cholesky_is_positive_definite(H, L);
-}
-
 void LeastDistanceSolver::load_row(int row, std::int8_t side, const Eigen::Ref<const Eigen::VectorXd>& lb,
                                    const Eigen::Ref<const Eigen::VectorXd>& ub) {
   // side -1 (lower): a = +c_i, b = lb_i; side +1 (upper): a = -c_i, b = -ub_i; a U >= b
   const int n = n_;
   const double sign = side < 0 ? 1.0 : -1.0;
   const int begin = C_.row_start[row], end = C_.row_start[row + 1];
-  const int start = C_.col[begin];
   mp_.head(n).setZero();
   for (int t = begin; t < end; ++t) mp_[C_.col[t]] = sign * C_.value[t];
-  // m_p = L^-1 a: a forward solve that starts at the row's first nonzero column
-  L_.block(start, start, n - start, n - start).triangularView<Eigen::Lower>().solveInPlace(mp_.segment(start, n - start));
+  // m_p = L^-1 a; the factor says where the result can be nonzero (dense: from the row's first
+  // nonzero column on; stage-wise: up to the end of the row's step)
+  cand_range_ = factor_->lower_solve(mp_.head(n), end > begin ? IndexRange{C_.col[begin], C_.col[end - 1] + 1}
+                                                               : IndexRange{0, n});
   cand_row_ = row;
   cand_side_ = side;
-  cand_start_ = start;
   cand_rhs_ = (side < 0 ? lb[row] : -ub[row]) - sign * cx0_[row];
   cand_norm_ = mp_.head(n).norm();
 }
@@ -221,8 +196,8 @@ void LeastDistanceSolver::compute_directions() {
   const auto M = M_.topLeftCorner(n, q);
   z_.head(n) = mp_.head(n);
   if (q > 0) {
-    const int s = cand_start_;
-    w_.head(q).noalias() = M.bottomRows(n - s).transpose() * mp_.segment(s, n - s);
+    const int s = cand_range_.begin, len = cand_range_.end - cand_range_.begin;
+    w_.head(q).noalias() = M.middleRows(s, len).transpose() * mp_.segment(s, len);
     const auto R = R_.topLeftCorner(q, q);
     R.triangularView<Eigen::Lower>().solveInPlace(w_.head(q));
     r_.head(q) = w_.head(q);
@@ -246,7 +221,6 @@ void LeastDistanceSolver::append_candidate(double multiplier) {
   R_(q, q) = std::sqrt(z_norm2_);
   active_row_[q] = cand_row_;
   active_side_[q] = cand_side_;
-  active_start_[q] = cand_start_;
   lam_[q] = multiplier;
   rhs_[q] = cand_rhs_;
   working_set_[cand_row_] = cand_side_;
@@ -265,7 +239,6 @@ void LeastDistanceSolver::drop(int position) {
     for (int c = j + 1; c <= i; ++c) R_(i - 1, c - 1) = R_(i, c);
     active_row_[i - 1] = active_row_[i];
     active_side_[i - 1] = active_side_[i];
-    active_start_[i - 1] = active_start_[i];
     lam_[i - 1] = lam_[i];
     rhs_[i - 1] = rhs_[i];
   }
@@ -288,7 +261,7 @@ void LeastDistanceSolver::drop(int position) {
 void LeastDistanceSolver::update_primal() {
   const int n = n_;
   work_.head(n) = u_.head(n);
-  L_.topLeftCorner(n, n).triangularView<Eigen::Lower>().transpose().solveInPlace(work_.head(n));
+  factor_->upper_solve(work_.head(n));
   x_.head(n) = x0_.head(n) + work_.head(n);
   for (int i = 0; i < m_; ++i) {
     double sum = 0.0;
@@ -393,8 +366,7 @@ QpStatus LeastDistanceSolver::iterate(const Eigen::Ref<const Eigen::VectorXd>& l
   }
 }
 
-void LeastDistanceSolver::finish(const Eigen::Ref<const Eigen::MatrixXd>& H,
-                                 const Eigen::Ref<const Eigen::VectorXd>& g,
+void LeastDistanceSolver::finish(const Eigen::Ref<const Eigen::VectorXd>& g,
                                  const Eigen::Ref<const Eigen::VectorXd>& lb,
                                  const Eigen::Ref<const Eigen::VectorXd>& ub, Eigen::Ref<Eigen::VectorXd> U,
                                  Eigen::Ref<Eigen::VectorXd> lambda, QpInfo* info) {
@@ -403,7 +375,7 @@ void LeastDistanceSolver::finish(const Eigen::Ref<const Eigen::MatrixXd>& H,
     x_.head(n).setZero();
     info->status = QpStatus::kNumericalFailure;
   }
-  evaluate(H, g, lb, ub, lambda, info);
+  evaluate(g, lb, ub, lambda, info);
   // The iterate x = x0 + L^-T u carries cond(H) times the rounding of x0 = -H^-1 g, and the
   // stopping test saw C x of that iterate only: with cond(H) ~ 1e9 or rows scaled over 1e+-6 it
   // stops with rows violated by 1e-6 and more. Refinement on the final working set recovers the
@@ -419,13 +391,12 @@ void LeastDistanceSolver::finish(const Eigen::Ref<const Eigen::MatrixXd>& H,
         x_.head(n) = x_saved_.head(n);
         lam_.head(q_) = lam_saved_.head(q_);
       },
-      [&] { refine_on_working_set(g, lb, ub); }, [&] { evaluate(H, g, lb, ub, lambda, info); });
+      [&] { refine_on_working_set(g, lb, ub); }, [&] { evaluate(g, lb, ub, lambda, info); });
   U = x_.head(n);
   info->active_constraints = q_;
 }
 
-void LeastDistanceSolver::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& H,
-                                   const Eigen::Ref<const Eigen::VectorXd>& g,
+void LeastDistanceSolver::evaluate(const Eigen::Ref<const Eigen::VectorXd>& g,
                                    const Eigen::Ref<const Eigen::VectorXd>& lb,
                                    const Eigen::Ref<const Eigen::VectorXd>& ub, Eigen::Ref<Eigen::VectorXd> lambda,
                                    QpInfo* info) {
@@ -433,7 +404,7 @@ void LeastDistanceSolver::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& H,
   lambda.setZero();
   for (int j = 0; j < q_; ++j) lambda[active_row_[j]] = active_side_[j] * lam_[j];
   // residuals from the data (H, C), not from the factorisation
-  work_.head(n).noalias() = H.selfadjointView<Eigen::Lower>() * x_.head(n);  // H U
+  factor_->multiply(x_.head(n), work_.head(n));  // H U, from the data
   work2_.head(n).setZero();                                                  // C' lambda
   for (int i = 0; i < m; ++i) {
     double sum = 0.0, inf_norm = 0.0;
@@ -460,9 +431,8 @@ void LeastDistanceSolver::refine_on_working_set(const Eigen::Ref<const Eigen::Ve
   // (H = L L', M = L^-1 A', M'M = R R'): v = L^-1 r, dlam = (R R')^-1 (e - M'v), dx = L^-T (v + M dlam).
   // Uses H x (work_), C'lambda (work2_) and C x (cx_) as evaluate() left them.
   const int n = n_, q = q_;
-  const auto L = L_.topLeftCorner(n, n);
   z_.head(n) = -(work_.head(n) + g + work2_.head(n));
-  L.triangularView<Eigen::Lower>().solveInPlace(z_.head(n));
+  factor_->lower_solve(z_.head(n), {0, n});
   if (q > 0) {
     const auto M = M_.topLeftCorner(n, q);
     const auto R = R_.topLeftCorner(q, q);
@@ -476,7 +446,7 @@ void LeastDistanceSolver::refine_on_working_set(const Eigen::Ref<const Eigen::Ve
     z_.head(n).noalias() += M * w_.head(q);
     lam_.head(q) += w_.head(q);
   }
-  L.triangularView<Eigen::Lower>().transpose().solveInPlace(z_.head(n));
+  factor_->upper_solve(z_.head(n));
   x_.head(n) += z_.head(n);
 }
 

@@ -11,6 +11,10 @@
 // the columns M_W = [m_i] and the Cholesky factor of their Gram matrix, M_W'M_W = R R' (|W| x |W|).
 // So the setup is one Cholesky of H and two triangular solves: no explicit L^-T, no n x n basis.
 // Per iteration O(n^2 / 2 + |W| n) flops; the violation check is O(nnz(C)).
+// The factor is reached only through HessianFactor (hessian_factor.hpp: L^-1 v, L^-T v, H x):
+// given H, the solver factorises it densely (DenseCholeskyFactor); the MPC's long horizons pass
+// the stage-wise Riccati factor instead (src/cmpc/mpc/stagewise_factor.hpp), whose products
+// cost O(k) and whose L^-1 a_i for a force row of step j is nonzero in steps 0..j only.
 //
 // Problem form and multiplier convention: qp_types.hpp (lb <= C U <= ub, two-sided rows native,
 // a violated row enters at the side it violates, equality rows are never dropped).
@@ -34,6 +38,7 @@
 #include <vector>
 
 #include "cmpc/qp/compressed_rows.hpp"
+#include "cmpc/qp/hessian_factor.hpp"
 #include "cmpc/qp/qp_types.hpp"
 
 namespace cmpc {
@@ -73,6 +78,14 @@ class LeastDistanceSolver {
                const Eigen::Ref<const Eigen::VectorXd>& ub, Eigen::Ref<Eigen::VectorXd> U,
                Eigen::Ref<Eigen::VectorXd> lambda, WorkingSetView warm_start = {});
 
+  /// Same with H given by a factor the caller has already factorised (e.g. the MPC's stage-wise
+  /// Riccati factor, src/cmpc/mpc/stagewise_factor.hpp): n = factor.size(). The solver applies
+  /// only L^-1, L^-T and H x through it (hessian_factor.hpp); the factor must stay valid (and
+  /// unchanged) for the call. Allocation free when the factor's products are.
+  QpInfo solve(HessianFactor& factor, const Eigen::Ref<const Eigen::VectorXd>& g, const CompressedRowsView& C,
+               const Eigen::Ref<const Eigen::VectorXd>& lb, const Eigen::Ref<const Eigen::VectorXd>& ub,
+               Eigen::Ref<Eigen::VectorXd> U, Eigen::Ref<Eigen::VectorXd> lambda, WorkingSetView warm_start = {});
+
   /// Working set of the last solve (m entries), e.g. to warm start the next one.
   WorkingSetView working_set() const { return {working_set_.data(), static_cast<std::size_t>(m_)}; }
 
@@ -84,9 +97,16 @@ class LeastDistanceSolver {
  private:
   enum class StepKind { kFull, kInfeasible, kBudget };
 
-  QpStatus prepare(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Ref<const Eigen::VectorXd>& g,
-                   const Eigen::Ref<const Eigen::VectorXd>& lb, const Eigen::Ref<const Eigen::VectorXd>& ub);
-  bool factorize(const Eigen::Ref<const Eigen::MatrixXd>& H);
+  // checks sizes and finiteness (not H's) and takes the rows; false: kInvalidInput
+  bool accept_problem(Eigen::Index n, const Eigen::Ref<const Eigen::VectorXd>& g, const CompressedRowsView& C,
+                      const Eigen::Ref<const Eigen::VectorXd>& lb, const Eigen::Ref<const Eigen::VectorXd>& ub,
+                      Eigen::Index U_size, Eigen::Index lambda_size, WorkingSetView warm_start);
+  // the method, with H = L L' given by a factorised `factor`
+  QpInfo run(HessianFactor& factor, const Eigen::Ref<const Eigen::VectorXd>& g,
+             const Eigen::Ref<const Eigen::VectorXd>& lb, const Eigen::Ref<const Eigen::VectorXd>& ub,
+             Eigen::Ref<Eigen::VectorXd> U, Eigen::Ref<Eigen::VectorXd> lambda, WorkingSetView warm_start);
+  QpStatus prepare(const Eigen::Ref<const Eigen::VectorXd>& g, const Eigen::Ref<const Eigen::VectorXd>& lb,
+                   const Eigen::Ref<const Eigen::VectorXd>& ub);
   void load_row(int row, std::int8_t side, const Eigen::Ref<const Eigen::VectorXd>& lb,
                 const Eigen::Ref<const Eigen::VectorXd>& ub);
   void compute_directions();
@@ -103,11 +123,11 @@ class LeastDistanceSolver {
   StepKind add_candidate(int* iterations);
   QpStatus iterate(const Eigen::Ref<const Eigen::VectorXd>& lb, const Eigen::Ref<const Eigen::VectorXd>& ub,
                    int* iterations);
-  void finish(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Ref<const Eigen::VectorXd>& g,
+  void finish(const Eigen::Ref<const Eigen::VectorXd>& g,
               const Eigen::Ref<const Eigen::VectorXd>& lb, const Eigen::Ref<const Eigen::VectorXd>& ub,
               Eigen::Ref<Eigen::VectorXd> U, Eigen::Ref<Eigen::VectorXd> lambda, QpInfo* info);
   // lambda, objective and residuals of x_ from the data (leaves H x, C'lambda, C x in work_, work2_, cx_)
-  void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Ref<const Eigen::VectorXd>& g,
+  void evaluate(const Eigen::Ref<const Eigen::VectorXd>& g,
                 const Eigen::Ref<const Eigen::VectorXd>& lb, const Eigen::Ref<const Eigen::VectorXd>& ub,
                 Eigen::Ref<Eigen::VectorXd> lambda, QpInfo* info);
   void refine_on_working_set(const Eigen::Ref<const Eigen::VectorXd>& g, const Eigen::Ref<const Eigen::VectorXd>& lb,
@@ -119,7 +139,8 @@ class LeastDistanceSolver {
   CompressedRowsView C_;       // rows of the current solve
   CompressedRows dense_rows_;  // storage when C is given dense (empty for ConstraintInput::kCompressed)
 
-  Eigen::MatrixXd L_;     // Cholesky factor of H (lower)
+  DenseCholeskyFactor dense_;      // H = L L' when H is given dense
+  HessianFactor* factor_ = nullptr;  // the factor of the current solve (dense_ or the caller's)
   Eigen::MatrixXd M_;     // columns m_i = L^-1 a_i of the working set (n x q)
   Eigen::MatrixXd R_;     // Gram factor, M_W'M_W = R R' (lower, q x q)
   Eigen::VectorXd x0_;    // unconstrained minimiser -H^-1 g
@@ -140,13 +161,12 @@ class LeastDistanceSolver {
   Eigen::VectorXd x_saved_, lam_saved_;  // the point before a refinement pass (n, q)
   std::vector<int> active_row_;           // row per working-set position
   std::vector<std::int8_t> active_side_;  // side per working-set position
-  std::vector<int> active_start_;         // first nonzero of m_i per working-set position
   std::vector<std::int8_t> working_set_;  // per row: side if in the working set, else 0
   std::vector<std::int8_t> ignored_row_;  // per row: 1 for numerically zero rows
   std::vector<std::int8_t> equality_row_; // per row: 1 when lb == ub
   int cand_row_ = 0;
   std::int8_t cand_side_ = 0;
-  int cand_start_ = 0;        // first nonzero of m_p
+  IndexRange cand_range_;     // where m_p may be nonzero
   double cand_rhs_ = 0.0;     // b_p - a_p x0
   double cand_norm_ = 0.0;    // |m_p|
   double z_norm2_ = 0.0;      // |z|^2
