@@ -22,8 +22,11 @@
 //     mu_i = Q X[i] + A'mu_{i+1},  (H x)_i = B_i'mu_i + R x_i                                  (S3)
 // A constraint row of step j gives L^-1 a nonzero in steps 0..j only. Swing feet have no
 // variables (f_i = 0): the step only propagates P_i = Q + A'P_{i+1}A. A is applied through its
-// ~10 nonzeros off the identity (CondenseWorkspace::transition_*). Per step: about
-// 13 (13 + 13/2) 3f + 13 (3f)^2 multiply-adds for (R1)-(R3); 13 (6f + 10) for a sweep.
+// ~10 nonzeros off the identity (CondenseWorkspace::transition_*).
+// The gravity state (the 13th) is constant and B_i has no row for it, so with x_0 = 0 it stays
+// zero: H involves the first 12 states only, and every block here is 12 x 12 or 12 x 3f (the
+// entries of A - I in the gravity column drop out). Per step: about 12 (12 + 6) 3f + 12 (3f)^2
+// multiply-adds for (R1)-(R3); 12 (6f + 2) for a sweep.
 #include <Eigen/Core>
 #include <array>
 
@@ -52,28 +55,34 @@ class StagewiseFactor final : public HessianFactor {
   void multiply(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> out) override;
 
  private:
+  static constexpr int kDyn = kStateDim - 1;  // the states H involves (all but gravity)
+  using DynVec = Eigen::Matrix<double, kDyn, 1>;
+  using DynMat = Eigen::Matrix<double, kDyn, kDyn>;
   using ForceMat = Eigen::Matrix<double, 3 * kNumLegs, 3 * kNumLegs>;
-  using GainMat = Eigen::Matrix<double, kStateDim, 3 * kNumLegs>;
+  using GainMat = Eigen::Matrix<double, kDyn, 3 * kNumLegs>;
 
   template <int F>
-  bool factor_step(int i, StateMat& P);
+  bool factor_step(int i, DynMat& P);
   template <int F>
-  void upper_step(int i, Eigen::Ref<Eigen::VectorXd> v, StateVec& x) const;
+  void upper_step(int i, Eigen::Ref<Eigen::VectorXd> v, DynVec& x) const;
   template <int F>
-  void lower_step(int i, Eigen::Ref<Eigen::VectorXd> v, StateVec& lambda) const;
-  StateVec apply_A(const StateVec& x) const;
-  StateVec apply_At(const StateVec& x) const;
+  void lower_step(int i, Eigen::Ref<Eigen::VectorXd> v, DynVec& lambda) const;
+  DynVec apply_A(const DynVec& x) const;
+  DynVec apply_At(const DynVec& x) const;
 
   int n_ = 0, k_ = 0;
   double r_ = 0.0;           // R = 2 alpha
-  StateVec q_ = StateVec::Zero();  // diagonal of Q = 2 L
+  DynVec q_ = DynVec::Zero();  // diagonal of Q = 2 L
   const HorizonModel* model_ = nullptr;
   const VariableLayout* layout_ = nullptr;
   const CondenseWorkspace* ws_ = nullptr;
+  int nz_ = 0;                              // nonzeros of A - I among the 12 states
+  std::array<int, kDyn * kDyn> a_row_{}, a_col_{};
+  std::array<double, kDyn * kDyn> a_value_{};
   std::array<ForceMat, kMaxHorizon> L_{};  // L_i (lower, top-left 3 f_i)
   std::array<GainMat, kMaxHorizon> Z_{};   // Z_i (left 3 f_i columns)
   std::array<int, 3 * kNumLegs * kMaxHorizon> step_of_column_{};
-  std::array<StateVec, kMaxHorizon> states_{};  // (S3)'s forward states
+  std::array<DynVec, kMaxHorizon> states_{};  // (S3)'s forward states
 };
 
 }  // namespace cmpc
