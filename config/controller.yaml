@@ -22,8 +22,9 @@ mpc:
     omega: [0.0, 0.0, 1.0]
     v: [1.0, 1.0, 1.0]
   # The horizon (steps) and step length come from each gait: one gait cycle (config/gaits.yaml).
+  horizon_steps: 0                          # K > 0: K steps for every gait at its own step length (a longer look-ahead); 0: each gait's own
   solver: least_distance                    # the QP solver: least_distance, active_set or ipm
-  structure: auto                           # the QP's form: condensed, stagewise or auto (stage-wise from 48 force variables on)
+  structure: auto                           # the QP's form: condensed, stagewise or auto (stage-wise from 25 force variables on)
   qp_max_iterations: 500
   warm_start: true                          # seed each QP with the previous active set, shifted
 

@@ -103,8 +103,9 @@ MpcParams mpc_params(std::optional<int> horizon, std::optional<double> dt_s, con
   if (!g) throw py::value_error("Mpc: gait '" + gait + "': expected one of the cmpc.GAITS");
   const GaitParams& timing = config.gaits[static_cast<int>(*g)];
   MpcParams p = config.mpc;
-  p.horizon = horizon.value_or(timing.horizon_steps);
-  p.dt_s = dt_s.value_or(timing.period_s / p.horizon);
+  // a horizon given here spans one cycle; mpc.horizon_steps (an override) keeps the gait's step
+  p.horizon = horizon.value_or(mpc_horizon_steps(p, timing));
+  p.dt_s = dt_s.value_or(horizon ? timing.period_s / p.horizon : timing.mpc_dt_s());
   return p;  // validated by ConvexMpc's constructor (std::invalid_argument: ValueError)
 }
 

@@ -88,7 +88,10 @@ const FieldTable<MpcParams>& mpc_fields() {
        "the QP solver"},
       {"structure", CustomField<MpcParams>{read_structure, same_structure, "condensed, stagewise or auto"}, "", {},
        "the QP's form: the condensed H, the stage-wise Riccati factor (least_distance only), or auto: stage-wise "
-       "from 48 force variables on (docs/benchmark.md)"},
+       "from 25 force variables on (docs/benchmark.md)"},
+      {"horizon_steps", &MpcParams::horizon_override_steps, "", closed(0, kMaxHorizon),
+       "MPC steps for every gait, each at its own step (gaits.<name>.period_s / horizon_steps); 0: each gait's own "
+       "gaits.<name>.horizon_steps (one cycle)"},
       {"qp_max_iterations", &MpcParams::qp_max_iterations, "", at_least(1), "iteration limit of the QP solver"},
       {"warm_start", &MpcParams::warm_start, "", {}, "seed each QP with the previous active set, shifted"},
   };

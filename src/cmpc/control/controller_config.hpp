@@ -99,4 +99,10 @@ struct ControllerConfig {
   GaitTable gaits;            ///< config/gaits.yaml
 };
 
+/// The MPC's horizon for a gait: mpc.horizon_steps when set (> 0), else the gait's own
+/// horizon_steps (one cycle). The step stays the gait's, gait.mpc_dt_s().
+inline int mpc_horizon_steps(const MpcParams& mpc, const GaitParams& gait) {
+  return mpc.horizon_override_steps > 0 ? mpc.horizon_override_steps : gait.horizon_steps;
+}
+
 }  // namespace cmpc

@@ -47,7 +47,7 @@ LocomotionController::LocomotionController(const RobotModel& robot, const Contro
       estimator_(robot, config.estimator) {
   for (int g = 0; g < kNumGaits; ++g) {
     MpcParams p = config_.mpc;
-    p.horizon = config_.gaits[g].horizon_steps;
+    p.horizon = mpc_horizon_steps(config_.mpc, config_.gaits[g]);
     p.dt_s = config_.gaits[g].mpc_dt_s();
     mpcs_[g] = std::make_unique<ConvexMpc>(p);
   }
@@ -205,9 +205,10 @@ void LocomotionController::run_mpc(const BodyState& state) {
     plan.p_foot_world_m[leg] = legs_[leg].p_foot_world_m;
     plan.foothold_world_m[leg] = legs_[leg].foothold_world_m;
   }
-  build_mpc_input(gait, scheduler_.phase(), gait.horizon_steps, dt, config_.mpc.gravity_mps2, plan, mpc_input_);
+  const int horizon = mpc_horizon_steps(config_.mpc, gait);
+  build_mpc_input(gait, scheduler_.phase(), horizon, dt, config_.mpc.gravity_mps2, plan, mpc_input_);
   mpc_input_.warm_start_shift_steps = std::max(0, static_cast<int>(std::lround(time_since_mpc_s_ / dt)));
-  const MpcOutput& out = supervisor_.update(mpc, mpc_input_, gait.horizon_steps, dt, f_cmd_world_N_);
+  const MpcOutput& out = supervisor_.update(mpc, mpc_input_, horizon, dt, f_cmd_world_N_);
   mpc_gait_ = gid;
   mpc_solve_us_ = out.info.total_us;
   mpc_ran_ = true;

@@ -77,6 +77,8 @@ void validate(const MpcParams& p) {
           "horizon must be in [1, " + std::to_string(kMaxHorizon) + "]");
   require(std::isfinite(p.dt_s) && p.dt_s > 0 && p.dt_s <= 0.2, "dt_s must be in (0, 0.2]");
   require(p.qp_max_iterations >= 1, "qp_max_iterations must be >= 1");
+  require(p.horizon_override_steps >= 0 && p.horizon_override_steps <= kMaxHorizon,
+          "horizon_steps must be in [0, " + std::to_string(kMaxHorizon) + "]");
   require(p.structure != QpStructure::kStagewise || p.solver == QpSolverKind::kLeastDistance,
           "structure stagewise needs solver least_distance");
 }

@@ -40,7 +40,7 @@ inline constexpr const char* kQpStructureNames = "condensed, stagewise or auto";
 
 /// The measured rule of QpStructure::kAuto (docs/benchmark.md, "Condensed or stage-wise"): the
 /// stage-wise form from this many force variables on, the condensed one below.
-inline constexpr int kStagewiseFromVariables = 48;
+inline constexpr int kStagewiseFromVariables = 25;
 
 struct MpcParams {
   SrbdBody body;                   ///< Table I: m = 43 kg, I = diag(0.41, 2.1, 2.1)
@@ -50,7 +50,10 @@ struct MpcParams {
   double f_max_N = 666.0;          ///< eq. (22)
   double alpha = 1e-6;             ///< force weight, K = alpha I (eq. 28)
   StateVec weights = StateVec::Zero();  ///< diagonal of L per step (eq. 28); [12] must be 0; no default (zero)
-  int horizon = 10;                ///< k, steps (not a file key: each gait's horizon_steps)
+  int horizon = 10;                ///< k, steps (not a file key: each gait's horizon_steps, or horizon_override_steps)
+  /// Key mpc.horizon_steps: 0, each gait's own horizon (one cycle, config/gaits.yaml); K > 0, K
+  /// steps for every gait, each at its own step length (so a longer or shorter look-ahead).
+  int horizon_override_steps = 0;
   double dt_s = 0.03;              ///< step length (not a file key: each gait's period_s / horizon_steps)
   QpSolverKind solver = QpSolverKind::kLeastDistance;
   QpStructure structure = QpStructure::kAuto;  ///< stagewise needs solver least_distance (auto falls back)
