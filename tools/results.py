@@ -16,6 +16,8 @@ Usage: /usr/bin/python3 tools/results.py [--only PART,PART,...] [--cmpc build/cm
              stairs sweep of docs/results.md (100 runs)
   bench      `cmpc bench --repeat 3000`, three times back to back, pinned to core 0 with taskset
              when it can be (docs/benchmark.md)
+  horizons   the look-ahead study of issue 21 (docs/results.md "Horizon"): five suite scenarios and
+             three 40-run sweeps at mpc.horizon_steps = 10, 16, 24, 32 (about 10 minutes)
   robots     each other robot's suite (`cmpc suite scenarios/<robot>`: closed loop, estimator errors
              and MPC solve times) and its forward top speed per gait (tools/top_speed.py --robot),
              docs/results.md "Other robots"
@@ -46,7 +48,7 @@ sys.dont_write_bytecode = True  # no __pycache__ in tools/
 import doc_blocks  # noqa: E402  (tools/doc_blocks.py, beside this script)
 
 ROOT = doc_blocks.ROOT
-PARTS = ["suite", "top_speed", "estimator", "sweeps", "bench", "robots"]
+PARTS = ["suite", "top_speed", "estimator", "sweeps", "bench", "horizons", "robots"]
 TOOL = "results.py"
 
 # tools/top_speed.py option sets: name -> (arguments, what the table is)
@@ -85,6 +87,26 @@ SWEEPS = {
 }
 SWEEP_RUNS = {"stairs": 100}  # the others: 200
 BENCH_RUNS = 3
+
+# The look-ahead study (issue 21): mpc.horizon_steps for every gait, each at its own step (about
+# 0.03 s, so k = 10, 16, 24, 32 look 0.3, 0.5, 0.75 and 1.0 s ahead; the gaits' own horizons are
+# one cycle: 10 steps, 16 for the gallop, 15 for the three-legged gait).
+HORIZONS = [10, 16, 24, 32]
+# scenario -> what its column shows
+HORIZON_SCENARIOS = [
+    ("gallop_30radps", "gallop 4 m/s"),
+    ("gallop", "gallop 3 m/s"),
+    ("bound", "bound 2.5 m/s"),
+    ("stairs_flying_trot", "stairs"),
+    ("trot_kick", "trot kick 650 N"),
+]
+# name -> (scenario, cmpc sweep arguments, what the column shows)
+HORIZON_SWEEPS = {
+    "gallop_push": ("gallop_30radps", ["--vary", "push"], "gallop 4 m/s, random pushes"),
+    "stairs": ("stairs_flying_trot", ["--vary", "terrain_seed"], "stairs, random debris"),
+    "trot_all": ("trot_forward", ["--vary", "all"], "trot 1 m/s, push + friction + payload"),
+}
+HORIZON_SWEEP_RUNS = 40
 
 
 # --- running ---------------------------------------------------------------------------------------
@@ -247,6 +269,26 @@ def run_bench(a, out):
         f.write(" ".join(pin + ["build/cmpc", "bench", "--repeat", str(a.bench_repeat)]) + "\n")
 
 
+def horizon_set(k):
+    return ["--set", f"controller_overrides.mpc.horizon_steps={k}"]
+
+
+def run_horizons(a, out):
+    d = fresh_dir(os.path.join(out, "horizons"))
+    write_stamp(d, a.cmpc)
+    for k in HORIZONS:
+        kd = fresh_dir(os.path.join(d, f"k{k}"))
+        for name, _ in HORIZON_SCENARIOS:
+            run_dir = os.path.join(kd, "runs", name)
+            run([a.cmpc, "run", os.path.join(ROOT, "scenarios", name + ".yaml"), "--out", run_dir, "--log-hz", "10"]
+                + horizon_set(k), os.path.join(kd, name + ".log"), ok=(0, 1))
+            shutil.copy(os.path.join(run_dir, "summary.json"), os.path.join(kd, name + ".json"))
+        for name, (scenario, extra, _) in HORIZON_SWEEPS.items():
+            run([a.cmpc, "sweep", os.path.join(ROOT, "scenarios", scenario + ".yaml"), "--runs",
+                 str(a.sweep_runs or HORIZON_SWEEP_RUNS), "--jobs", str(a.jobs), "--out", os.path.join(kd, name)]
+                + extra + horizon_set(k), os.path.join(kd, name + ".log"), ok=(0, 1))
+
+
 # --- rendering -------------------------------------------------------------------------------------
 
 def load_json(path):
@@ -391,6 +433,42 @@ def render_bench(out):
     return {"bench": head + "\n".join(lines) + "\n\n" + stamp_text(d)}
 
 
+def render_horizons(out):
+    d = os.path.join(out, "horizons")
+
+    def scenario_cell(summary):
+        if summary["fell"]:
+            return f"falls at {summary['fall_time_s']:.1f} s"
+        w = summary.get("windows") or []
+        speed = f"mean {w[-1]['vx_mps']:.2f} m/s, " if w and w[-1].get("vx_mps") is not None else ""
+        checks = "checks hold" if summary["expect"]["passed"] else "a check fails"
+        return f"{speed}roll {summary['max_abs_roll_deg']:.0f} deg, {checks}"
+
+    head = ["k (look-ahead)"] + [what for _, what in HORIZON_SCENARIOS] + ["MPC median us (gallop 4 m/s)"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for k in HORIZONS:
+        kd = os.path.join(d, f"k{k}")
+        summaries = {name: load_json(os.path.join(kd, name + ".json")) for name, _ in HORIZON_SCENARIOS}
+        cells = [scenario_cell(summaries[name]) for name, _ in HORIZON_SCENARIOS]
+        solve = summaries["gallop_30radps"].get("mpc", {}).get("solve_us", {}).get("median")
+        lines.append(f"| {k} ({0.031 * k:.2f} s) | " + " | ".join(cells) + f" | {fmt(solve, '.0f')} |")
+    sweep_head = ["k"] + [f"{what} (`cmpc sweep scenarios/{sc}.yaml {' '.join(extra)}`)"
+                          for sc, extra, what in HORIZON_SWEEPS.values()]
+    sweep_lines = ["| " + " | ".join(sweep_head) + " |", "|" + "---|" * len(sweep_head)]
+    for k in HORIZONS:
+        cells = []
+        for name in HORIZON_SWEEPS:
+            survived, held, n = sweep_counts(os.path.join(d, f"k{k}", name, "runs.csv"))
+            cells.append(f"{survived}/{n} survive, {held}/{n} hold every check")
+        sweep_lines.append(f"| {k} | " + " | ".join(cells) + " |")
+    text = ("Every gait at `--set controller_overrides.mpc.horizon_steps=K` (each at its own step, about 0.03 s; "
+            "the gaits' own horizons are one cycle: k = 10, the gallop 16), one run of each scenario with its "
+            "own seed:\n\n" + "\n".join(lines) + "\n\nThe same with random disturbances, "
+            "`cmpc sweep ... --runs N --set controller_overrides.mpc.horizon_steps=K`:\n\n"
+            + "\n".join(sweep_lines) + "\n\n" + stamp_text(d))
+    return {"horizons": text}
+
+
 def render_paper_table(out):
     """The README's comparison with the paper: from the suite, the top speeds and the sweeps."""
     s = lambda name: load_json(os.path.join(out, "suite", "summaries", name + ".json"))  # noqa: E731
@@ -455,6 +533,8 @@ def render(out):
         blocks.update(render_sweeps(out))
     if have(out, "bench/stamp.json", "bench/command.txt", "bench/run1.json"):
         blocks.update(render_bench(out))
+    if have(out, "horizons/stamp.json", *(f"horizons/k{k}/{n}/runs.csv" for k in HORIZONS for n in HORIZON_SWEEPS)):
+        blocks.update(render_horizons(out))
     if have(out, "robots/stamp.json"):
         blocks.update(render_robots(out))
     if all(b in blocks for b in ("suite", "top_speed_vx", "stairs_sweep")):
