@@ -87,6 +87,7 @@ SWEEPS = {
 }
 SWEEP_RUNS = {"stairs": 100}  # the others: 200
 BENCH_RUNS = 3
+BENCH_LONG_HORIZON = 30  # the bench also runs every case at this horizon (`--horizon 30`)
 
 # The look-ahead study (issue 21): mpc.horizon_steps for every gait, each at its own step (about
 # 0.03 s, so k = 10, 16, 24, 32 look 0.3, 0.5, 0.75 and 1.0 s ahead; the gaits' own horizons are
@@ -265,6 +266,10 @@ def run_bench(a, out):
     for i in range(BENCH_RUNS):
         run(pin + [a.cmpc, "bench", "--repeat", str(a.bench_repeat), "--json", os.path.join(d, f"run{i + 1}.json")],
             os.path.join(d, f"run{i + 1}.log"))
+        # the long horizon of issue 21, both forms
+        run(pin + [a.cmpc, "bench", "--horizon", str(BENCH_LONG_HORIZON), "--repeat", str(a.bench_repeat), "--json",
+                   os.path.join(d, f"run{i + 1}_k{BENCH_LONG_HORIZON}.json")],
+            os.path.join(d, f"run{i + 1}_k{BENCH_LONG_HORIZON}.log"))
     with open(os.path.join(d, "command.txt"), "w") as f:
         f.write(" ".join(pin + ["build/cmpc", "bench", "--repeat", str(a.bench_repeat)]) + "\n")
 
@@ -413,23 +418,32 @@ def render_bench(out):
     d = os.path.join(out, "bench")
     runs = [load_json(os.path.join(d, f"run{i + 1}.json")) for i in range(BENCH_RUNS)
             if os.path.isfile(os.path.join(d, f"run{i + 1}.json"))]
+    long_runs = [load_json(os.path.join(d, f"run{i + 1}_k{BENCH_LONG_HORIZON}.json")) for i in range(BENCH_RUNS)
+                 if os.path.isfile(os.path.join(d, f"run{i + 1}_k{BENCH_LONG_HORIZON}.json"))]
     with open(os.path.join(d, "command.txt")) as f:
         command = f.read().strip()
-    speeds = [r["machine_ns_per_chain_step"] for r in runs]
-    lines = ["| case (vars / rows) | build | solve | total (p90 / p99) | p99 / median | machine floor, median / p99 |",
-             "|---|---|---|---|---|---|"]
-    for i, c in enumerate(runs[0]["cases"]):
-        same = [r["cases"][i] for r in runs]
-        med = lambda part, q: sorted(x[part][q] for x in same)[len(same) // 2]  # noqa: E731
-        worst = lambda part, q: max(x[part][q] for x in same)  # noqa: E731
-        total, p99 = med("total_us", "median"), worst("total_us", "p99")
-        lines.append(f"| {c['name']}, k={c['horizon']} ({c['variables']} / {c['constraints']}) | "
-                     f"{med('build_us', 'median'):.1f} | {med('solve_us', 'median'):.1f} | **{total:.1f}** "
-                     f"({med('total_us', 'p90'):.0f} / {p99:.0f}) | {p99 / total:.1f} | "
-                     f"{med('machine_floor_us', 'median'):.1f} / {worst('machine_floor_us', 'p99'):.0f} |")
-    head = (f"Median (p90 / p99) microseconds of one update, `{command}`, {len(runs)} runs back to back (the median "
-            f"of their medians and p90s, the worst p99); machine speed {min(speeds):.3f}-{max(speeds):.3f} ns per "
-            "chain step.\n\n")
+    speeds = [r["machine_ns_per_chain_step"] for r in runs + long_runs]
+    lines = ["| case, k (vars / rows) | form | build | solve | total (p90 / p99) | p99 / median | "
+             "machine floor, median / p99 |",
+             "|---|---|---|---|---|---|---|"]
+    for group in (runs, long_runs):
+        if not group:
+            continue
+        for i, c in enumerate(group[0]["cases"]):
+            same = [r["cases"][i] for r in group]
+            med = lambda part, q: sorted(x[part][q] for x in same)[len(same) // 2]  # noqa: E731
+            worst = lambda part, q: max(x[part][q] for x in same)  # noqa: E731
+            total, p99 = med("total_us", "median"), worst("total_us", "p99")
+            form = c.get("structure", "condensed") + (" (auto)" if c.get("auto_choice", True) else "")
+            lines.append(f"| {c['name']}, k={c['horizon']} ({c['variables']} / {c['constraints']}) | {form} | "
+                         f"{med('build_us', 'median'):.1f} | {med('solve_us', 'median'):.1f} | **{total:.1f}** "
+                         f"({med('total_us', 'p90'):.0f} / {p99:.0f}) | {p99 / total:.1f} | "
+                         f"{med('machine_floor_us', 'median'):.1f} / {worst('machine_floor_us', 'p99'):.0f} |")
+    long_text = (f" and `--horizon {BENCH_LONG_HORIZON}` (every case at k = {BENCH_LONG_HORIZON}, the step scaled "
+                 "to keep one cycle)") if long_runs else ""
+    head = (f"Median (p90 / p99) microseconds of one update, `{command}`{long_text}, {len(runs)} runs back to back "
+            f"(the median of their medians and p90s, the worst p99), each case in both QP forms (\"(auto)\": the one "
+            f"`mpc.structure: auto` picks); machine speed {min(speeds):.3f}-{max(speeds):.3f} ns per chain step.\n\n")
     return {"bench": head + "\n".join(lines) + "\n\n" + stamp_text(d)}
 
 
