@@ -80,9 +80,16 @@ grep -q "unknown part(s) nothing" bad.log || fail "no message naming the unknown
 /usr/bin/python3 "$ROOT/tools/results.py" --only bench --bench-repeat 20 --cmpc "$CMPC" --out "$TMP/real" \
   --root "$TMP/root" > bench.log 2>&1 || { fail "--only bench exited $?"; cat bench.log; }
 for c in stand trot bound gallop stand16; do
-  grep -Eq "^\| $c, k=[0-9]+ \([0-9]+ / [0-9]+\) \| [0-9.]+ \|" root/docs/benchmark.md || fail "no bench row for $c"
+  for form in "condensed" "stagewise"; do
+    grep -Eq "^\| $c, k=[0-9]+ \([0-9]+ / [0-9]+\) \| $form( \(auto\))? \| [0-9.]+ \|" root/docs/benchmark.md \
+      || fail "no $form bench row for $c"
+    grep -Eq "^\| $c, k=30 \([0-9]+ / [0-9]+\) \| $form( \(auto\))? \| [0-9.]+ \|" root/docs/benchmark.md \
+      || fail "no k = 30 $form bench row for $c"
+  done
+  [ "$(grep -Ec "^\| $c, k=[0-9]+ .*\(auto\)" root/docs/benchmark.md)" -eq 2 ] \
+    || fail "$c: not one (auto) row per horizon"
 done
-grep -q 'bench --repeat 20`, 3 runs back to back' root/docs/benchmark.md || fail "the bench command is not stated"
+grep -q 'bench --repeat 20` and `--horizon 30`.*3 runs back to back' root/docs/benchmark.md || fail "the bench command is not stated"
 grep -q '| canned_scenario | passed |' root/docs/results.md || fail "--only bench rewrote the suite table"
 
 [ "$failures" -eq 0 ] && echo "results_rewrite.sh: tools/results.py rewrites every block from its inputs and nothing else"

@@ -102,6 +102,41 @@ TEST(LeastDistance, CompressedRowsGiveTheDenseResult) {
 
 // A solver built for compressed rows only (the MPC's) reserves nothing for a dense C: it refuses
 // one, and gives the compressed rows the very result of a solver that accepts both forms.
+// The HessianFactor entry (the one the MPC's stage-wise factor takes) with the dense factor gives
+// the H entry's result bit for bit, on random problems, well and badly conditioned, and on the
+// ill-conditioned and badly scaled files of tests/data/qp (statuses included).
+TEST(LeastDistance, FactorEntryGivesTheDenseEntrysResult) {
+  std::vector<QpProblem> problems;
+  for (const char* name : {"ill_conditioned_hessian.txt", "ill_conditioned_tridiagonal.txt",
+                           "ill_conditioned_scaled_rows.txt", "badly_scaled_rows.txt", "near_dependent_rows.txt"})
+    problems.push_back(read_qp(std::string(CMPC_SOURCE_DIR) + "/tests/data/qp/" + name));
+  std::mt19937 rng(21);
+  for (int i = 0; i < 20; ++i) {
+    const TestQp qp = i < 10 ? test::random_feasible_qp(8 + 4 * i, 12 + 6 * i, rng) : mpc_like_qp(4 + i, 1e-6, rng);
+    problems.push_back(QpProblem{qp.H, qp.g, qp.C, qp.lb, qp.ub, {}});
+  }
+  int optimal = 0;
+  for (const QpProblem& p : problems) {
+    const int n = static_cast<int>(p.H.rows()), m = static_cast<int>(p.C.rows());
+    LeastDistanceSolver solver(n, m);
+    CompressedRows rows(m, std::max(1, m * n));
+    ASSERT_TRUE(rows.assign(p.C));
+    CompressedRowsView view = rows.view();
+    view.cols = n;
+    Eigen::VectorXd U1(n), U2(n), l1(m), l2(m);
+    const QpInfo a = solver.solve(p.H, p.g, view, p.lb, p.ub, U1, l1);
+    DenseCholeskyFactor factor(n);
+    ASSERT_TRUE(factor.factorize(p.H));
+    const QpInfo b = solver.solve(factor, p.g, view, p.lb, p.ub, U2, l2);
+    EXPECT_EQ(a.status, b.status);
+    EXPECT_EQ(a.iterations, b.iterations);
+    EXPECT_EQ(U1, U2);
+    EXPECT_EQ(l1, l2);
+    optimal += a.status == QpStatus::kOptimal;
+  }
+  EXPECT_GE(optimal, 20);
+}
+
 TEST(LeastDistance, CompressedOnlySolverRefusesADenseCAndGivesTheSameResult) {
   std::mt19937 rng(13);
   const TestQp qp = mpc_like_qp(20, 1e-3, rng);
