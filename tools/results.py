@@ -458,14 +458,16 @@ def render_horizons(out):
         checks = "checks hold" if summary["expect"]["passed"] else "a check fails"
         return f"{speed}roll {summary['max_abs_roll_deg']:.0f} deg, {checks}"
 
-    head = ["k (look-ahead)"] + [what for _, what in HORIZON_SCENARIOS] + ["MPC median us (gallop 4 m/s)"]
+    # the MPC's closed-loop solve time from a run that stands at every k (a fallen robot's QPs are not the gait's)
+    head = ["k (look-ahead)"] + [what for _, what in HORIZON_SCENARIOS] + ["MPC median / p99 us (trot kick)"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for k in HORIZONS:
         kd = os.path.join(d, f"k{k}")
         summaries = {name: load_json(os.path.join(kd, name + ".json")) for name, _ in HORIZON_SCENARIOS}
         cells = [scenario_cell(summaries[name]) for name, _ in HORIZON_SCENARIOS]
-        solve = summaries["gallop_30radps"].get("mpc", {}).get("solve_us", {}).get("median")
-        lines.append(f"| {k} ({0.031 * k:.2f} s) | " + " | ".join(cells) + f" | {fmt(solve, '.0f')} |")
+        solve = summaries["trot_kick"].get("mpc", {}).get("solve_us", {})
+        lines.append(f"| {k} ({0.031 * k:.2f} s) | " + " | ".join(cells) +
+                     f" | {fmt(solve.get('median'), '.0f')} / {fmt(solve.get('p99'), '.0f')} |")
     sweep_head = ["k"] + [f"{what} (`cmpc sweep scenarios/{sc}.yaml {' '.join(extra)}`)"
                           for sc, extra, what in HORIZON_SWEEPS.values()]
     sweep_lines = ["| " + " | ".join(sweep_head) + " |", "|" + "---|" * len(sweep_head)]
