@@ -122,6 +122,7 @@ py::dict params_dict(const MpcParams& p) {
   d["horizon"] = p.horizon;
   d["dt_s"] = p.dt_s;
   d["solver"] = std::string(qp_solver_name(p.solver));
+  d["structure"] = std::string(qp_structure_name(p.structure));
   d["qp_max_iterations"] = p.qp_max_iterations;
   d["warm_start"] = p.warm_start;
   return d;
@@ -188,6 +189,7 @@ class PyMpc {
     d["constraints"] = i.constraints;
     d["active_constraints"] = i.active_constraints;
     d["iterations"] = i.iterations;
+    d["stagewise"] = i.stagewise;
     d["build_us"] = i.build_us;
     d["solve_us"] = i.solve_us;
     d["total_us"] = i.total_us;
