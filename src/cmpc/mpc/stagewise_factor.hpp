@@ -25,8 +25,9 @@
 // ~10 nonzeros off the identity (CondenseWorkspace::transition_*).
 // The gravity state (the 13th) is constant and B_i has no row for it, so with x_0 = 0 it stays
 // zero: H involves the first 12 states only, and every block here is 12 x 12 or 12 x 3f (the
-// entries of A - I in the gravity column drop out). Per step: about 12 (12 + 6) 3f + 12 (3f)^2
-// multiply-adds for (R1)-(R3); 12 (6f + 2) for a sweep.
+// entries of A - I in the gravity column drop out). Per step with f stance feet: about
+// 2 (12 x 12 x 3f) + 1.5 (12 (3f)^2) multiply-adds for (R1)-(R3) (Y, P - Z Z'; D, Z) and
+// 2 (12 x 3f) + (3f)^2 / 2 + ~10 for a sweep.
 #include <Eigen/Core>
 #include <array>
 
