@@ -54,8 +54,8 @@ docs: build
 
 # Every published figure re-run and rewritten in docs/results.md, README.md and the docs pages
 # (tools/results.py; about an hour on a quiet 2-core machine, not part of `make test`).
-# RESULTS_ONLY=suite,bench runs some of the parts: suite, top_speed, estimator, sweeps, bench.
-RESULTS_ONLY ?= suite,top_speed,estimator,sweeps,bench
+# RESULTS_ONLY=suite,bench runs some of the parts: suite, top_speed, estimator, sweeps, bench, horizons, robots.
+RESULTS_ONLY ?= suite,top_speed,estimator,sweeps,bench,horizons,robots
 results: build
 	/usr/bin/python3 tools/results.py --cmpc $(BUILD_DIR)/cmpc --only $(RESULTS_ONLY)
 
