@@ -109,6 +109,8 @@ py::dict telemetry_dict(const ControllerTelemetry& t) {
   d["guard_vy_mps"] = t.guard_vy_mps;
   d["guard_yaw_rate_radps"] = t.guard_yaw_rate_radps;
   d["capture_margin_m"] = t.capture_margin_m;
+  d["friction_mu"] = t.friction_mu;
+  d["friction_slips"] = t.friction_slips;
   d["standing_up"] = t.standing_up;
   d["safe_mode"] = t.safe_mode;
   const SafetyCounters& s = t.safety;
@@ -117,6 +119,8 @@ py::dict telemetry_dict(const ControllerTelemetry& t) {
   safety["out_of_range_ticks"] = s.out_of_range_ticks;
   safety["imu_lost_ticks"] = s.imu_lost_ticks;
   safety["held_ticks"] = s.held_ticks;
+  safety["rejected_ticks"] = s.rejected_ticks;
+  safety["stale_ticks"] = s.stale_ticks;
   safety["torque_nonfinite"] = s.torque_nonfinite;
   safety["torque_clamped"] = s.torque_clamped;
   safety["safe_mode_reason"] = s.safe_mode_reason;

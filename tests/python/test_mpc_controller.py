@@ -94,6 +94,8 @@ def test_controller_alone_matches_the_session(root):
         assert np.array_equal(t["f_world_N"], k["f_world_N"])
         assert np.array_equal(t["estimate"]["p_world_m"], k["estimate"]["p_world_m"])
         assert t["gait"] == k["gait"] and t["standing_up"] == k["standing_up"]
+        assert t["friction_mu"] == pytest.approx(0.6) and t["friction_slips"] == 0  # no slip at 1 m/s on 0.8
+        assert t["safety"]["rejected_ticks"] == 0 and t["safety"]["stale_ticks"] == 0
         compared += 1
     assert k["gait"] == "trot" and compared == 2500
 
