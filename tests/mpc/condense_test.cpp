@@ -4,18 +4,12 @@
 
 #include "cmpc/mpc/condense.hpp"
 #include "cmpc/mpc/discretize.hpp"
-#include "support/production_config.hpp"
+#include "support/mpc_problem.hpp"
 
 namespace cmpc {
 namespace {
 
-struct Fixture {
-  MpcParams params = test::production_config().mpc;
-  HorizonModel model;
-  ContactTable contacts{};
-  StateVec x0;
-  std::array<StateVec, kMaxHorizon> x_ref{};
-};
+using Fixture = test::MpcProblem;
 
 Fixture random_fixture(int k, unsigned seed) {
   std::mt19937 rng(seed);

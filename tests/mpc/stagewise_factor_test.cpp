@@ -10,18 +10,12 @@
 #include "cmpc/mpc/condense.hpp"
 #include "cmpc/mpc/discretize.hpp"
 #include "cmpc/mpc/stagewise_factor.hpp"
-#include "support/production_config.hpp"
+#include "support/mpc_problem.hpp"
 
 namespace cmpc {
 namespace {
 
-struct Problem {
-  MpcParams params = test::production_config().mpc;
-  HorizonModel model;
-  ContactTable contacts{};
-  StateVec x0;
-  std::array<StateVec, kMaxHorizon> x_ref{};
-};
+using Problem = test::MpcProblem;
 
 // Random feet, a per-step yaw (B_d varies), a random stance pattern: each foot in stance with
 // probability `stance`, so some steps have 1-3 feet and some none.
