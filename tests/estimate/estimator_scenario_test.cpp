@@ -3,7 +3,10 @@
 // the configured noise) not breaking the run.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "cmpc/scenario/runner.hpp"
+#include "cmpc/scenario/session.hpp"
 #include "cmpc/config/scenario_file.hpp"
 
 namespace cmpc::scenario {
@@ -49,6 +52,35 @@ TEST(EstimatorScenario, SlopeHeightFollowsTheRamp) {
   EXPECT_TRUE(r.passed);
   EXPECT_LT(r.estimator.height_rms_error_m.value(), 0.05);
   EXPECT_LT(r.estimator.velocity_rms_error_mps.value(), 0.05);
+}
+
+// The felt friction (estimate/friction_estimate.hpp) in closed loop: the Mini Cheetah pushed
+// sideways on friction 0.4. Its feet slide, the MPC's mu comes down and the trot holds; with mu
+// fixed at 0.6 the same run falls (the scenario's comment: 20/20 and 10/20 noise seeds).
+TEST(EstimatorScenario, FeltFrictionHoldsAPushOnALowFrictionFloor) {
+  const std::string path = std::string(CMPC_SOURCE_DIR) + "/scenarios/mini_cheetah/trot_push_low_friction.yaml";
+  auto run = [&](const std::vector<std::string>& sets, double* min_mu, long* slips) {
+    RunOptions o;
+    o.record_log = false;
+    o.on_tick = [&](Session& session) {
+      const ControllerTelemetry& t = session.last_tick().telemetry;
+      *min_mu = std::min(*min_mu, t.friction_mu);
+      *slips = t.friction_slips;
+    };
+    return run_scenario(load_scenario(path, sets), o).metrics;
+  };
+  double min_mu = 1.0;
+  long slips = 0;
+  const RunMetrics felt = run({}, &min_mu, &slips);
+  EXPECT_TRUE(felt.passed);
+  EXPECT_GT(slips, 0);
+  EXPECT_LT(min_mu, 0.5);
+  double fixed_mu = 1.0;
+  long fixed_slips = 0;
+  const RunMetrics fixed = run({"controller_overrides.friction.enabled=false"}, &fixed_mu, &fixed_slips);
+  EXPECT_DOUBLE_EQ(fixed_mu, 0.6);
+  EXPECT_EQ(fixed_slips, 0);
+  EXPECT_TRUE(fixed.fell);
 }
 
 }  // namespace
