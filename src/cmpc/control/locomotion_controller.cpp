@@ -11,6 +11,7 @@
 #include "cmpc/control/swing_trajectory.hpp"
 #include "cmpc/math/rotation.hpp"
 #include "cmpc/plan/mpc_problem.hpp"
+#include "cmpc/plan/reference.hpp"
 #include "cmpc/math/units.hpp"
 
 namespace cmpc {
@@ -85,16 +86,11 @@ void LocomotionController::update_leg_models(const SensorReadings& s, const Body
     compute_leg_dynamics(robot_, leg, leg_vec(s.q_rad, leg), l.dq_radps, g_body, l.dyn);
     const Vec3 r_world_m = state.R_body_to_world * l.dyn.p_foot_body_m;
     l.p_foot_world_m = state.p_world_m + r_world_m;
-    // the contact point's velocity: the foot centre's minus the rolling of the foot (a sphere of
-    // foot_radius_m turning with the shank, whose rate is the trunk's plus ab/ad about body x plus
-    // hip and knee about the ab/ad-rotated -y), as in the estimator's leg measurement
-    const Vec3 q = leg_vec(s.q_rad, leg);
-    const Vec3 w_shank_world = state.omega_world_radps +
-                               state.R_body_to_world * (Vec3::UnitX() * l.dq_radps[kAbad] +
-                                                        rot_x(q[kAbad]) * Vec3(-Vec3::UnitY()) *
-                                                            (l.dq_radps[kHip] + l.dq_radps[kKnee]));
-    const Vec3 v_centre_world = state.v_world_mps + state.omega_world_radps.cross(r_world_m) +
-                                state.R_body_to_world * l.dyn.v_foot_body_mps;
+    // the ground contact point's velocity: the foot centre's minus the foot sphere's rolling
+    const Mat3& R = state.R_body_to_world;
+    const Vec3 w_shank_world =
+        R * shank_angular_velocity_body(R.transpose() * state.omega_world_radps, leg_vec(s.q_rad, leg), l.dq_radps);
+    const Vec3 v_centre_world = state.v_world_mps + state.omega_world_radps.cross(r_world_m) + R * l.dyn.v_foot_body_mps;
     l.v_foot_world_mps = v_centre_world - w_shank_world.cross(Vec3(0.0, 0.0, robot_.foot_radius_m));
     l.observer.update(l.dyn, leg_vec(s.dq_radps, leg), l.tau_prev_Nm, state.R_body_to_world, tick_s_);
   }
@@ -167,10 +163,10 @@ void LocomotionController::update_ground_plane(double dt) {
 void LocomotionController::guard(const OperatorCommand& raw) {
   GuardInput in;
   in.running = scheduler_.current();
-  const double yaw = state_.rpy_rad.z(), c = std::cos(yaw), s = std::sin(yaw);
   const Vec3& v = state_.v_world_mps;
-  in.vx_mps = c * v.x() + s * v.y();  // heading frame
-  in.vy_mps = -s * v.x() + c * v.y();
+  const Vec3 v_heading = world_to_heading(v, state_.rpy_rad.z());
+  in.vx_mps = v_heading.x();
+  in.vy_mps = v_heading.y();
   in.yaw_rate_radps = state_.omega_world_radps.z();
   capture_margin_m_ = 0.0;
   if (in.running == GaitId::kStand) {
@@ -341,7 +337,6 @@ void LocomotionController::tick(const SensorReadings& sensors, const BodyState* 
   for (int leg = 0; leg < kNumLegs; ++leg)
     contacts[leg] = {legs_[leg].contact && legs_[leg].force_missing_s <= 0.0, scheduler_.leg(leg).stance, scheduler_.leg(leg).time_left_s};
   state_ = ground_truth ? *ground_truth : estimator_.update(sensors, contacts, tick_s_);
-  using_ground_truth_ = ground_truth != nullptr;
   update_leg_models(sensors, state_);
   if (!locomotion_) {
     startup_->tick(sensors, ground_truth, command, torques, telemetry);

@@ -102,7 +102,6 @@ class LocomotionController final : public Controller {
   bool mpc_ran_ = false;
   bool replan_pending_ = false;  ///< a foot touched down or lifted off since the last update
   BodyState state_;
-  bool using_ground_truth_ = false;  ///< this tick's state is the simulator's, not the estimator's
   static constexpr double kNever_s = 1e9;  ///< time since an update that never ran: one is due
 };
 

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "cmpc/math/units.hpp"
+#include "cmpc/plan/command_filter.hpp"  // approach
 
 namespace cmpc {
 
@@ -13,10 +14,6 @@ namespace {
 // Times that are sums of ticks are compared with this slack (rounding of the sums).
 constexpr double kTimeTolerance_s = 1e-9;
 constexpr double kMinHeight_m = 1e-3;
-
-double approach(double value, double target, double max_step) {
-  return value + std::clamp(target - value, -max_step, max_step);
-}
 
 /// The low-passed speeds are within gait g's entry speeds.
 bool within_entry(const GaitParams& g, const GuardState& s) {

@@ -61,8 +61,7 @@ void StateEstimator::leg_measurements(const SensorReadings& s, const EstimatorCo
     }
     const Vec3 p_b = foot_position_body(robot_, leg, q);
     const Mat3 J = foot_jacobian_body(robot_, leg, q);
-    // shank angular velocity: trunk + ab/ad about body x + hip and knee about the ab/ad-rotated -y
-    const Vec3 w_shank_b = w_b + Vec3::UnitX() * dq[kAbad] + rot_x(q[kAbad]) * Vec3(-Vec3::UnitY()) * (dq[kHip] + dq[kKnee]);
+    const Vec3 w_shank_b = shank_angular_velocity_body(w_b, q, dq);
     const Vec3 u_roll = (R * w_shank_b).cross(r_up_world);
     m.p_foot_rel_world_m = R * p_b;
     m.v_trunk_world_mps = -R * (J * dq + w_b.cross(p_b)) + u_roll;

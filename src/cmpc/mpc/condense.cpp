@@ -191,19 +191,13 @@ void force_constraints(const MpcParams& params, double mu, CondensedQp& qp) {
   qp.num_constraints = m;
 }
 
-void condense(const MpcParams& params, double mu, const HorizonModel& model, const ContactTable& contacts,
+void condense(const MpcParams& params, const HorizonModel& model, const ContactTable& contacts,
               const StateVec& x0, const std::array<StateVec, kMaxHorizon>& x_ref, CondenseWorkspace& ws,
               CondensedQp& qp) {
   condense_layout(contacts, model.horizon, qp.layout);
   condense_hessian(params, model, ws, qp);
   condense_gradient(params, model, x0, x_ref, ws, qp);
-  force_constraints(params, mu, qp);
-}
-
-void condense(const MpcParams& params, const HorizonModel& model, const ContactTable& contacts,
-              const StateVec& x0, const std::array<StateVec, kMaxHorizon>& x_ref, CondenseWorkspace& ws,
-              CondensedQp& qp) {
-  condense(params, params.mu, model, contacts, x0, x_ref, ws, qp);
+  force_constraints(params, params.mu, qp);
 }
 
 void predict_states(const HorizonModel& model, const VariableLayout& layout, const StateVec& x0,

@@ -85,11 +85,8 @@ void condense_gradient(const MpcParams& params, const HorizonModel& model, const
 /// coefficient mu of this update (params.mu, or the controller's estimate of the ground's).
 void force_constraints(const MpcParams& params, double mu, CondensedQp& qp);
 
-/// All of the above: the whole QP for one MPC update, with friction mu.
-void condense(const MpcParams& params, double mu, const HorizonModel& model, const ContactTable& contacts,
-              const StateVec& x0, const std::array<StateVec, kMaxHorizon>& x_ref, CondenseWorkspace& ws,
-              CondensedQp& qp);
-/// The same with params.mu.
+/// All of the above: the whole condensed QP of one MPC update, with friction params.mu
+/// (ConvexMpc::update runs the stages itself: the stage-wise form, the update's friction).
 void condense(const MpcParams& params, const HorizonModel& model, const ContactTable& contacts,
               const StateVec& x0, const std::array<StateVec, kMaxHorizon>& x_ref, CondenseWorkspace& ws,
               CondensedQp& qp);

@@ -7,6 +7,22 @@
 
 namespace cmpc {
 
+namespace {
+
+/// The value of `all` whose name_of is `name` into *out (unchanged, false, for any other name).
+template <class E, std::size_t N>
+bool parse_name(std::string_view name, const E (&all)[N], const char* (*name_of)(E), E* out) {
+  for (E e : all) {
+    if (name == name_of(e)) {
+      *out = e;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 const char* qp_solver_name(QpSolverKind kind) {
   switch (kind) {
     case QpSolverKind::kLeastDistance: return "least_distance";
@@ -17,13 +33,9 @@ const char* qp_solver_name(QpSolverKind kind) {
 }
 
 bool parse_qp_solver_name(std::string_view name, QpSolverKind* kind) {
-  for (QpSolverKind k : {QpSolverKind::kLeastDistance, QpSolverKind::kDualActiveSet, QpSolverKind::kInteriorPoint}) {
-    if (name == qp_solver_name(k)) {
-      *kind = k;
-      return true;
-    }
-  }
-  return false;
+  constexpr QpSolverKind kAll[] = {QpSolverKind::kLeastDistance, QpSolverKind::kDualActiveSet,
+                                   QpSolverKind::kInteriorPoint};
+  return parse_name(name, kAll, qp_solver_name, kind);
 }
 
 const char* qp_structure_name(QpStructure structure) {
@@ -36,13 +48,8 @@ const char* qp_structure_name(QpStructure structure) {
 }
 
 bool parse_qp_structure_name(std::string_view name, QpStructure* structure) {
-  for (QpStructure s : {QpStructure::kCondensed, QpStructure::kStagewise, QpStructure::kAuto}) {
-    if (name == qp_structure_name(s)) {
-      *structure = s;
-      return true;
-    }
-  }
-  return false;
+  constexpr QpStructure kAll[] = {QpStructure::kCondensed, QpStructure::kStagewise, QpStructure::kAuto};
+  return parse_name(name, kAll, qp_structure_name, structure);
 }
 
 bool use_stagewise(const MpcParams& params, int num_variables) {

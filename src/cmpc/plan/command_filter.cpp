@@ -6,13 +6,9 @@
 
 namespace cmpc {
 
-namespace {
-
 double approach(double value, double target, double max_step) {
   return value + std::clamp(target - value, -max_step, max_step);
 }
-
-}  // namespace
 
 void filter_command(const CommandFilterParams& params, const OperatorCommand& raw, const BodyState& body,
                     double dt_s, CommandFilterState& state) {

@@ -26,6 +26,9 @@ struct CommandFilterParams {
   double max_position_error_m = 0.1;      ///< the x-y target stays this close to the body
 };
 
+/// approach(x, t, d) = x + clamp(t - x, -d, d): x moved towards t by at most d (d >= 0).
+double approach(double value, double target, double max_step);
+
 /// The filter's state over time.
 struct CommandFilterState {
   OperatorCommand command;                                    ///< the rate-limited command

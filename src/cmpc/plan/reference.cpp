@@ -9,6 +9,11 @@ Vec3 heading_to_world(const Vec3& v, double yaw) {
   return Vec3(c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z());
 }
 
+Vec3 world_to_heading(const Vec3& v, double yaw) {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  return Vec3(c * v.x() + s * v.y(), -s * v.x() + c * v.y(), v.z());
+}
+
 void reference_trajectory(const BodyState& now, const BodyMotionCommand& cmd, int horizon, double dt_s,
                           double gravity_mps2, std::array<StateVec, kMaxHorizon>& x_ref) {
   double yaw = now.rpy_rad.z();

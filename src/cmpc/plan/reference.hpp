@@ -28,5 +28,7 @@ void reference_trajectory(const BodyState& now, const BodyMotionCommand& cmd, in
 
 /// World-frame velocity of the reference at yaw `yaw_rad`.
 Vec3 heading_to_world(const Vec3& v_heading, double yaw_rad);
+/// Its inverse: a world-frame vector in the heading (yaw-only) frame at yaw `yaw_rad`.
+Vec3 world_to_heading(const Vec3& v_world, double yaw_rad);
 
 }  // namespace cmpc

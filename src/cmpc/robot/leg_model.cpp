@@ -114,6 +114,10 @@ Vec3 foot_position_body(const RobotModel& model, int leg, const Vec3& q_rad) {
   return g.foot;
 }
 
+Vec3 shank_angular_velocity_body(const Vec3& w_b, const Vec3& q, const Vec3& dq) {
+  return w_b + Vec3::UnitX() * dq[kAbad] + rot_x(q[kAbad]) * Vec3(-Vec3::UnitY()) * (dq[kHip] + dq[kKnee]);
+}
+
 Mat3 foot_jacobian_body(const RobotModel& model, int leg, const Vec3& q_rad) {
   ChainGeometry g;
   chain_geometry(model, leg, q_rad, g);

@@ -15,6 +15,11 @@ Vec3 foot_position_body(const RobotModel& model, int leg, const Vec3& q_rad);
 /// axis_k x (p_foot - p_joint_k).
 Mat3 foot_jacobian_body(const RobotModel& model, int leg, const Vec3& q_rad);
 
+/// The shank's angular velocity (body frame): the trunk's plus ab/ad about body x plus hip and
+/// knee about the ab/ad-rotated -y axis. The foot sphere turns with it, so its ground contact point
+/// moves at the foot centre's velocity minus omega_shank x (foot_radius e_z) (world frame).
+Vec3 shank_angular_velocity_body(const Vec3& omega_trunk_body_radps, const Vec3& q_rad, const Vec3& dq_radps);
+
 /// Everything eqs. (1)-(3) need for one leg, body frame, trunk fixed.
 struct LegDynamics {
   Vec3 p_foot_body_m = Vec3::Zero();    ///< foot centre
