@@ -9,6 +9,7 @@
 # body -y (positive swings the foot forward). Nominal stance: hip < 0, knee > 0 (knee behind the
 # hip, "knee backward").
 name: cheetah3
+envelope: envelopes/cheetah3.yaml       # the measured operating envelope (tools/envelope.py)
 gravity_mps2: 9.81
 
 trunk:

@@ -24,6 +24,10 @@ using R = RobotModel;
 const config::FieldTable<R> kTop = {
     {"name", &R::name, "", {}, "robot name"},
     {"gravity_mps2", &R::gravity_mps2, "m/s^2", closed(0, 30), "gravity magnitude"},
+    {"envelope", &R::envelope_file, "", {},
+     "the operating envelope measured for this robot (tools/envelope.py), relative to this file: the transition "
+     "guard clamps every command to it; absent: no clamp",
+     kOptional},
 };
 const config::FieldTable<R> kTrunk = {
     {"mass_kg", &R::trunk_mass_kg, "kg", closed(0.5, 500), "trunk mass"},
@@ -263,6 +267,10 @@ RobotModel load_robot_model_checked(const std::string& yaml_path) {
   RobotModel r;
   r.source_path = yaml_path;
   config::read_fields(root, kTop, r);
+  if (!r.envelope_file.empty() && r.envelope_file.front() != '/') {
+    const std::size_t slash = yaml_path.find_last_of('/');
+    if (slash != std::string::npos) r.envelope_file = yaml_path.substr(0, slash + 1) + r.envelope_file;
+  }
   read_section(root.map("trunk"), kTrunk, r);
   read_leg(root.map("leg"), r);
   read_joints(root.map("joints"), r);

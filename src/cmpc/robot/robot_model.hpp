@@ -70,6 +70,9 @@ struct SimulationParams {
 struct RobotModel {
   std::string name;
   std::string source_path;          ///< the yaml it came from
+  /// The file's `envelope:` (control/envelope.hpp), resolved against the robot file's folder;
+  /// empty: none.
+  std::string envelope_file;
   double gravity_mps2 = 9.81;
 
   // trunk
