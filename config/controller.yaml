@@ -160,6 +160,8 @@ transitions:
   settle_time_s: 0.5                # stand is entered after the speeds have been within its entry speeds this long
   push_recovery: true               # a standing robot whose capture point leaves the support polygon steps
   capture_margin_m: 0.05            # ... the polygon of the four feet shrunk by this
+  envelope_clamp: true              # commands stay inside the robot's measured envelope (robots/envelopes/); off to measure one
+  envelope_follows_friction: true   # its speed limits shrink with the felt friction: x min(1, mu_felt / mpc.mu)
 
 # Injected faults, for tests and demonstrations (LocomotionController::inject_infeasible_qps).
 faults:

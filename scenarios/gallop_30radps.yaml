@@ -7,6 +7,8 @@ estimator: kalman
 initial: lying
 robot_overrides:
   joint_velocity_limit_radps: 30
+controller_overrides:                  # the envelope (robots/envelopes/cheetah3.yaml) was measured with the
+  transitions.envelope_clamp: false    # robot file's 21 rad/s legs; these are faster
 commands:
   - {t_s: 0.0, gait: stand}
   - {t_s: 2.0, gait: gallop}

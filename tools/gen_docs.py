@@ -67,6 +67,7 @@ SOURCES = [
 IDENTIFIED = "identified multibody model (MIT Cheetah-Software, Wensing et al.)"
 ROBOT_SOURCES = [
     ("name", "-"),
+    ("envelope", "measured: tools/envelope.py (20 noise seeds, docs/results.md \"Operating envelope\")"),
     ("gravity_mps2", "standard gravity"),
     ("leg.links.abad.inertia_kgm2", IDENTIFIED + "; Ixx raised from 0.00013 to 0.00014 for MuJoCo's inertia check"),
     ("leg.rotor.inertia_transverse_kgm2", "chosen here (the source gives the spin axis only)"),

@@ -47,6 +47,7 @@ OperatorCommand command(GaitId gait, double vx = 0.0, double vy = 0.0, double ya
 struct Loop {
   TransitionParams params;
   GaitTable table = gaits();
+  Envelope envelope;  // none: nothing clamped
   GuardState state = settled_guard_state(params);
   GuardInput in;
   GuardOutput out;
@@ -55,7 +56,7 @@ struct Loop {
   bool body_follows = true;
 
   void tick(const OperatorCommand& raw) {
-    guard_command(params, table, in, raw, kDt, state, out);
+    guard_command(params, table, envelope, in, raw, kDt, state, out);
     in.followed_vx_mps = out.command.vx_mps;
     in.followed_vy_mps = out.command.vy_mps;
     in.followed_yaw_rate_radps = out.command.yaw_rate_radps;

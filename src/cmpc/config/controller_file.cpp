@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "cmpc/config/envelope_file.hpp"
 #include "cmpc/config/reader.hpp"
 #include "cmpc/control/gait_scaling.hpp"
 #include "cmpc/control/mpc_model.hpp"
@@ -327,6 +328,11 @@ const FieldTable<TransitionParams>& transition_fields() {
        "a standing robot whose capture point leaves the support polygon steps (the stepping gait)"},
       {"capture_margin_m", &P::capture_margin_m, "m", closed(-0.5, 0.5),
        "the support polygon of the push test is shrunk by this"},
+      {"envelope_clamp", &P::envelope_clamp, "", {},
+       "commands stay inside the robot's operating envelope (its robot file's `envelope:`): a gait it does not list is "
+       "refused, heights and speeds are clamped (off: to measure one)"},
+      {"envelope_follows_friction", &P::envelope_follows_friction, "", {},
+       "the envelope's speed limits shrink with the felt friction: x min(1, mu_felt / mpc.mu)"},
   };
   return t;
 }
@@ -582,6 +588,7 @@ ControllerConfig load_controller_config(const std::string& config_dir, const Rob
   }
   resolve_mpc_model(robot, c);
   scale_gait_timing(robot, c);
+  if (!robot.envelope_file.empty()) c.envelope = load_envelope(robot.envelope_file, robot.name);
   for (const GaitParams& g : c.gaits)
     if (g.mpc_dt_s() < 0.01 || g.mpc_dt_s() > 0.1)
       throw YamlError(robot.source_path, "nominal_stance.body_height_m",

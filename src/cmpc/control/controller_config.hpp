@@ -9,6 +9,7 @@
 #include "cmpc/control/safety.hpp"
 #include "cmpc/control/standup.hpp"
 #include "cmpc/control/swing_trajectory.hpp"
+#include "cmpc/control/envelope.hpp"
 #include "cmpc/control/transition_guard.hpp"
 #include "cmpc/estimate/estimator_params.hpp"
 #include "cmpc/estimate/friction_estimate.hpp"
@@ -101,6 +102,7 @@ struct ControllerConfig {
   TransitionParams transitions;  ///< `transitions:` the transition guard (control/transition_guard.hpp)
   FaultInjection faults;      ///< `faults:`
   GaitTable gaits;            ///< config/gaits.yaml
+  Envelope envelope;          ///< the robot's operating envelope (its file's `envelope:`; absent: empty)
 };
 
 /// The MPC's horizon for a gait: mpc.horizon_steps when set (> 0), else the gait's own

@@ -179,7 +179,8 @@ void LocomotionController::guard(const OperatorCommand& raw) {
   in.followed_vx_mps = filter_.command.vx_mps;
   in.followed_vy_mps = filter_.command.vy_mps;
   in.followed_yaw_rate_radps = filter_.command.yaw_rate_radps;
-  guard_command(config_.transitions, config_.gaits, in, raw, tick_s_, guard_, guard_out_);
+  in.speed_scale = config_.transitions.envelope_follows_friction ? std::min(1.0, friction_.mu / config_.mpc.mu) : 1.0;
+  guard_command(config_.transitions, config_.gaits, config_.envelope, in, raw, tick_s_, guard_, guard_out_);
 }
 
 BodyMotionCommand LocomotionController::motion_command() const {

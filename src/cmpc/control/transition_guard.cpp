@@ -29,8 +29,31 @@ GuardState settled_guard_state(const TransitionParams& params) {
   return s;
 }
 
-void guard_command(const TransitionParams& p, const GaitTable& gaits, const GuardInput& in, const OperatorCommand& raw,
-                   double dt_s, GuardState& s, GuardOutput& out) {
+OperatorCommand envelope_command(const TransitionParams& p, const Envelope& envelope, GaitId running,
+                                 double speed_scale, const OperatorCommand& raw, std::uint32_t& flags) {
+  if (!p.envelope_clamp || !envelope.present()) return raw;
+  OperatorCommand c = raw;
+  if (!envelope.of(c.gait).listed) {
+    flags |= kGuardRefused;
+    c.gait = running;
+  }
+  OperatorCommand clamped;
+  if (c.gait == GaitId::kStand) {  // its velocities step in the stepping gait (rule 1)
+    clamped = clamp_to_envelope(envelope.of(p.stepping_gait), speed_scale, c);
+    clamped.body_height_m = clamp_to_envelope(envelope.of(GaitId::kStand), 1.0, c).body_height_m;
+  } else {
+    clamped = clamp_to_envelope(envelope.of(c.gait), speed_scale, c);
+  }
+  if (clamped.vx_mps != c.vx_mps || clamped.vy_mps != c.vy_mps || clamped.yaw_rate_radps != c.yaw_rate_radps ||
+      clamped.body_height_m != c.body_height_m)
+    flags |= kGuardEnvelope;
+  return clamped;
+}
+
+void guard_command(const TransitionParams& p, const GaitTable& gaits, const Envelope& envelope, const GuardInput& in,
+                   const OperatorCommand& operator_command, double dt_s, GuardState& s, GuardOutput& out) {
+  std::uint32_t envelope_flags = 0;
+  const OperatorCommand raw = envelope_command(p, envelope, in.running, in.speed_scale, operator_command, envelope_flags);
   const double a = dt_s / (p.speed_filter_time_s + dt_s);
   s.vx_f_mps += a * (in.vx_mps - s.vx_f_mps);
   s.vy_f_mps += a * (in.vy_mps - s.vy_f_mps);
@@ -43,7 +66,7 @@ void guard_command(const TransitionParams& p, const GaitTable& gaits, const Guar
   OperatorCommand cmd = raw;
   if (raw.gait == GaitId::kStand && !moving) cmd.vx_mps = cmd.vy_mps = cmd.yaw_rate_radps = 0.0;
   out.command = cmd;
-  out.flags = 0;
+  out.flags = envelope_flags;
   const bool push = p.push_recovery && in.running == GaitId::kStand && in.capture_margin_m < 0.0;
   if (moving || push) s.still_s = 0.0;
   const bool settled = s.still_s >= p.settle_time_s - kTimeTolerance_s;

@@ -26,7 +26,17 @@
 //    at once (no entry rule: standing still is the danger) with a zero velocity command, its
 //    footholds (eq. 33's velocity feedback) catch the body, and stand returns as in rule 2.
 //
-// The rules are data: per gait the entry speeds (config/gaits.yaml), the rest the
+// 0. Before the rules, the command is kept inside the robot's operating envelope (envelope.hpp,
+//    robots/envelopes/<robot>.yaml) when transitions.envelope_clamp is on and the robot has one:
+//    a gait the envelope does not list is refused (the running gait goes on, kGuardRefused); the
+//    body height is clamped to the commanded gait's range and the velocities scaled onto its
+//    ellipsoid (kGuardEnvelope when that changed the command). A `stand` command's velocities
+//    (rule 1 steps with them) are bounded by the stepping gait's envelope, its height by stand's.
+//    With transitions.envelope_follows_friction the speed limits shrink with the felt friction:
+//    s = min(1, mu_felt / mpc.mu) (estimate/friction_estimate.hpp), so a robot that slips on a
+//    slippery floor slows down.
+//
+// The rules are data: per gait the entry speeds (config/gaits.yaml), the envelope, the rest the
 // `transitions:` section of config/controller.yaml (TransitionParams). The same for `cmpc run`,
 // `cmpc view` and the gamepad: they all send raw commands to the controller.
 // Pure functions over (params, state): allocation free, no exceptions.
@@ -34,6 +44,7 @@
 #include <cstdint>
 
 #include "cmpc/common/operator_command.hpp"
+#include "cmpc/control/envelope.hpp"
 #include "cmpc/gait/gait_schedule.hpp"
 #include "cmpc/math/types.hpp"
 
@@ -51,6 +62,8 @@ struct TransitionParams {
   double settle_time_s = 0.5;            ///< stand is entered after this long within its entry speeds
   bool push_recovery = true;             ///< rule 3 on or off
   double capture_margin_m = 0.05;        ///< the support polygon is shrunk by this for rule 3
+  bool envelope_clamp = true;            ///< rule 0: commands stay inside the robot's envelope
+  bool envelope_follows_friction = true; ///< ... whose speed limits shrink with the felt friction
 };
 
 /// What the guard did this tick (bits of GuardOutput::flags, the log's `guard_flags`).
@@ -59,7 +72,9 @@ enum GuardFlag : std::uint32_t {
   kGuardPushRecovery = 1u << 1,  ///< the capture point left the support polygon: stepping (rule 3)
   kGuardDeferred = 1u << 2,      ///< a switch waits for the speed: the command is ramped down (rule 2)
   kGuardSwitchPending = 1u << 3, ///< the switch is requested, the command held in the entry speeds
-  kGuardClamped = 1u << 4,       ///< the velocity command differs from the raw one
+  kGuardClamped = 1u << 4,       ///< rules 1, 2: the velocity command differs from the raw one (inside the envelope)
+  kGuardRefused = 1u << 5,       ///< the commanded gait is not in the envelope: the running one goes on (rule 0)
+  kGuardEnvelope = 1u << 6,      ///< the command was outside the envelope and was clamped to it (rule 0)
 };
 
 /// The measured motion the guard compares (the controller's estimate).
@@ -73,6 +88,8 @@ struct GuardInput {
   double followed_vx_mps = 0.0;     ///< the velocity command being followed (the command filter's)
   double followed_vy_mps = 0.0;
   double followed_yaw_rate_radps = 0.0;
+  /// Rule 0's speed scale s in (0, 1]: min(1, mu_felt / mpc.mu), or 1 (envelope_follows_friction off).
+  double speed_scale = 1.0;
 };
 
 /// The guard's state over time.
@@ -95,8 +112,13 @@ struct GuardOutput {
 GuardState settled_guard_state(const TransitionParams& params);
 
 /// One tick of dt_s (header comment): updates `state`, writes `out`.
-void guard_command(const TransitionParams& params, const GaitTable& gaits, const GuardInput& in,
-                   const OperatorCommand& raw, double dt_s, GuardState& state, GuardOutput& out);
+void guard_command(const TransitionParams& params, const GaitTable& gaits, const Envelope& envelope,
+                   const GuardInput& in, const OperatorCommand& raw, double dt_s, GuardState& state, GuardOutput& out);
+
+/// Rule 0 alone: `raw` inside the envelope (a copy when the envelope is absent or the clamp off),
+/// with kGuardRefused / kGuardEnvelope added to `flags`.
+OperatorCommand envelope_command(const TransitionParams& params, const Envelope& envelope, GaitId running,
+                                 double speed_scale, const OperatorCommand& raw, std::uint32_t& flags);
 
 /// Rule 3's test: the signed distance (m, > 0 inside) of the capture point
 /// x_cp = p_xy + v_xy / sqrt(g / h) to the polygon of the four feet (x-y, in the leg order FR, FL,

@@ -1,0 +1,156 @@
+// The operating envelope (src/cmpc/control/envelope.hpp) and the transition guard's rule 0: the
+// ellipsoid clamp against its definition, the friction scale, the height range, a gait the
+// envelope does not list refused, a stand command's velocities bounded by the stepping gait's.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cmpc/control/envelope.hpp"
+#include "cmpc/control/transition_guard.hpp"
+#include "cmpc/math/units.hpp"
+
+namespace cmpc {
+namespace {
+
+GaitEnvelope trot_envelope() {
+  GaitEnvelope e;
+  e.listed = true;
+  e.vx_min_mps = -1.0;
+  e.vx_max_mps = 2.5;
+  e.vy_max_mps = 1.0;
+  e.yaw_rate_max_dps = 240.0;
+  e.body_height_min_m = 0.40;
+  e.body_height_max_m = 0.50;
+  return e;
+}
+
+OperatorCommand command(GaitId gait, double vx, double vy, double yaw_rate_dps, double height_m = 0.45) {
+  OperatorCommand c;
+  c.gait = gait;
+  c.vx_mps = vx;
+  c.vy_mps = vy;
+  c.yaw_rate_radps = yaw_rate_dps * kDegToRad;
+  c.body_height_m = height_m;
+  return c;
+}
+
+double ellipsoid_norm(const GaitEnvelope& e, double s, const OperatorCommand& c) {
+  const double ax = c.vx_mps >= 0 ? e.vx_max_mps : -e.vx_min_mps;
+  return std::hypot(c.vx_mps / (s * ax), c.vy_mps / (s * e.vy_max_mps),
+                    c.yaw_rate_radps / (s * e.yaw_rate_max_dps * kDegToRad));
+}
+
+TEST(Envelope, CommandsInsideAreKept) {
+  const GaitEnvelope e = trot_envelope();
+  for (const OperatorCommand& c : {command(GaitId::kTrot, 2.5, 0, 0), command(GaitId::kTrot, -1.0, 0, 0),
+                                   command(GaitId::kTrot, 1.0, 0.5, 100), command(GaitId::kTrot, 0, 0, -240, 0.4)}) {
+    const OperatorCommand k = clamp_to_envelope(e, 1.0, c);
+    EXPECT_EQ(k.vx_mps, c.vx_mps);
+    EXPECT_EQ(k.vy_mps, c.vy_mps);
+    EXPECT_EQ(k.yaw_rate_radps, c.yaw_rate_radps);
+    EXPECT_EQ(k.body_height_m, c.body_height_m);
+    EXPECT_EQ(k.gait, c.gait);
+  }
+}
+
+TEST(Envelope, CommandsOutsideAreScaledOntoTheEllipsoidAlongTheirDirection) {
+  const GaitEnvelope e = trot_envelope();
+  for (double s : {1.0, 0.6}) {
+    for (const OperatorCommand& c : {command(GaitId::kTrot, 4.0, 0, 0), command(GaitId::kTrot, -3.0, 0.2, 0),
+                                     command(GaitId::kTrot, 2.5, 1.0, 240), command(GaitId::kTrot, 0.3, -2.0, -30)}) {
+      const OperatorCommand k = clamp_to_envelope(e, s, c);
+      EXPECT_NEAR(ellipsoid_norm(e, s, k), 1.0, 1e-12);
+      const double ratio = k.vx_mps / c.vx_mps;  // every component shrinks by the same factor
+      EXPECT_GT(ratio, 0.0);
+      EXPECT_LT(ratio, 1.0);
+      EXPECT_NEAR(k.vy_mps, ratio * c.vy_mps, 1e-12);
+      EXPECT_NEAR(k.yaw_rate_radps, ratio * c.yaw_rate_radps, 1e-12);
+    }
+  }
+  // the friction scale shrinks the limits: 2.5 m/s at s = 0.5 is 1.25
+  EXPECT_NEAR(clamp_to_envelope(e, 0.5, command(GaitId::kTrot, 2.5, 0, 0)).vx_mps, 1.25, 1e-12);
+  // scales above 1 do not widen it
+  EXPECT_NEAR(clamp_to_envelope(e, 2.0, command(GaitId::kTrot, 4.0, 0, 0)).vx_mps, 2.5, 1e-12);
+}
+
+TEST(Envelope, ZeroLimitsForceZeroAndHeightsAreClamped) {
+  GaitEnvelope e = trot_envelope();
+  e.vx_min_mps = 0.0;  // no backward
+  e.vy_max_mps = 0.0;
+  const OperatorCommand k = clamp_to_envelope(e, 1.0, command(GaitId::kTrot, -0.5, 0.3, 30, 0.3));
+  EXPECT_EQ(k.vx_mps, 0.0);
+  EXPECT_EQ(k.vy_mps, 0.0);
+  EXPECT_NEAR(k.yaw_rate_radps, 30 * kDegToRad, 1e-15);
+  EXPECT_EQ(k.body_height_m, 0.40);
+  EXPECT_EQ(clamp_to_envelope(e, 1.0, command(GaitId::kTrot, 0, 0, 0, 0.7)).body_height_m, 0.50);
+  EXPECT_EQ(clamp_to_envelope(e, 0.0, command(GaitId::kTrot, 1, 0, 0)).vx_mps, 0.0);  // s = 0: stop
+}
+
+Envelope envelope() {
+  Envelope env;
+  env.file = "test";
+  env.gaits[static_cast<int>(GaitId::kTrot)] = trot_envelope();
+  GaitEnvelope& stand = env.gaits[static_cast<int>(GaitId::kStand)];
+  stand.listed = true;
+  stand.body_height_min_m = 0.35;
+  stand.body_height_max_m = 0.50;
+  return env;  // gallop and the others are not listed
+}
+
+TEST(Envelope, RuleZeroRefusesUnlistedGaitsAndBoundsStandByTheSteppingGait) {
+  const TransitionParams params;  // stepping gait: trot
+  const Envelope env = envelope();
+  std::uint32_t flags = 0;
+  OperatorCommand k = envelope_command(params, env, GaitId::kTrot, 1.0, command(GaitId::kGallop, 4.0, 0, 0), flags);
+  EXPECT_EQ(k.gait, GaitId::kTrot);
+  EXPECT_NEAR(k.vx_mps, 2.5, 1e-12);
+  EXPECT_TRUE(flags & kGuardRefused);
+  EXPECT_TRUE(flags & kGuardEnvelope);
+
+  flags = 0;  // stand with a velocity: trot's limits (it steps), stand's heights
+  k = envelope_command(params, env, GaitId::kStand, 1.0, command(GaitId::kStand, 3.0, 0, 0, 0.36), flags);
+  EXPECT_EQ(k.gait, GaitId::kStand);
+  EXPECT_NEAR(k.vx_mps, 2.5, 1e-12);
+  EXPECT_EQ(k.body_height_m, 0.36);
+  EXPECT_EQ(flags, static_cast<std::uint32_t>(kGuardEnvelope));
+
+  flags = 0;  // inside: untouched, no flag
+  k = envelope_command(params, env, GaitId::kTrot, 1.0, command(GaitId::kTrot, 1.0, 0, 0), flags);
+  EXPECT_EQ(flags, 0u);
+  EXPECT_EQ(k.vx_mps, 1.0);
+
+  TransitionParams off = params;  // the clamp off, or no envelope: the command as given
+  off.envelope_clamp = false;
+  flags = 0;
+  k = envelope_command(off, env, GaitId::kTrot, 1.0, command(GaitId::kGallop, 4.0, 0, 0), flags);
+  EXPECT_EQ(k.gait, GaitId::kGallop);
+  EXPECT_EQ(k.vx_mps, 4.0);
+  k = envelope_command(params, Envelope{}, GaitId::kTrot, 1.0, command(GaitId::kGallop, 4.0, 0, 0), flags);
+  EXPECT_EQ(k.gait, GaitId::kGallop);
+  EXPECT_EQ(flags, 0u);
+}
+
+TEST(Envelope, TheGuardFollowsTheClampedCommand) {
+  const TransitionParams params;
+  GaitTable gaits;
+  for (int g = 0; g < kNumGaits; ++g) {
+    gaits[g].id = static_cast<GaitId>(g);
+    gaits[g].entry_max_vx_mps = 3.0;
+    gaits[g].entry_max_vy_mps = 1.5;
+    gaits[g].entry_max_yaw_rate_dps = 240;
+  }
+  const Envelope env = envelope();
+  GuardState state = settled_guard_state(params);
+  GuardInput in;
+  in.running = GaitId::kTrot;
+  in.speed_scale = 0.5;  // felt friction half the nominal
+  GuardOutput out;
+  guard_command(params, gaits, env, in, command(GaitId::kGallop, 3.0, 0, 0), 0.001, state, out);
+  EXPECT_EQ(out.command.gait, GaitId::kTrot);
+  EXPECT_NEAR(out.command.vx_mps, 1.25, 1e-12);
+  EXPECT_TRUE(out.flags & kGuardRefused);
+  EXPECT_TRUE(out.flags & kGuardEnvelope);
+}
+
+}  // namespace
+}  // namespace cmpc
