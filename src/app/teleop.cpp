@@ -20,10 +20,35 @@ double apply_dead_zone(double axis, double dead_zone) {
   return std::copysign((std::abs(a) - dead_zone) / (1.0 - dead_zone), a);
 }
 
-Teleop::Teleop(const OperatorCommand& initial, const TeleopLimits& limits) : cmd_(initial), lim_(limits) {}
+TeleopLimits envelope_limits(const TeleopLimits& base, const Envelope& envelope, GaitId gait, GaitId stepping_gait) {
+  if (!envelope.present() || !envelope.of(gait).listed) return base;
+  const GaitEnvelope& heights = envelope.of(gait);
+  const GaitEnvelope& speeds = envelope.of(gait == GaitId::kStand ? stepping_gait : gait);
+  TeleopLimits l = base;
+  if (speeds.listed) {
+    l.max_vx_mps = speeds.vx_max_mps;
+    l.min_vx_mps = speeds.vx_min_mps;
+    l.max_vy_mps = speeds.vy_max_mps;
+    l.max_yaw_rate_dps = speeds.yaw_rate_max_dps;
+  }
+  l.min_height_m = heights.body_height_min_m;
+  l.max_height_m = heights.body_height_max_m;
+  return l;
+}
+
+Teleop::Teleop(const OperatorCommand& initial, const TeleopLimits& limits, const Envelope* envelope, GaitId stepping_gait)
+    : cmd_(initial), base_(limits), lim_(limits), envelope_(envelope), stepping_gait_(stepping_gait) {
+  update_limits();
+}
+
+void Teleop::update_limits() {
+  lim_ = envelope_ ? envelope_limits(base_, *envelope_, cmd_.gait, stepping_gait_) : base_;
+}
 
 void Teleop::follow(const OperatorCommand& scheduled) {
-  if (!engaged_) cmd_ = scheduled;
+  if (engaged_) return;
+  cmd_ = scheduled;
+  update_limits();
 }
 
 void Teleop::apply(TeleopAction action, GaitId gait) {
@@ -57,11 +82,13 @@ void Teleop::apply(TeleopAction action, GaitId gait) {
     case TeleopAction::kToggleHelp: requests_.toggle_help = true; break;
     case TeleopAction::kToggleDecorations: requests_.toggle_decorations = true; break;
   }
+  update_limits();
   clamp();
 }
 
 void Teleop::apply_gamepad(const GamepadState& pad) {
   using P = GamepadState;
+  update_limits();
   const double lx = apply_dead_zone(pad.axes[P::kLeftX], lim_.stick_dead_zone);
   const double ly = apply_dead_zone(pad.axes[P::kLeftY], lim_.stick_dead_zone);
   const double rx = apply_dead_zone(pad.axes[P::kRightX], lim_.stick_dead_zone);

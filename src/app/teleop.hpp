@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "cmpc/control/envelope.hpp"
 #include "cmpc/control/io.hpp"
 #include "cmpc/sim/input.hpp"
 
@@ -37,6 +38,13 @@ struct TeleopLimits {
   double stick_dead_zone = 0.12;   ///< |axis| below this reads as centred
 };
 
+/// The limits for `gait` inside the robot's envelope (control/envelope.hpp): the sticks' full
+/// deflection and the keys' clamp become the gait's measured axis limits, the heights its range.
+/// A `stand` command's velocities are the stepping gait's (the transition guard steps with them),
+/// its heights stand's. Without an envelope, or for a gait it does not list (the guard refuses
+/// it), `base`. The steps and the dead zone are always base's.
+TeleopLimits envelope_limits(const TeleopLimits& base, const Envelope& envelope, GaitId gait, GaitId stepping_gait);
+
 /// Requests that are not part of the command; each is read (and cleared) once.
 struct TeleopRequests {
   bool push = false, reset = false, quit = false, toggle_help = false, toggle_decorations = false;
@@ -44,7 +52,12 @@ struct TeleopRequests {
 
 class Teleop {
  public:
-  explicit Teleop(const OperatorCommand& initial, const TeleopLimits& limits = {});
+  /// With an envelope (kept by pointer: it must outlive the Teleop) the limits follow the
+  /// commanded gait's (envelope_limits); nullptr: `limits` throughout.
+  explicit Teleop(const OperatorCommand& initial, const TeleopLimits& limits = {}, const Envelope* envelope = nullptr,
+                  GaitId stepping_gait = GaitId::kTrot);
+  /// The limits in force for the commanded gait.
+  const TeleopLimits& limits() const { return lim_; }
 
   /// Applies one key or button action (kSelectGait takes `gait`). Actions that change the
   /// command engage teleoperation.
@@ -68,8 +81,11 @@ class Teleop {
 
  private:
   void clamp();
+  void update_limits();
   OperatorCommand cmd_;
-  TeleopLimits lim_;
+  TeleopLimits base_, lim_;
+  const Envelope* envelope_ = nullptr;
+  GaitId stepping_gait_ = GaitId::kTrot;
   TeleopRequests requests_;
   bool engaged_ = false, paused_ = false, sticks_active_ = false;
   double stick_height_offset_m_ = 0.0;

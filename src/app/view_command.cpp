@@ -153,7 +153,11 @@ int view(const ViewArgs& a) {
     sim::Simulation& simulation = session.simulation();
     sim::Viewer viewer(vo);
     viewer.attach(simulation.model());
-    Teleop teleop(session.scheduled_command());
+    // the sticks and keys reach the robot's envelope, as the controller clamps to it
+    const ControllerConfig& config = session.controller_config();
+    const Envelope* envelope = config.transitions.envelope_clamp && config.envelope.present() ? &config.envelope : nullptr;
+    const GaitId stepping = config.transitions.stepping_gait;
+    Teleop teleop(session.scheduled_command(), TeleopLimits{}, envelope, stepping);
     bool show_help = false;
     std::string help_keys, help_what, labels, values;
     key_help_columns(help_keys, help_what);
@@ -193,7 +197,7 @@ int view(const ViewArgs& a) {
                                       !viewer.draw_options().forces;
       if (req.reset) {
         session.reset(sc.seed);
-        teleop = Teleop(session.scheduled_command());
+        teleop = Teleop(session.scheduled_command(), TeleopLimits{}, envelope, stepping);
         next_log_s = 0.0;
         last_mpc_us = 0.0;
         wall_at_reset = wall_now();  // the exit line counts from here

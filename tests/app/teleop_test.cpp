@@ -19,6 +19,59 @@ OperatorCommand standing() {
   return c;
 }
 
+Envelope test_envelope() {
+  Envelope env;
+  env.file = "test";
+  GaitEnvelope& stand = env.gaits[static_cast<int>(GaitId::kStand)];
+  stand.listed = true;
+  stand.body_height_min_m = 0.40;
+  stand.body_height_max_m = 0.48;
+  GaitEnvelope& trot = env.gaits[static_cast<int>(GaitId::kTrot)];
+  trot.listed = true;
+  trot.vx_min_mps = -1.5;
+  trot.vx_max_mps = 2.5;
+  trot.vy_max_mps = 1.25;
+  trot.yaw_rate_max_dps = 240;
+  trot.body_height_min_m = 0.375;
+  trot.body_height_max_m = 0.5;
+  return env;  // no other gait listed
+}
+
+TEST(Teleop, TheEnvelopeSetsTheLimitsOfTheCommandedGait) {
+  const Envelope env = test_envelope();
+  const TeleopLimits base;
+  const TeleopLimits trot = envelope_limits(base, env, GaitId::kTrot, GaitId::kTrot);
+  EXPECT_EQ(trot.max_vx_mps, 2.5);
+  EXPECT_EQ(trot.min_vx_mps, -1.5);
+  EXPECT_EQ(trot.max_vy_mps, 1.25);
+  EXPECT_EQ(trot.max_yaw_rate_dps, 240);
+  EXPECT_EQ(trot.min_height_m, 0.375);
+  EXPECT_EQ(trot.vx_step_mps, base.vx_step_mps);
+  const TeleopLimits stand = envelope_limits(base, env, GaitId::kStand, GaitId::kTrot);
+  EXPECT_EQ(stand.max_vx_mps, 2.5);  // a stand command's velocities step in trot
+  EXPECT_EQ(stand.max_height_m, 0.48);
+  const TeleopLimits bound = envelope_limits(base, env, GaitId::kBound, GaitId::kTrot);  // not listed
+  EXPECT_EQ(bound.max_vx_mps, base.max_vx_mps);
+  EXPECT_EQ(envelope_limits(base, Envelope{}, GaitId::kTrot, GaitId::kTrot).max_vx_mps, base.max_vx_mps);
+
+  // full stick forward reaches the envelope's limit, keys clamp at it
+  Teleop t(standing(), base, &env, GaitId::kTrot);
+  t.apply(TeleopAction::kSelectGait, GaitId::kTrot);
+  GamepadState pad{};
+  pad.axes[GamepadState::kLeftY] = -1.0;
+  t.apply_gamepad(pad);
+  EXPECT_NEAR(t.command().vx_mps, 2.5, 1e-12);
+  pad.axes[GamepadState::kLeftY] = 1.0;
+  t.apply_gamepad(pad);
+  EXPECT_NEAR(t.command().vx_mps, -1.5, 1e-12);
+  pad.axes[GamepadState::kLeftY] = 0.0;
+  t.apply_gamepad(pad);
+  for (int i = 0; i < 100; ++i) t.apply(TeleopAction::kFaster);
+  EXPECT_NEAR(t.command().vx_mps, 2.5, 1e-12);
+  for (int i = 0; i < 100; ++i) t.apply(TeleopAction::kLower);
+  EXPECT_NEAR(t.command().body_height_m, 0.375, 1e-12);
+}
+
 TEST(Teleop, KeysStepTheVelocitiesAndClampThem) {
   Teleop t(standing());
   EXPECT_FALSE(t.engaged());

@@ -71,9 +71,9 @@ void Session::reset(std::uint64_t seed) {
   setup.tick_period_s = sim::kTickPeriod_s;
   setup.starts_lying = scenario_.initial_lying;
   try {
-    const ControllerConfig config = load_setup_config(setup);
-    model_warnings_ = model_mismatch_warnings(robot_, config);
-    controller_ = make_controller(setup, config);
+    config_ = load_setup_config(setup);
+    model_warnings_ = model_mismatch_warnings(robot_, config_);
+    controller_ = make_controller(setup, config_);
   } catch (const ControllerConfigError& e) {
     throw YamlError(scenario_.file, "controller_overrides." + e.key(), e.what());
   }

@@ -28,6 +28,7 @@
 #include <string_view>
 #include <vector>
 
+#include "cmpc/control/controller_config.hpp"
 #include "cmpc/control/io.hpp"
 #include "cmpc/robot/robot_model.hpp"
 #include "cmpc/scenario/command_schedule.hpp"
@@ -125,6 +126,9 @@ class Session {
   const Scenario& scenario() const { return scenario_; }
   /// The true robot (robot_overrides applied); the controller knows the same one (no payload).
   const RobotModel& robot() const { return robot_; }
+  /// The controller's configuration (config/controller.yaml, the robot's settings, the scenario's
+  /// overrides): the envelope the viewer's teleop clamps to, among others.
+  const ControllerConfig& controller_config() const { return config_; }
   /// MuJoCo's warnings of this run (at most 20).
   const std::vector<std::string>& warnings() const;
   /// The controller's model against the robot (control/model_check.hpp), found at construction.
@@ -142,6 +146,7 @@ class Session {
   CommandSchedule schedule_;
   std::unique_ptr<sim::Simulation> sim_;
   std::unique_ptr<Controller> controller_;
+  ControllerConfig config_;
   std::uint64_t seed_ = 0;
   StepStatus status_ = StepStatus::kOk;
   TickSample sample_;
