@@ -105,7 +105,7 @@ def scenario(gait, axis, level, robot, height):
         text = top_speed.scenario_text(gait, name, level, robot)
         if level < 0:  # the window band of a negative command: [1.1 v, 0.9 v]
             text = text.replace(f"[{0.9 * level:g}, {1.1 * level:g}]", f"[{1.1 * level:g}, {0.9 * level:g}]")
-    return text + "controller_overrides:\n  transitions.envelope_clamp: false   # measuring the envelope\n"
+    return text  # top_speed.py's scenarios turn the envelope clamp off
 
 
 def sweep(args, gait, axis, level, height):

@@ -6,10 +6,12 @@ Usage: /usr/bin/python3 tools/results.py [--only PART,PART,...] [--cmpc build/cm
 
 `make results` runs every part (about an hour on a quiet 2-core machine, longer when it is shared):
 
+  envelope   tools/envelope.py: every robot's operating envelope on 20 noise seeds, written to
+             robots/envelopes/<robot>.yaml (what the controller clamps to: it runs first, so the
+             other parts run with the new envelope) and tabulated in docs/results.md; Cheetah 3's
+             gallop with the paper's 15 and 30 rad/s legs (about 90 minutes in all)
   suite      `cmpc suite scenarios --markdown`: the closed-loop table (docs/results.md), the
              paper comparison (README.md) and the MPC solve times in closed loop
-  top_speed  tools/top_speed.py with the five option sets of docs/results.md (forward; gallop with
-             15 and 30 rad/s legs; lateral; turning)
   estimator  the estimator table (docs/estimation.md) from seven scenarios' summary.json
              (taken from the suite when it ran in the same invocation)
   sweeps     the robustness sweeps of docs/reliability.md (trot_forward, 200 runs each) and the
@@ -19,8 +21,7 @@ Usage: /usr/bin/python3 tools/results.py [--only PART,PART,...] [--cmpc build/cm
   horizons   the look-ahead study of issue 21 (docs/results.md "Horizon"): five suite scenarios and
              three 40-run sweeps at mpc.horizon_steps = 10, 16, 24, 32 (about 10 minutes)
   robots     each other robot's suite (`cmpc suite scenarios/<robot>`: closed loop, estimator errors
-             and MPC solve times) and its forward top speed per gait (tools/top_speed.py --robot),
-             docs/results.md "Other robots"
+             and MPC solve times) and its robustness sweep, docs/results.md "Other robots"
 
 Each part keeps its raw outputs under OUT/<part>/ (summaries, tables, runs.csv, bench JSON) with a
 stamp (commit, date, and the machine-speed line of `cmpc bench`, measured when the part ran), and
@@ -48,17 +49,20 @@ sys.dont_write_bytecode = True  # no __pycache__ in tools/
 import doc_blocks  # noqa: E402  (tools/doc_blocks.py, beside this script)
 
 ROOT = doc_blocks.ROOT
-PARTS = ["suite", "top_speed", "estimator", "sweeps", "bench", "horizons", "robots"]
+PARTS = ["envelope", "suite", "estimator", "sweeps", "bench", "horizons", "robots"]
 TOOL = "results.py"
 
-# tools/top_speed.py option sets: name -> (arguments, what the table is)
-TOP_SPEED_SETS = {
-    "vx": [],
-    "gallop_15": ["--gaits", "gallop", "--set", "robot_overrides.joint_velocity_limit_radps=15"],
-    "gallop_30": ["--gaits", "gallop", "--set", "robot_overrides.joint_velocity_limit_radps=30"],
-    "vy": ["--axis", "vy", "--gaits", "trot,flying_trot,bound", "--speeds", "0.5,1.0,1.5,2.0,2.5,3.0,3.5"],
-    "yaw": ["--axis", "yaw", "--gaits", "trot,flying_trot,bound,pace"],
+# tools/envelope.py sets: name -> (robot, arguments, whether it writes robots/envelopes/<robot>.yaml).
+# Every robot of robots/ with a suite gets its own set (envelope_sets()).
+ENVELOPE_EXTRA = {
+    "gallop_15": ("cheetah3", ["--gaits", "gallop", "--axes", "vx", "--set",
+                               "robot_overrides.joint_velocity_limit_radps=15"], False),
+    "gallop_30": ("cheetah3", ["--gaits", "gallop", "--axes", "vx", "--set",
+                               "robot_overrides.joint_velocity_limit_radps=30"], False),
 }
+# the smaller robots: a coarser body-height grid (their envelopes take as long as Cheetah 3's)
+ENVELOPE_ROBOT_ARGS = {"cheetah3": []}
+ENVELOPE_SMALL_ROBOT_ARGS = ["--height-step", "0.05"]
 
 # The estimator table: scenario -> what the run is.
 ESTIMATOR_RUNS = [
@@ -192,9 +196,6 @@ def run_robots(a, out):
         rd = fresh_dir(os.path.join(d, robot))
         run([a.cmpc, "suite", os.path.join(ROOT, "scenarios", robot), "--markdown", os.path.join(rd, "suite.md")],
             os.path.join(rd, "suite.log"), cwd=rd, ok=(0, 1))
-        run(["/usr/bin/python3", os.path.join(ROOT, "tools", "top_speed.py"), "--cmpc", a.cmpc, "--robot", robot,
-             "--out", os.path.join(rd, "top_speed"), "--markdown", os.path.join(rd, "top_speed.md")],
-            os.path.join(rd, "top_speed.log"))
         if robot in ROBOT_SWEEP_PAYLOAD_KG:
             run([a.cmpc, "sweep", os.path.join(ROOT, "scenarios", robot, "trot_forward.yaml"), "--jobs", str(a.jobs),
                  "--out", os.path.join(rd, "sweep")] + robot_sweep_args(robot, a.sweep_runs or 200),
@@ -206,12 +207,10 @@ def render_robots(out):
     blocks = {}
     for robot in robot_suites():
         rd = os.path.join(d, robot)
-        if not (os.path.isfile(os.path.join(rd, "suite.md")) and os.path.isfile(os.path.join(rd, "top_speed.md"))):
+        if not os.path.isfile(os.path.join(rd, "suite.md")):
             continue
         with open(os.path.join(rd, "suite.md")) as f:
             blocks[f"robot_suite_{robot}"] = f.read() + "\n" + stamp_text(d)
-        with open(os.path.join(rd, "top_speed.md")) as f:
-            blocks[f"robot_top_speed_{robot}"] = f.read() + "\n" + stamp_text(d)
         runs_csv = os.path.join(rd, "sweep", "runs.csv")
         if os.path.isfile(runs_csv):
             survived, passed, n = sweep_counts(runs_csv)
@@ -224,13 +223,38 @@ def render_robots(out):
     return blocks
 
 
-def run_top_speed(a, out):
-    d = fresh_dir(os.path.join(out, "top_speed"))
+def envelope_sets(root=ROOT):
+    sets = {robot: (robot, ENVELOPE_ROBOT_ARGS.get(robot, ENVELOPE_SMALL_ROBOT_ARGS), True)
+            for robot in ["cheetah3"] + robot_suites(root)}
+    sets.update(ENVELOPE_EXTRA)
+    return sets
+
+
+def run_envelope(a, out):
+    d = fresh_dir(os.path.join(out, "envelope"))
     write_stamp(d, a.cmpc)
-    for name, extra in TOP_SPEED_SETS.items():
-        run(["/usr/bin/python3", os.path.join(ROOT, "tools", "top_speed.py"), "--cmpc", a.cmpc, "--out",
-             os.path.join(d, name), "--markdown", os.path.join(d, name + ".md")] + extra,
-            os.path.join(d, name + ".log"))
+    for name, (robot, extra, writes) in envelope_sets().items():
+        cmd = ["/usr/bin/python3", os.path.join(ROOT, "tools", "envelope.py"), "--cmpc", a.cmpc, "--robot", robot,
+               "--jobs", str(a.jobs), "--out", os.path.join(d, name), "--markdown", os.path.join(d, name + ".md")] + extra
+        if writes:
+            cmd += ["--write", os.path.join(d, name + ".yaml")]
+        run(cmd, os.path.join(d, name + ".log"))
+        if writes:  # the controller's input: the other parts run with it
+            os.makedirs(os.path.join(a.root, "robots", "envelopes"), exist_ok=True)
+            shutil.copy(os.path.join(d, name + ".yaml"), os.path.join(a.root, "robots", "envelopes", robot + ".yaml"))
+
+
+def read_envelope_levels(path):
+    """tools/envelope.py's levels.json: {"envelope": gait -> limits or None, "levels": [...]}."""
+    return load_json(path)
+
+
+def envelope_stop(levels, gait, axis):
+    """The first level of gait's axis on which too many runs fell: (level, survived, runs) or None."""
+    for r in levels["levels"]:
+        if r["gait"] == gait and r["axis"] == axis and r["stop"]:
+            return r["level"], r["survived"], r["runs"]
+    return None
 
 
 def run_estimator(a, out, suite_ran):
@@ -335,17 +359,6 @@ def window_mean(summary, key):
     return w[-1].get(key) if w else None
 
 
-def read_top_speed_table(path):
-    """Rows of a top_speed.py markdown table: gait -> {top, mean, peak, roll, pitch, fell, loose}."""
-    rows = {}
-    with open(path) as f:
-        for line in f.read().splitlines()[2:]:
-            c = [x.strip() for x in line.strip().strip("|").split("|")]
-            if len(c) == 8:
-                rows[c[0]] = dict(zip(["top", "mean", "peak", "roll", "pitch", "fell", "loose"], c[1:]))
-    return rows
-
-
 def wilson(k, n, z=1.959963984540054):
     if n == 0:
         return 0.0, 1.0
@@ -369,18 +382,20 @@ def render_suite(out):
     return {"suite": table + "\n" + stamp_text(d)}
 
 
-def render_top_speed(out):
-    d = os.path.join(out, "top_speed")
+def render_envelope(out):
+    d = os.path.join(out, "envelope")
     blocks = {}
-    for name in TOP_SPEED_SETS:
-        with open(os.path.join(d, name + ".md")) as f:
-            blocks["top_speed_" + name] = f.read() + "\n" + stamp_text(d)
-    vx = read_top_speed_table(os.path.join(d, "vx.md"))
-    names = {"trot": "trot", "flying_trot": "flying trot", "pace": "pace", "bound": "bound", "gallop": "gallop",
-             "three_leg": "three legs"}
-    parts = [f"{names.get(g, g)} {r['top']}" for g, r in vx.items()]
-    blocks["top_speed_line"] = ("Top forward speeds per gait with the nominal 21 rad/s legs: " + ", ".join(parts)
-                                + " m/s (`tools/top_speed.py`, [docs/results.md](docs/results.md)).\n")
+    for name in envelope_sets():
+        if os.path.isfile(os.path.join(d, name + ".md")):
+            with open(os.path.join(d, name + ".md")) as f:
+                blocks["envelope_" + name] = f.read() + "\n" + stamp_text(d)
+    levels = read_envelope_levels(os.path.join(d, "cheetah3", "levels.json"))
+    names = {"trot": "trot", "flying_trot": "flying trot", "pace": "pace", "bound": "bound", "pronk": "pronk",
+             "gallop": "gallop", "three_leg": "three legs"}
+    parts = [f"{names.get(g, g)} {e['vx'][1]:g}" for g, e in levels["envelope"].items() if g != "stand" and e]
+    blocks["top_speed_line"] = (f"Top forward speeds per gait with the nominal 21 rad/s legs, each held on at least "
+                                f"{levels['min_held']} of {levels['seeds']} noise seeds: " + ", ".join(parts)
+                                + " m/s (`tools/envelope.py`, [docs/results.md](docs/results.md#operating-envelope)).\n")
     return blocks
 
 
@@ -488,39 +503,43 @@ def render_horizons(out):
 def render_paper_table(out):
     """The README's comparison with the paper: from the suite, the top speeds and the sweeps."""
     s = lambda name: load_json(os.path.join(out, "suite", "summaries", name + ".json"))  # noqa: E731
-    top = {n: read_top_speed_table(os.path.join(out, "top_speed", n + ".md")) for n in TOP_SPEED_SETS}
+    env = {n: read_envelope_levels(os.path.join(out, "envelope", n, "levels.json"))
+           for n in ("cheetah3", "gallop_15", "gallop_30")}
     k, held, n = sweep_counts(os.path.join(out, "sweeps", "stairs", "runs.csv"))
     solves = [load_json(os.path.join(out, "suite", "summaries", f)).get("mpc", {}).get("solve_us", {})
               for f in sorted(os.listdir(os.path.join(out, "suite", "summaries")))]
     medians = [x["median"] for x in solves if x.get("median") is not None]
     p99s = [x["p99"] for x in solves if x.get("p99") is not None]
 
-    def held_text(table, gait, unit="m/s"):
-        r = table.get(gait)
-        if r is None:
+    def held_text(name, gait, axis="vx", unit="m/s"):
+        levels = env[name]
+        e = levels["envelope"].get(gait)
+        if not e:
             return "-"
-        text = f"{r['top']} {unit} held (mean {r['mean']})"
-        if r["fell"] != "-":
-            text += f", falls at {r['fell']}"
+        limit = {"vx": e["vx"][1], "vy": e["vy"], "yaw": e["yaw"]}[axis]
+        text = f"{limit:g} {unit} held on {levels['min_held']}+ of {levels['seeds']} seeds"
+        stop = envelope_stop(levels, gait, axis)
+        if stop:
+            text += f", {stop[0]:g} falls on {stop[2] - stop[1]}"
         return text
 
     gallop, g30, g15 = s("gallop"), s("gallop_30radps"), s("gallop_15radps")
     kick, lateral, bound = s("trot_kick"), s("trot_lateral"), s("bound")
     rows = [
         ("gallop 3 m/s", f"`scenarios/gallop.yaml` (3 m/s): mean {fmt(window_mean(gallop, 'vx_mps'), '.2f')} m/s over "
-         f"the window, max roll {gallop['max_abs_roll_deg']:.1f} deg; top speed {held_text(top['vx'], 'gallop')}",
-         "`scenarios/gallop.yaml`, `tools/top_speed.py`"),
-        ("6 m/s in simulation with 30 rad/s legs", f"{held_text(top['gallop_30'], 'gallop')}; the suite's 4 m/s run: "
+         f"the window, max roll {gallop['max_abs_roll_deg']:.1f} deg; top speed {held_text('cheetah3', 'gallop')}",
+         "`scenarios/gallop.yaml`, `tools/envelope.py`"),
+        ("6 m/s in simulation with 30 rad/s legs", f"{held_text('gallop_30', 'gallop')}; the suite's 4 m/s run: "
          f"mean {fmt(window_mean(g30, 'vx_mps'), '.2f')} m/s", "`scenarios/gallop_30radps.yaml`"),
-        ("2.5 m/s gallop with 15 rad/s legs", f"{held_text(top['gallop_15'], 'gallop')}; the suite's 2.5 m/s run: mean "
+        ("2.5 m/s gallop with 15 rad/s legs", f"{held_text('gallop_15', 'gallop')}; the suite's 2.5 m/s run: mean "
          f"{fmt(window_mean(g15, 'vx_mps'), '.2f')} m/s", "`scenarios/gallop_15radps.yaml`"),
         ("lateral 1 m/s", f"1 m/s trot in the suite (mean {fmt(window_mean(lateral, 'vy_mps'), '.2f')}); "
-         f"{held_text(top['vy'], 'flying_trot')} by the flying trot, {held_text(top['vy'], 'bound')} by the bound",
+         f"{held_text('cheetah3', 'flying_trot', 'vy')} by the flying trot, {held_text('cheetah3', 'bound', 'vy')} by the bound",
          "`scenarios/trot_lateral.yaml`"),
-        ("turning 180 deg/s", f"180 deg/s bound and flying trot in the suite; {held_text(top['yaw'], 'bound', 'deg/s')} "
-         f"by the bound, {held_text(top['yaw'], 'flying_trot', 'deg/s')} by the flying trot", "`scenarios/bound_turn.yaml`"),
+        ("turning 180 deg/s", f"180 deg/s bound and flying trot in the suite; {held_text('cheetah3', 'bound', 'yaw', 'deg/s')} "
+         f"by the bound, {held_text('cheetah3', 'flying_trot', 'yaw', 'deg/s')} by the flying trot", "`scenarios/bound_turn.yaml`"),
         ("bound 2.5 m/s (90 ms stance)", f"2.5 m/s in the suite (mean {fmt(window_mean(bound, 'vx_mps'), '.2f')}), "
-         f"{held_text(top['vx'], 'bound')}", "`scenarios/bound.yaml`"),
+         f"{held_text('cheetah3', 'bound')}", "`scenarios/bound.yaml`"),
         ("pronk indefinitely, ~15 cm jumps", "20 s, ~16 cm jumps", "`scenarios/pronk.yaml`"),
         ("kick recovery within 10 deg", f"650 N for 0.1 s sideways at 0.5 m/s: max roll {kick['max_abs_roll_deg']:.1f} deg",
          "`scenarios/trot_kick.yaml`"),
@@ -533,7 +552,7 @@ def render_paper_table(out):
     ]
     lines = ["| the paper reports | here | where |", "|---|---|---|"] + [f"| {a} | {b} | {c} |" for a, b, c in rows]
     return {"paper_table": "\n".join(lines) + "\n\n" + stamp_text(*(os.path.join(out, p)
-                                                                       for p in ("suite", "top_speed", "sweeps")))}
+                                                                       for p in ("suite", "envelope", "sweeps")))}
 
 
 def render(out):
@@ -541,8 +560,8 @@ def render(out):
     blocks = {}
     if have(out, "suite/suite.md", "suite/stamp.json"):
         blocks.update(render_suite(out))
-    if have(out, "top_speed/stamp.json", *(f"top_speed/{n}.md" for n in TOP_SPEED_SETS)):
-        blocks.update(render_top_speed(out))
+    if have(out, "envelope/stamp.json", "envelope/cheetah3/levels.json"):
+        blocks.update(render_envelope(out))
     if have(out, "estimator/stamp.json", *(f"estimator/{n}.json" for n, _ in ESTIMATOR_RUNS)):
         blocks.update(render_estimator(out))
     if have(out, "sweeps/stamp.json", *(f"sweeps/{n}/runs.csv" for n in SWEEPS)):
@@ -553,7 +572,8 @@ def render(out):
         blocks.update(render_horizons(out))
     if have(out, "robots/stamp.json"):
         blocks.update(render_robots(out))
-    if all(b in blocks for b in ("suite", "top_speed_vx", "stairs_sweep")):
+    if all(b in blocks for b in ("suite", "envelope_cheetah3", "envelope_gallop_15", "envelope_gallop_30",
+                                 "stairs_sweep")):
         blocks.update(render_paper_table(out))
     return blocks
 

@@ -12,6 +12,8 @@ speed held; --robot names the robot file (robots/NAME.yaml, default cheetah3). T
 fall does not stop it: bound and gallop track loosely at walking speeds). Extra
 --set assignments go to every run (e.g. --set robot_overrides.joint_velocity_limit_radps=30
 or --set estimator=ground_truth). Runs are deterministic, so the table is reproducible.
+The runs turn the robot's envelope clamp off (a top speed is measured, not the clamp):
+tools/envelope.py measures the published limits on 20 noise seeds with these scenarios.
 The defaults (build/cmpc, out/top_speed) are in the repository holding this script, so it runs from
 any directory.
 """
@@ -53,6 +55,8 @@ expect:
   max_abs_pitch_deg: 30
   windows:
     - {{from_s: {end_s - 2.0:.2f}, to_s: {end_s:.2f}, {key}: [{0.9 * speed:g}, {1.1 * speed:g}]}}
+controller_overrides:
+  transitions.envelope_clamp: false   # measuring beyond the robot's envelope
 """
 
 

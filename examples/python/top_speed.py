@@ -21,6 +21,8 @@ def trial(args):
         "initial": "standing",
         "commands": [{"t_s": 0.0, "gait": gait}, {"t_s": 0.5, "vx_mps": speed_mps, "ramp_s": ramp_s}],
         "expect": {"windows": [{"from_s": duration_s - 1.0, "to_s": duration_s}]},
+        # a top speed is measured beyond the robot's envelope, which the controller would clamp to
+        "controller_overrides": {"transitions.envelope_clamp": False},
     }
     m = cmpc.run(scenario)
     vx = m["windows"][0]["vx_mps"]
