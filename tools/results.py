@@ -520,7 +520,7 @@ def render_paper_table(out):
         text = f"{limit:g} {unit} held on {levels['min_held']}+ of {levels['seeds']} seeds"
         stop = envelope_stop(levels, gait, axis)
         if stop:
-            text += f", {stop[0]:g} falls on {stop[2] - stop[1]}"
+            text += f" ({stop[0]:g} {unit}: {stop[2] - stop[1]} of {stop[2]} fall)"
         return text
 
     gallop, g30, g15 = s("gallop"), s("gallop_30radps"), s("gallop_15radps")

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # tools/results.py (`make results`) rewrites the measured figures between their marker comments
-# and nothing else: on canned raw outputs (a suite table and summaries, top-speed tables, sweep
+# and nothing else: on canned raw outputs (a suite table and summaries, envelope tables, sweep
 # runs.csv files) in a copy of README.md and docs/, then for real on its cheapest part
 # (`--only bench` with a short --bench-repeat). Run from a scratch folder: the script finds the
 # repository from its own path. The full `make results` takes about an hour and is not run here.
@@ -24,7 +24,7 @@ def write(path, text):
     os.makedirs(os.path.dirname(path), exist_ok=True)
     with open(path, "w") as f:
         f.write(text)
-for part in ("suite", "top_speed", "estimator", "sweeps"):
+for part in ("suite", "estimator", "sweeps"):
     write(f"{out}/{part}/stamp.json", json.dumps(stamp))
 write(f"{out}/suite/suite.md", "| scenario | result |\n|---|---|\n| canned_scenario | passed |\n")
 def summary(vx, roll, median, p99):
@@ -37,12 +37,19 @@ names = ["gallop", "gallop_30radps", "gallop_15radps", "trot_kick", "trot_latera
 for i, n in enumerate(names):
     write(f"{out}/suite/summaries/{n}.json", summary(2.777, 11.1 + i, 20 + i, 150 + i))
     write(f"{out}/estimator/{n}.json", summary(2.777, 11.1, 20, 150))
-head = ("| gait | top vx held m/s | window mean m/s | peak m/s | max abs roll deg | max abs pitch deg | fell at m/s "
-        "| tracked outside 10% m/s |\n|---|---|---|---|---|---|---|---|\n")
-rows = {"vx": ["trot", "flying_trot", "pace", "bound", "gallop", "three_leg"], "gallop_15": ["gallop"],
-        "gallop_30": ["gallop"], "vy": ["trot", "flying_trot", "bound"], "yaw": ["trot", "flying_trot", "bound", "pace"]}
-for name, gaits in rows.items():
-    write(f"{out}/top_speed/{name}.md", head + "".join(f"| {g} | 7.5 | 7.25 | 7.75 | 1.0 | 2.0 | 8 | - |\n" for g in gaits))
+# the envelopes: tools/envelope.py's table and levels.json per set
+write(f"{out}/envelope/stamp.json", json.dumps(stamp))
+gaits = ["trot", "flying_trot", "pace", "bound", "pronk", "gallop", "three_leg"]
+head = ("| gait | forward m/s | backward m/s | sideways m/s | turning deg/s | body height m (at the forward limit) "
+        "| first level that fell (> 1 of 20) |\n|---|---|---|---|---|---|---|\n")
+limits = {"vx": [-1.5, 7.5], "vy": 1.25, "yaw": 360, "height": [0.4, 0.5]}
+for name in ("cheetah3", "mini_cheetah", "go2", "gallop_15", "gallop_30"):
+    these = ["gallop"] if name.startswith("gallop") else gaits
+    write(f"{out}/envelope/{name}.md", head + "".join(f"| {g} | 7.5 | -1.5 | 1.25 | 360 | 0.4-0.5 | vx 8 |\n" for g in these))
+    levels = [{"gait": g, "axis": "vx", "level": 8, "survived": 15, "passed": 10, "runs": 20, "held": False, "stop": True}
+              for g in these]
+    write(f"{out}/envelope/{name}/levels.json", json.dumps({"robot": "cheetah3", "seeds": 20, "min_held": 19, "levels": levels,
+                                                            "envelope": {**{g: limits for g in these}, "stand": [0.4, 0.5]}}))
 header = ("index,seed,push_t_s,push_impulse_Ns,push_direction,push_fx_body_N,push_fy_body_N,friction,payload_kg,"
           "terrain_seed,survived,completed,fell,fall_time_s,fall_reason,diverged,safe_mode,expect_passed,error,"
           "max_abs_roll_deg,max_abs_pitch_deg,mpc_failures,mpc_qp_failures,mpc_overruns,wall_time_s\n")
@@ -66,7 +73,8 @@ PY
 grep -q '| canned_scenario | passed |' root/docs/results.md || fail "the suite table was not rewritten"
 grep -q '_Measured by `make results` (tools/results.py): commit c0ffee1, 2026-01-02; machine speed 9.88 ns per step' \
   root/docs/results.md || fail "no stamp with the commit and the machine-speed line"
-[ "$(grep -c '| gallop | 7.5 | 7.25 |' root/docs/results.md)" -ge 3 ] || fail "the top-speed tables were not rewritten"
+[ "$(grep -c '| gallop | 7.5 | -1.5 | 1.25 | 360 |' root/docs/results.md)" -eq 5 ] || fail "the envelope tables were not rewritten"
+grep -q 'top speed 7.5 m/s held on 19+ of 20 seeds (8 m/s: 5 of 20 fall)' root/README.md || fail "the README's paper table does not quote the envelope"
 grep -q 'survives 2 of 3 runs' root/docs/results.md || fail "the stairs sweep sentence was not rewritten"
 grep -q '| trot_forward (1 m/s) | 0.012 | 0.046 | 0.079 | 0.42% |' root/docs/estimation.md \
   || fail "the estimator table was not rewritten"
