@@ -83,5 +83,20 @@ TEST(EstimatorScenario, FeltFrictionHoldsAPushOnALowFrictionFloor) {
   EXPECT_TRUE(fixed.fell);
 }
 
+TEST(EstimatorScenario, FeltFrictionSlowsATopSpeedRunOnASlipperyFloor) {
+  // pace and gallop commanded to their top speed on friction 0.4: the envelope's speed limits
+  // shrink with the felt friction and they slow down; with the limits fixed they fall (seed 1)
+  for (const char* name : {"pace_top_speed_low_friction", "gallop_top_speed_low_friction"}) {
+    const std::string path = std::string(CMPC_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
+    RunOptions o;
+    o.record_log = false;
+    const RunMetrics scaled = run_scenario(load_scenario(path), o).metrics;
+    EXPECT_TRUE(scaled.passed) << name;
+    const RunMetrics fixed =
+        run_scenario(load_scenario(path, {"controller_overrides.transitions.envelope_follows_friction=false"}), o).metrics;
+    EXPECT_TRUE(fixed.fell) << name;
+  }
+}
+
 }  // namespace
 }  // namespace cmpc::scenario
