@@ -49,8 +49,13 @@ check 2 'has no entry [3] (it has 1; an index equal to that count appends one)' 
   run scenarios/stand_up.yaml --out "$out/y" --set 'commands[3].vx_mps=1'
 # implausible robot parameters: a trunk mass in grams, or in tens of grams
 sed 's/^  mass_kg: 26.6$/  mass_kg: 26600/' robots/cheetah3.yaml > "$out/grams.yaml"
-check 2 'grams.yaml:15: field `trunk.mass_kg`: expected a number in [0.5, 500] (kg), got 26600' \
+mass_line=$(grep -n '^  mass_kg: 26.6$' robots/cheetah3.yaml | cut -d: -f1)
+check 2 "grams.yaml:$mass_line: field"' `trunk.mass_kg`: expected a number in [0.5, 500] (kg), got 26600' \
   run scenarios/stand_up.yaml --out "$out/y" --set "robot=$out/grams.yaml"
+# a robot file naming an envelope that is not there
+sed 's|^envelope: .*|envelope: nowhere.yaml|' robots/cheetah3.yaml > "$out/no_envelope.yaml"
+check 2 'no_envelope.yaml: field `envelope`: expected an envelope file' \
+  run scenarios/stand_up.yaml --out "$out/y" --set "robot=$out/no_envelope.yaml"
 sed 's/^  mass_kg: 26.6$/  mass_kg: 0.0266/' robots/cheetah3.yaml > "$out/tiny.yaml"
 check 2 'field `trunk.mass_kg`: expected a number in [0.5, 500] (kg)' run scenarios/stand_up.yaml --out "$out/y" \
   --set "robot=$out/tiny.yaml"

@@ -1,5 +1,6 @@
 #include "cmpc/config/controller_file.hpp"
 
+#include <fstream>
 #include <stdexcept>
 
 #include "cmpc/config/envelope_file.hpp"
@@ -588,7 +589,13 @@ ControllerConfig load_controller_config(const std::string& config_dir, const Rob
   }
   resolve_mpc_model(robot, c);
   scale_gait_timing(robot, c);
-  if (!robot.envelope_file.empty()) c.envelope = load_envelope(robot.envelope_file, robot.name);
+  if (!robot.envelope_file.empty()) {
+    if (!std::ifstream(robot.envelope_file))
+      throw YamlError(robot.source_path, "envelope",
+                      "expected an envelope file (relative to the robot file's folder); there is none at " +
+                          robot.envelope_file + " (measure one with tools/envelope.py, or remove the key)");
+    c.envelope = load_envelope(robot.envelope_file, robot.name);
+  }
   for (const GaitParams& g : c.gaits)
     if (g.mpc_dt_s() < 0.01 || g.mpc_dt_s() > 0.1)
       throw YamlError(robot.source_path, "nominal_stance.body_height_m",
