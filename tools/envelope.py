@@ -19,6 +19,10 @@ before that stop. The axes:
   height  body heights at the gait's forward limit, down and up from the nominal one (the
           scenario also checks the mean height above the ground is within 10% of the command)
 A gait is listed only if it holds in place (a zero command, nominal height) on enough seeds.
+The stand's body heights are measured standing still (a stand-up, then the height ramped over
+1 s and held 3 s; --no-stand skips it). --reuse takes a level's counts from an earlier run in
+--out when its scenario text, seeds and --set are the same (so a grid can be extended, or a
+stopped run resumed, without re-running what is done).
 --write writes the envelope file (robots/envelopes/NAME.yaml, src/cmpc/config/envelope_file.hpp)
 with each listed gait's limits and the entry speeds its transition guard uses (config/gaits.yaml
 scaled to the robot as src/cmpc/control/gait_scaling.hpp does); --markdown writes the table
@@ -38,6 +42,25 @@ sys.path.insert(0, os.path.join(ROOT, "tools"))
 import top_speed  # noqa: E402  (the scenario text)
 
 GAITS = ["trot", "flying_trot", "pace", "bound", "pronk", "gallop", "three_leg"]
+STAND_SCENARIO = """name: envelope_stand_{h:g}
+description: "stand at a body height of {h:g} m"
+robot: {robot}
+duration_s: 6.5
+seed: 1
+estimator: kalman
+initial: lying
+commands:
+  - {{t_s: 0.0, gait: stand}}
+  - {{t_s: 2.5, body_height_m: {h:g}, ramp_s: 1.0}}
+expect:
+  no_fall: true
+  max_abs_roll_deg: 30
+  max_abs_pitch_deg: 30
+  windows:
+    - {{from_s: 4.5, to_s: 6.5, height_m: [{lo:.4g}, {hi:.4g}]}}
+controller_overrides:
+  transitions.envelope_clamp: false   # measuring the envelope
+"""
 AXES = ["vx", "back", "vy", "yaw", "height"]
 REFERENCE_HEIGHT_M = 0.45  # locomotion.gait_reference_body_height_m (config/controller.yaml)
 
@@ -79,7 +102,9 @@ def entry_speeds(robot_height):
 
 def scenario(gait, axis, level, robot, height):
     """top_speed.py's scenario with the envelope clamp off (and, for the height axis, the body
-    height commanded with the speed and checked)."""
+    height commanded with the speed and checked); the stand's heights standing still."""
+    if gait == "stand":
+        return STAND_SCENARIO.format(h=level[1], robot=robot, lo=0.9 * level[1], hi=1.1 * level[1])
     if axis == "height":
         speed, h = level
         text = top_speed.scenario_text(gait, "vx", speed, robot) if speed > 0 else top_speed.scenario_text(gait, "vx", 0.5, robot)
@@ -112,9 +137,12 @@ def sweep(args, gait, axis, level, height):
     tag = f"{gait}_{axis}_" + (f"{level[0]:g}_{level[1]:g}" if axis == "height" else f"{level:g}")
     path = os.path.join(args.out, tag + ".yaml")
     os.makedirs(args.out, exist_ok=True)
-    with open(path, "w") as f:
-        f.write(scenario(gait, axis, level, args.robot, height))
+    text = scenario(gait, axis, level, args.robot, height)
     run_dir = os.path.join(args.out, tag)
+    if args.reuse and reusable(path, text, os.path.join(run_dir, "runs.csv"), args):
+        return counts(args, gait, axis, level, os.path.join(run_dir, "runs.csv"))
+    with open(path, "w") as f:
+        f.write(text)
     cmd = [args.cmpc, "sweep", path, "--runs", str(args.seeds), "--vary", "noise", "--out", run_dir, "--worst", "0"]
     if args.jobs:
         cmd += ["--jobs", str(args.jobs)]
@@ -123,10 +151,31 @@ def sweep(args, gait, axis, level, height):
     proc = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     if proc.returncode == 2:
         sys.exit(f"envelope.py: {path}: bad input:\n{proc.stderr}")
-    with open(os.path.join(run_dir, "runs.csv")) as f:
+    if not os.path.isfile(os.path.join(run_dir, "runs.csv")):
+        sys.exit(f"envelope.py: {path}: the sweep wrote no runs.csv:\n{proc.stderr}")
+    return counts(args, gait, axis, level, os.path.join(run_dir, "runs.csv"))
+
+
+def reusable(path, text, runs_csv, args):
+    """--reuse: the same scenario text was already swept here with as many seeds (and the same --set)."""
+    if not (os.path.isfile(path) and os.path.isfile(runs_csv)):
+        return False
+    with open(path) as f:
+        if f.read() != text:
+            return False
+    meta = os.path.join(os.path.dirname(runs_csv), "sweep.json")
+    if not os.path.isfile(meta):
+        return False
+    with open(meta) as f:
+        m = json.load(f)
+    return m.get("runs") == args.seeds and list(m.get("sets", [])) == list(args.set)
+
+
+def counts(args, gait, axis, level, runs_csv):
+    with open(runs_csv) as f:
         rows = list(csv.DictReader(f))
     if len(rows) != args.seeds:
-        sys.exit(f"envelope.py: {run_dir}/runs.csv: {len(rows)} runs, expected {args.seeds}:\n{proc.stderr}")
+        sys.exit(f"envelope.py: {runs_csv}: {len(rows)} runs, expected {args.seeds}")
     survived = sum(r["survived"] == "1" for r in rows)
     passed = sum(r["expect_passed"] == "1" for r in rows)
     return {"gait": gait, "axis": axis, "level": level, "survived": survived, "passed": passed,
@@ -152,6 +201,16 @@ def walk(args, gait, axis, levels, height, record):
 def grid(step, limit, sign=1.0):
     n = int(round(limit / step))
     return [round(sign * step * k, 6) for k in range(1, n + 1)]
+
+
+def measure_stand(args, height, record):
+    """The stand's body height range (standing still, from the nominal height outward)."""
+    step = args.height_step * height / REFERENCE_HEIGHT_M
+    down = [(0.0, round(height - step * k, 4)) for k in range(1, 1 + int(0.35 * height / step))]
+    up = [(0.0, round(height + step * k, 4)) for k in range(1, 1 + int(0.2 * height / step))]
+    lo = walk(args, "stand", "height", down, height, record)
+    hi = walk(args, "stand", "height", up, height, record)
+    return [lo[1] if lo else height, hi[1] if hi else height]
 
 
 def measure_gait(args, gait, height, record):
@@ -207,7 +266,7 @@ def envelope_yaml(args, found, entries, height, commit):
 
 
 def markdown(args, found, gaits, record):
-    lines = [f"| gait | forward m/s | backward m/s | sideways m/s | turning deg/s | body height m (at the forward limit) | first level that fell (> {args.seeds - args.min_held} of {args.seeds}) |",
+    lines = ([f"Stand: body heights {found['stand'][0]:g}-{found['stand'][1]:g} m (standing still).", ""] if args.stand else []) + [f"| gait | forward m/s | backward m/s | sideways m/s | turning deg/s | body height m (at the forward limit) | first level that fell (> {args.seeds - args.min_held} of {args.seeds}) |",
              "|---|---|---|---|---|---|---|"]
     for gait in gaits:
         stops = [r for r in record if r["gait"] == gait and r["stop"]]
@@ -241,6 +300,10 @@ def main():
     ap.add_argument("--height-step", type=float, default=0.025, help="body height step for Cheetah 3's 0.45 m (scaled)")
     ap.add_argument("--set", action="append", default=[], help="KEY=VALUE for every run (cmpc sweep --set)")
     ap.add_argument("--jobs", type=int, default=0)
+    ap.add_argument("--no-stand", dest="stand", action="store_false", help="do not measure the stand's body heights")
+    ap.add_argument("--reuse", action="store_true",
+                    help="reuse the sweeps of an earlier run in --out whose scenario, seeds and --set are the same "
+                         "(the same cmpc binary is your responsibility)")
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "envelope"))
     ap.add_argument("--write", help="write the envelope file here")
     ap.add_argument("--markdown", help="write the table here")
@@ -255,9 +318,7 @@ def main():
     record, found = [], {}
     for gait in gaits:
         found[gait] = measure_gait(args, gait, height, record)
-    # stand's body heights: the range the listed gaits hold (a stand is entered from them)
-    listed = [e for e in found.values() if e]
-    found["stand"] = [max(e["height"][0] for e in listed), min(e["height"][1] for e in listed)] if listed else [height, height]
+    found["stand"] = measure_stand(args, height, record) if args.stand else [height, height]
     commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
     os.makedirs(args.out, exist_ok=True)
     with open(os.path.join(args.out, "levels.json"), "w") as f:

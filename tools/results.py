@@ -55,9 +55,9 @@ TOOL = "results.py"
 # tools/envelope.py sets: name -> (robot, arguments, whether it writes robots/envelopes/<robot>.yaml).
 # Every robot of robots/ with a suite gets its own set (envelope_sets()).
 ENVELOPE_EXTRA = {
-    "gallop_15": ("cheetah3", ["--gaits", "gallop", "--axes", "vx", "--set",
+    "gallop_15": ("cheetah3", ["--gaits", "gallop", "--axes", "vx", "--no-stand", "--set",
                                "robot_overrides.joint_velocity_limit_radps=15"], False),
-    "gallop_30": ("cheetah3", ["--gaits", "gallop", "--axes", "vx", "--set",
+    "gallop_30": ("cheetah3", ["--gaits", "gallop", "--axes", "vx", "--no-stand", "--set",
                                "robot_overrides.joint_velocity_limit_radps=30"], False),
 }
 # the smaller robots: a coarser body-height grid (their envelopes take as long as Cheetah 3's)
