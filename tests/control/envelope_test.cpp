@@ -152,5 +152,45 @@ TEST(Envelope, TheGuardFollowsTheClampedCommand) {
   EXPECT_TRUE(out.flags & kGuardEnvelope);
 }
 
+TEST(Envelope, AGaitIsNotEnteredFasterThanItHolds) {
+  const TransitionParams params;
+  GaitTable gaits;
+  for (int g = 0; g < kNumGaits; ++g) {
+    gaits[g].id = static_cast<GaitId>(g);
+    gaits[g].entry_max_vx_mps = 3.0;
+    gaits[g].entry_max_vy_mps = 1.5;
+    gaits[g].entry_max_yaw_rate_dps = 240;
+  }
+  gaits[static_cast<int>(GaitId::kStand)].entry_max_vx_mps = 0.15;
+  Envelope env = envelope();
+  GaitEnvelope bound = trot_envelope();
+  bound.vx_max_mps = 2.0;  // bound holds 2 m/s: entered at 2.8 it would not
+  bound.vx_min_mps = -0.05;  // backward: capped no lower than stand's 0.15
+  env.gaits[static_cast<int>(GaitId::kBound)] = bound;
+  auto step = [&](const Envelope& e, double vx, double command_vx) {
+    GuardState state = settled_guard_state(params);
+    state.vx_f_mps = vx;
+    GuardInput in;
+    in.running = GaitId::kTrot;
+    in.vx_mps = in.followed_vx_mps = vx;
+    GuardOutput out;
+    guard_command(params, gaits, e, in, command(GaitId::kBound, command_vx, 0, 0), 0.001, state, out);
+    return out;
+  };
+  GuardOutput out = step(env, 2.4, 2.0);
+  EXPECT_TRUE(out.flags & kGuardDeferred);  // 2.4 > min(3.0, 2.0)
+  EXPECT_EQ(out.command.gait, GaitId::kTrot);
+  EXPECT_LT(out.command.vx_mps, 2.4);       // braking towards 0.8 x 2.0
+  out = step(env, 1.9, 2.0);
+  EXPECT_TRUE(out.flags & kGuardSwitchPending);
+  EXPECT_EQ(out.command.gait, GaitId::kBound);
+  out = step(Envelope{}, 2.4, 2.0);          // no envelope: the entry speed 3.0 alone
+  EXPECT_TRUE(out.flags & kGuardSwitchPending);
+  out = step(env, -0.12, -0.05);             // backward: at least stand's entry speed
+  EXPECT_TRUE(out.flags & kGuardSwitchPending);
+  out = step(env, -0.3, -0.05);
+  EXPECT_TRUE(out.flags & kGuardDeferred);
+}
+
 }  // namespace
 }  // namespace cmpc

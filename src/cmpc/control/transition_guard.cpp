@@ -15,10 +15,30 @@ namespace {
 constexpr double kTimeTolerance_s = 1e-9;
 constexpr double kMinHeight_m = 1e-3;
 
-/// The low-passed speeds are within gait g's entry speeds.
-bool within_entry(const GaitParams& g, const GuardState& s) {
-  return std::abs(s.vx_f_mps) <= g.entry_max_vx_mps && std::abs(s.vy_f_mps) <= g.entry_max_vy_mps &&
-         std::abs(s.yaw_rate_f_radps) <= g.entry_max_yaw_rate_dps * kDegToRad;
+/// The speeds a gait may be entered at (rule 2): its entry speeds, capped by its envelope.
+struct EntryLimits {
+  double vx_forward_mps, vx_backward_mps, vy_mps, yaw_rate_radps;  // all >= 0
+};
+
+EntryLimits entry_limits(const TransitionParams& p, const GaitTable& gaits, const Envelope& envelope, GaitId gait) {
+  const GaitParams& g = gaits[static_cast<int>(gait)];
+  EntryLimits l{g.entry_max_vx_mps, g.entry_max_vx_mps, g.entry_max_vy_mps, g.entry_max_yaw_rate_dps * kDegToRad};
+  if (!p.envelope_clamp || !envelope.present() || gait == GaitId::kStand || !envelope.of(gait).listed) return l;
+  // a gait is not entered faster than it holds; never below stand's entry speeds (the body still)
+  const GaitEnvelope& e = envelope.of(gait);
+  const GaitParams& still = gaits[static_cast<int>(GaitId::kStand)];
+  auto cap = [](double entry, double held, double floor) { return std::max(floor, std::min(entry, held)); };
+  l.vx_forward_mps = cap(l.vx_forward_mps, e.vx_max_mps, still.entry_max_vx_mps);
+  l.vx_backward_mps = cap(l.vx_backward_mps, -e.vx_min_mps, still.entry_max_vx_mps);
+  l.vy_mps = cap(l.vy_mps, e.vy_max_mps, still.entry_max_vy_mps);
+  l.yaw_rate_radps = cap(l.yaw_rate_radps, e.yaw_rate_max_dps * kDegToRad, still.entry_max_yaw_rate_dps * kDegToRad);
+  return l;
+}
+
+/// The low-passed speeds are within the entry limits.
+bool within_entry(const EntryLimits& l, const GuardState& s) {
+  return (s.vx_f_mps >= 0.0 ? s.vx_f_mps <= l.vx_forward_mps : -s.vx_f_mps <= l.vx_backward_mps) &&
+         std::abs(s.vy_f_mps) <= l.vy_mps && std::abs(s.yaw_rate_f_radps) <= l.yaw_rate_radps;
 }
 
 }  // namespace
@@ -58,7 +78,7 @@ void guard_command(const TransitionParams& p, const GaitTable& gaits, const Enve
   s.vx_f_mps += a * (in.vx_mps - s.vx_f_mps);
   s.vy_f_mps += a * (in.vy_mps - s.vy_f_mps);
   s.yaw_rate_f_radps += a * (in.yaw_rate_radps - s.yaw_rate_f_radps);
-  s.still_s = within_entry(gaits[static_cast<int>(GaitId::kStand)], s) ? s.still_s + dt_s : 0.0;
+  s.still_s = within_entry(entry_limits(p, gaits, envelope, GaitId::kStand), s) ? s.still_s + dt_s : 0.0;
 
   const bool moving = std::abs(raw.vx_mps) > p.command_deadband_mps || std::abs(raw.vy_mps) > p.command_deadband_mps ||
                       std::abs(raw.yaw_rate_radps) > p.command_deadband_dps * kDegToRad;
@@ -93,12 +113,12 @@ void guard_command(const TransitionParams& p, const GaitTable& gaits, const Enve
   }
 
   // rule 2: the switch waits until the target gait can take over; the command is brought there
-  const GaitParams& g = gaits[static_cast<int>(target)];
+  const EntryLimits g = entry_limits(p, gaits, envelope, target);
   const bool can_enter = s.requested == target || (within_entry(g, s) && (target != GaitId::kStand || settled));
   const double m = p.entry_margin, dv = p.decel_mps2 * dt_s, dw = p.yaw_decel_dps2 * kDegToRad * dt_s;
-  const double vx_max = m * g.entry_max_vx_mps, vy_max = m * g.entry_max_vy_mps;
-  const double w_max = m * g.entry_max_yaw_rate_dps * kDegToRad;
-  out.command.vx_mps = approach(in.followed_vx_mps, std::clamp(cmd.vx_mps, -vx_max, vx_max), dv);
+  const double vx_max = m * g.vx_forward_mps, vx_min = -m * g.vx_backward_mps, vy_max = m * g.vy_mps;
+  const double w_max = m * g.yaw_rate_radps;
+  out.command.vx_mps = approach(in.followed_vx_mps, std::clamp(cmd.vx_mps, vx_min, vx_max), dv);
   out.command.vy_mps = approach(in.followed_vy_mps, std::clamp(cmd.vy_mps, -vy_max, vy_max), dv);
   out.command.yaw_rate_radps = approach(in.followed_yaw_rate_radps, std::clamp(cmd.yaw_rate_radps, -w_max, w_max), dw);
   if (out.command.vx_mps != raw.vx_mps || out.command.vy_mps != raw.vy_mps ||

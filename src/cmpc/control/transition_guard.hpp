@@ -12,6 +12,9 @@
 // 2. A switch into a gait G waits until G can take over. G's entry speeds (config/gaits.yaml,
 //    entry_max_vx_mps, entry_max_vy_mps, entry_max_yaw_rate_dps) bound the measured speeds at
 //    entry, low-passed with speed_filter_time_s:  v_f <- v_f + dt / (tau + dt) (v - v_f).
+//    With an envelope (rule 0) each entry speed is capped by G's envelope limit on that axis (a
+//    gait is not entered faster than it holds; v_x forward and backward apart), never below
+//    stand's entry speeds.
 //    While |v_f| exceeds G's entry speeds on any axis (for `stand`: or has not been within them
 //    for settle_time_s), the running gait keeps running and each velocity command (forward,
 //    sideways, yaw) is ramped from the one being followed (the command filter's) towards the
