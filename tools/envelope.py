@@ -8,12 +8,13 @@ Usage: /usr/bin/python3 tools/envelope.py [--robot NAME] [--gaits trot,bound,...
 For each gait and each axis it runs tools/top_speed.py's scenario (stand, switch to the gait at
 2 s, ramp the command at 0.6 m/s^2 or 60 deg/s^2, hold 4 s, measure the last 2 s) with the
 envelope clamp off, as a `cmpc sweep --vary noise` of --seeds runs: each run has its own
-sensor-noise seed, everything else is the same. A level holds when at least --min-held runs pass
-every check of the scenario (no fall, |roll| and |pitch| under 30 deg, the window's mean within
+sensor-noise seed, everything else is the same. A run is safe when it survives (no fall) with
+|roll| and |pitch| under 30 deg; it tracks when it also passes the window check (the mean within
 10% of the command). Levels are tried outward from 0; an axis stops at its first level on which
-more than seeds - min_held runs fall (a level that survives but tracks loosely does not stop it:
-bound and gallop track loosely at walking speeds). An axis's limit is the largest level held
-before that stop. The axes:
+fewer than --min-held runs are safe, and its limit (what the controller clamps to) is the last
+level before that stop. The table also gives the largest of those levels that tracked on
+--min-held runs (bound and gallop track loosely at walking speeds: a level that is safe but
+tracks loosely does not stop the axis). The body heights must track to count. The axes:
   vx      forward speeds (the grid --vx-step apart)     back    backward speeds
   vy      sideways speeds                                yaw     turning rates
   height  body heights at the gait's forward limit, down and up from the nominal one (the
@@ -63,6 +64,7 @@ controller_overrides:
 """
 AXES = ["vx", "back", "vy", "yaw", "height"]
 REFERENCE_HEIGHT_M = 0.45  # locomotion.gait_reference_body_height_m (config/controller.yaml)
+MAX_TILT_DEG = 30.0        # a safe run's |roll| and |pitch| stay below this (top_speed.py's checks)
 
 
 def yaml_scalar_lines(path):
@@ -177,24 +179,33 @@ def counts(args, gait, axis, level, runs_csv):
     if len(rows) != args.seeds:
         sys.exit(f"envelope.py: {runs_csv}: {len(rows)} runs, expected {args.seeds}")
     survived = sum(r["survived"] == "1" for r in rows)
+    safe = sum(r["survived"] == "1" and float(r["max_abs_roll_deg"]) < MAX_TILT_DEG
+               and float(r["max_abs_pitch_deg"]) < MAX_TILT_DEG for r in rows)
     passed = sum(r["expect_passed"] == "1" for r in rows)
-    return {"gait": gait, "axis": axis, "level": level, "survived": survived, "passed": passed,
-            "runs": args.seeds, "held": passed >= args.min_held, "stop": args.seeds - survived > args.seeds - args.min_held}
+    tracked = passed >= args.min_held
+    return {"gait": gait, "axis": axis, "level": level, "survived": survived, "safe": safe, "passed": passed,
+            "runs": args.seeds, "tracked": tracked, "held": tracked if axis == "height" else safe >= args.min_held,
+            "stop": safe < args.min_held}
 
 
-def walk(args, gait, axis, levels, height, record):
-    """The largest level held before the first stopping level (None when none held)."""
-    best = None
+def walk(args, gait, axis, levels, height, record, tracked_out=None):
+    """The largest level held before the first stopping level (None when none held); the largest
+    level tracked before it goes to tracked_out[0]."""
+    best = tracked = None
     for level in levels:
         r = sweep(args, gait, axis, level, height)
         record.append(r)
         shown = f"{level[1]:g} m at {level[0]:g} m/s" if axis == "height" else f"{level:g}"
-        print(f"{gait:12s} {axis:6s} {shown:>16s}: {r['passed']:2d}/{r['runs']} pass, {r['survived']:2d} survive"
-              + (" (stop)" if r["stop"] else ""), flush=True)
+        print(f"{gait:12s} {axis:6s} {shown:>16s}: {r['passed']:2d}/{r['runs']} pass, {r['safe']:2d} safe, "
+              f"{r['survived']:2d} survive" + (" (stop)" if r["stop"] else ""), flush=True)
         if r["stop"]:
             break
         if r["held"]:
             best = level
+        if r["tracked"]:
+            tracked = level
+    if tracked_out is not None:
+        tracked_out[0] = tracked
     return best
 
 
@@ -217,19 +228,25 @@ def measure_gait(args, gait, height, record):
     """The gait's limits, or None when it does not hold in place."""
     r = sweep(args, gait, "in_place", 0, height)
     record.append(r)
-    print(f"{gait:12s} in place: {r['passed']:2d}/{r['runs']} pass, {r['survived']:2d} survive", flush=True)
+    print(f"{gait:12s} in place: {r['passed']:2d}/{r['runs']} pass, {r['safe']:2d} safe, {r['survived']:2d} survive",
+          flush=True)
     if not r["held"]:
         return None
-    e = {"vx": [0.0, 0.0], "vy": 0.0, "yaw": 0.0, "height": [height, height]}
+    e = {"vx": [0.0, 0.0], "vy": 0.0, "yaw": 0.0, "height": [height, height], "tracked": {}}
     axes = args.axes.split(",")
+    t = [None]
     if "vx" in axes:
-        e["vx"][1] = walk(args, gait, "vx", grid(args.vx_step, args.vx_limit), height, record) or 0.0
+        e["vx"][1] = walk(args, gait, "vx", grid(args.vx_step, args.vx_limit), height, record, t) or 0.0
+        e["tracked"]["vx"] = t[0]
     if "back" in axes:
-        e["vx"][0] = walk(args, gait, "back", grid(args.back_step, args.back_limit, -1.0), height, record) or 0.0
+        e["vx"][0] = walk(args, gait, "back", grid(args.back_step, args.back_limit, -1.0), height, record, t) or 0.0
+        e["tracked"]["back"] = t[0]
     if "vy" in axes:
-        e["vy"] = walk(args, gait, "vy", grid(args.vy_step, args.vy_limit), height, record) or 0.0
+        e["vy"] = walk(args, gait, "vy", grid(args.vy_step, args.vy_limit), height, record, t) or 0.0
+        e["tracked"]["vy"] = t[0]
     if "yaw" in axes:
-        e["yaw"] = walk(args, gait, "yaw", grid(args.yaw_step, args.yaw_limit), height, record) or 0.0
+        e["yaw"] = walk(args, gait, "yaw", grid(args.yaw_step, args.yaw_limit), height, record, t) or 0.0
+        e["tracked"]["yaw"] = t[0]
     if "height" in axes:
         step = args.height_step * height / REFERENCE_HEIGHT_M
         speed = e["vx"][1]
@@ -266,18 +283,26 @@ def envelope_yaml(args, found, entries, height, commit):
 
 
 def markdown(args, found, gaits, record):
-    lines = ([f"Stand: body heights {found['stand'][0]:g}-{found['stand'][1]:g} m (standing still).", ""] if args.stand else []) + [f"| gait | forward m/s | backward m/s | sideways m/s | turning deg/s | body height m (at the forward limit) | first level that fell (> {args.seeds - args.min_held} of {args.seeds}) |",
-             "|---|---|---|---|---|---|---|"]
+    lines = ([f"Stand: body heights {found['stand'][0]:g}-{found['stand'][1]:g} m (standing still).", ""] if args.stand else []) + [
+        "Each speed: the limit (safe on " + f"{args.min_held} of {args.seeds} seeds) / the largest tracked within 10% on as many "
+        "(- none).", "",
+        f"| gait | forward m/s | backward m/s | sideways m/s | turning deg/s | body height m (at the forward limit) | first level not safe (fewer than {args.min_held} of {args.seeds}) |",
+        "|---|---|---|---|---|---|---|"]
     for gait in gaits:
         stops = [r for r in record if r["gait"] == gait and r["stop"]]
-        stop_text = ", ".join(f"{r['axis']} {r['level'][1]:g} m" if r["axis"] == "height" else f"{r['axis']} {r['level']:g}"
-                              for r in stops) or "-"
+        stop_text = ", ".join((f"{r['axis']} {r['level'][1]:g} m" if r["axis"] == "height" else f"{r['axis']} {r['level']:g}")
+                              + f" ({r['safe']})" for r in stops) or "-"
         e = found.get(gait)
         if not e:
             lines.append(f"| {gait} | not listed (does not hold in place) | | | | | {stop_text} |")
             continue
-        lines.append(f"| {gait} | {e['vx'][1]:g} | {e['vx'][0]:g} | {e['vy']:g} | {e['yaw']:g} | "
-                     f"{e['height'][0]:g}-{e['height'][1]:g} | {stop_text} |")
+        def pair(limit, axis):
+            if axis not in e["tracked"]:
+                return f"{limit:g} / not measured"
+            t = e["tracked"][axis]
+            return f"{limit:g} / {'-' if t is None else format(t, 'g')}"
+        lines.append(f"| {gait} | {pair(e['vx'][1], 'vx')} | {pair(e['vx'][0], 'back')} | {pair(e['vy'], 'vy')} | "
+                     f"{pair(e['yaw'], 'yaw')} | {e['height'][0]:g}-{e['height'][1]:g} | {stop_text} |")
     return "\n".join(lines) + "\n"
 
 

@@ -249,11 +249,19 @@ def read_envelope_levels(path):
     return load_json(path)
 
 
+def tracked(e, axis):
+    """An envelope entry's largest level tracked on axis ("vx", "vy", "yaw"), as text ("none" when
+    no level tracked)."""
+    limit = {"vx": e["vx"][1], "vy": e["vy"], "yaw": e["yaw"]}[axis]
+    t = e.get("tracked", {}).get(axis, limit)
+    return "none" if t is None else f"{t:g}"
+
+
 def envelope_stop(levels, gait, axis):
     """The first level of gait's axis on which too many runs fell: (level, survived, runs) or None."""
     for r in levels["levels"]:
         if r["gait"] == gait and r["axis"] == axis and r["stop"]:
-            return r["level"], r["survived"], r["runs"]
+            return r["level"], r.get("safe", r["survived"]), r["runs"]
     return None
 
 
@@ -392,9 +400,10 @@ def render_envelope(out):
     levels = read_envelope_levels(os.path.join(d, "cheetah3", "levels.json"))
     names = {"trot": "trot", "flying_trot": "flying trot", "pace": "pace", "bound": "bound", "pronk": "pronk",
              "gallop": "gallop", "three_leg": "three legs"}
-    parts = [f"{names.get(g, g)} {e['vx'][1]:g}" for g, e in levels["envelope"].items() if g != "stand" and e]
-    blocks["top_speed_line"] = (f"Top forward speeds per gait with the nominal 21 rad/s legs, each held on at least "
-                                f"{levels['min_held']} of {levels['seeds']} noise seeds: " + ", ".join(parts)
+    parts = [f"{names.get(g, g)} {tracked(e, 'vx')}" for g, e in levels["envelope"].items() if g != "stand" and e]
+    blocks["top_speed_line"] = (f"Top forward speeds per gait with the nominal 21 rad/s legs, each held (no fall, "
+                                f"tracked within 10%) on at least {levels['min_held']} of {levels['seeds']} noise "
+                                f"seeds: " + ", ".join(parts)
                                 + " m/s (`tools/envelope.py`, [docs/results.md](docs/results.md#operating-envelope)).\n")
     return blocks
 
@@ -516,11 +525,10 @@ def render_paper_table(out):
         e = levels["envelope"].get(gait)
         if not e:
             return "-"
-        limit = {"vx": e["vx"][1], "vy": e["vy"], "yaw": e["yaw"]}[axis]
-        text = f"{limit:g} {unit} held on {levels['min_held']}+ of {levels['seeds']} seeds"
+        text = f"{tracked(e, axis)} {unit} held on {levels['min_held']}+ of {levels['seeds']} seeds"
         stop = envelope_stop(levels, gait, axis)
         if stop:
-            text += f" ({stop[0]:g} {unit}: {stop[2] - stop[1]} of {stop[2]} fall)"
+            text += f" ({stop[0]:g} {unit}: {stop[2] - stop[1]} of {stop[2]} not safe)"
         return text
 
     gallop, g30, g15 = s("gallop"), s("gallop_30radps"), s("gallop_15radps")

@@ -21,7 +21,7 @@ grep -q '^  trot:$' "$TMP/env.yaml" || { fail "trot is not listed"; cat "$TMP/en
 grep -q '^    vx_mps: \[0, 0.5\]$' "$TMP/env.yaml" || fail "trot's forward limit is not 0.5 (backward not measured: 0)"
 grep -q '^seeds: 2$' "$TMP/env.yaml" && grep -q '^min_held: 2$' "$TMP/env.yaml" || fail "seeds and min_held not stated"
 grep -q 'gallop' "$TMP/env.yaml" && fail "gallop was not measured and must not be listed"
-grep -Eq '^\| trot \| 0.5 \| 0 \|' "$TMP/env.md" || { fail "markdown row"; cat "$TMP/env.md"; }
+grep -Eq '^\| trot \| 0.5 / 0.5 \| 0 / not measured \|' "$TMP/env.md" || { fail "markdown row"; cat "$TMP/env.md"; }
 [ "$(grep -c '"gait": "trot"' "$TMP/m/levels.json")" -ge 3 ] || fail "levels.json lacks the levels"
 
 # a robot file naming the new envelope: gallop is refused, 2 m/s clamped to 0.5

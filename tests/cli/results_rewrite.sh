@@ -74,7 +74,7 @@ grep -q '| canned_scenario | passed |' root/docs/results.md || fail "the suite t
 grep -q '_Measured by `make results` (tools/results.py): commit c0ffee1, 2026-01-02; machine speed 9.88 ns per step' \
   root/docs/results.md || fail "no stamp with the commit and the machine-speed line"
 [ "$(grep -c '| gallop | 7.5 | -1.5 | 1.25 | 360 |' root/docs/results.md)" -eq 5 ] || fail "the envelope tables were not rewritten"
-grep -q 'top speed 7.5 m/s held on 19+ of 20 seeds (8 m/s: 5 of 20 fall)' root/README.md || fail "the README's paper table does not quote the envelope"
+grep -q 'top speed 7.5 m/s held on 19+ of 20 seeds (8 m/s: 5 of 20 not safe)' root/README.md || fail "the README's paper table does not quote the envelope"
 grep -q 'survives 2 of 3 runs' root/docs/results.md || fail "the stairs sweep sentence was not rewritten"
 grep -q '| trot_forward (1 m/s) | 0.012 | 0.046 | 0.079 | 0.42% |' root/docs/estimation.md \
   || fail "the estimator table was not rewritten"
