@@ -84,9 +84,9 @@ TEST(EstimatorScenario, FeltFrictionHoldsAPushOnALowFrictionFloor) {
 }
 
 TEST(EstimatorScenario, FeltFrictionSlowsATopSpeedRunOnASlipperyFloor) {
-  // pace and gallop commanded to their top speed on friction 0.4: the envelope's speed limits
+  // pace and three_leg commanded to their top speed on friction 0.4: the envelope's speed limits
   // shrink with the felt friction and they slow down; with the limits fixed they fall (seed 1)
-  for (const char* name : {"pace_top_speed_low_friction", "gallop_top_speed_low_friction"}) {
+  for (const char* name : {"pace_top_speed_low_friction", "three_leg_top_speed_low_friction"}) {
     const std::string path = std::string(CMPC_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
     RunOptions o;
     o.record_log = false;
