@@ -161,7 +161,8 @@ transitions:
   push_recovery: true               # a standing robot whose capture point leaves the support polygon steps
   capture_margin_m: 0.05            # ... the polygon of the four feet shrunk by this
   envelope_clamp: true              # commands stay inside the robot's measured envelope (robots/envelopes/); off to measure one
-  envelope_follows_friction: true   # its speed limits shrink with the felt friction: x min(1, mu_felt / mpc.mu)
+  envelope_follows_friction: true   # its speed limits shrink with the felt friction ...
+  envelope_full_speed_mu: 0.58      # ... below this felt mu: x min(1, mu_felt / 0.58) (docs/configuration.md: the trade-off measured)
 
 # Injected faults, for tests and demonstrations (LocomotionController::inject_infeasible_qps).
 faults:

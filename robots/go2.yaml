@@ -20,6 +20,7 @@
 # takes the front legs' value (-5.4 mm); the rotors sit at the joint axes (in [URDF] the ab/ad rotor
 # is 8.1 cm inboard of the ab/ad axis, the hip rotor on the ab/ad axis, the knee rotor on the thigh).
 name: go2
+envelope: envelopes/go2.yaml       # the measured operating envelope (tools/envelope.py)
 gravity_mps2: 9.81
 
 trunk:

@@ -22,6 +22,7 @@
 # [MC.h] the ab/ad rotor is 6.5 cm inboard of the ab/ad axis, the hip rotor 2.2 cm inboard of the
 # hip axis, and the knee rotor rides on the thigh, not the ab/ad link).
 name: mini_cheetah
+envelope: envelopes/mini_cheetah.yaml       # the measured operating envelope (tools/envelope.py)
 gravity_mps2: 9.81
 
 trunk:

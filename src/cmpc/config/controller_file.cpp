@@ -333,7 +333,9 @@ const FieldTable<TransitionParams>& transition_fields() {
        "commands stay inside the robot's operating envelope (its robot file's `envelope:`): a gait it does not list is "
        "refused, heights and speeds are clamped (off: to measure one)"},
       {"envelope_follows_friction", &P::envelope_follows_friction, "", {},
-       "the envelope's speed limits shrink with the felt friction: x min(1, mu_felt / mpc.mu)"},
+       "the envelope's speed limits shrink with the felt friction ..."},
+      {"envelope_full_speed_mu", &P::envelope_full_speed_mu, "", left_open(0, 2),
+       "... below this felt mu: x min(1, mu_felt / envelope_full_speed_mu)"},
   };
   return t;
 }

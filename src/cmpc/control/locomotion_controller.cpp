@@ -179,7 +179,9 @@ void LocomotionController::guard(const OperatorCommand& raw) {
   in.followed_vx_mps = filter_.command.vx_mps;
   in.followed_vy_mps = filter_.command.vy_mps;
   in.followed_yaw_rate_radps = filter_.command.yaw_rate_radps;
-  in.speed_scale = config_.transitions.envelope_follows_friction ? std::min(1.0, friction_.mu / config_.mpc.mu) : 1.0;
+  in.speed_scale = config_.transitions.envelope_follows_friction
+                       ? std::min(1.0, friction_.mu / config_.transitions.envelope_full_speed_mu)
+                       : 1.0;
   guard_command(config_.transitions, config_.gaits, config_.envelope, in, raw, tick_s_, guard_, guard_out_);
 }
 

@@ -36,8 +36,10 @@
 //    ellipsoid (kGuardEnvelope when that changed the command). A `stand` command's velocities
 //    (rule 1 steps with them) are bounded by the stepping gait's envelope, its height by stand's.
 //    With transitions.envelope_follows_friction the speed limits shrink with the felt friction:
-//    s = min(1, mu_felt / mpc.mu) (estimate/friction_estimate.hpp), so a robot that slips on a
-//    slippery floor slows down.
+//    s = min(1, mu_felt / envelope_full_speed_mu) (estimate/friction_estimate.hpp), so a robot that
+//    slips on a slippery floor slows down (full speed from 0.58, a little below mpc.mu's 0.6: a
+//    gallop at 3 m/s on a grippy floor feels slips down to about 0.53 now and then; the value is a
+//    measured trade-off, docs/configuration.md).
 //
 // The rules are data: per gait the entry speeds (config/gaits.yaml), the envelope, the rest the
 // `transitions:` section of config/controller.yaml (TransitionParams). The same for `cmpc run`,
@@ -66,7 +68,8 @@ struct TransitionParams {
   bool push_recovery = true;             ///< rule 3 on or off
   double capture_margin_m = 0.05;        ///< the support polygon is shrunk by this for rule 3
   bool envelope_clamp = true;            ///< rule 0: commands stay inside the robot's envelope
-  bool envelope_follows_friction = true; ///< ... whose speed limits shrink with the felt friction
+  bool envelope_follows_friction = true; ///< ... whose speed limits shrink with the felt friction ...
+  double envelope_full_speed_mu = 0.58;  ///< ... below this felt mu: s = min(1, mu_felt / this)
 };
 
 /// What the guard did this tick (bits of GuardOutput::flags, the log's `guard_flags`).
@@ -91,7 +94,7 @@ struct GuardInput {
   double followed_vx_mps = 0.0;     ///< the velocity command being followed (the command filter's)
   double followed_vy_mps = 0.0;
   double followed_yaw_rate_radps = 0.0;
-  /// Rule 0's speed scale s in (0, 1]: min(1, mu_felt / mpc.mu), or 1 (envelope_follows_friction off).
+  /// Rule 0's speed scale s in (0, 1]: min(1, mu_felt / envelope_full_speed_mu), or 1 (envelope_follows_friction off).
   double speed_scale = 1.0;
 };
 
