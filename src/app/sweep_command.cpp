@@ -97,6 +97,11 @@ std::string describe_variant(const sc::Variant& v) {
   if (v.friction) s << (any ? ", " : "") << "friction " << *v.friction, any = true;
   if (v.payload_kg) s << (any ? ", " : "") << "payload " << *v.payload_kg << " kg", any = true;
   if (v.terrain_seed) s << (any ? ", " : "") << "terrain seed " << *v.terrain_seed, any = true;
+  if (v.op) {
+    s << (any ? ", " : "") << sc::terrain_class_name(v.op->terrain) << " " << v.op->duration_s << " s, gaits "
+      << sc::gait_set_text(v.op->gaits) << ", " << v.op->pushes << " pushes";
+    any = true;
+  }
   s << (any ? ", " : "") << "seed " << v.seed;
   return s.str();
 }
@@ -109,6 +114,20 @@ bool make_out_dir(const std::string& dir, const char* command) {
   std::filesystem::create_directories(dir, ec);
   if (ec) std::cerr << command << ": bad input: --out " << dir << ": " << ec.message() << "\n";
   return !ec;
+}
+
+/// The survival table of a random-operator sweep (overall, per gait, per terrain, per event type).
+void print_survival_table(const std::vector<sc::RunRecord>& records) {
+  const std::vector<sc::SurvivalRow> rows = sc::survival_table(records);
+  if (rows.size() <= 1) return;
+  std::printf("survival by group (95%% CI, Wilson):\n");
+  std::string group;
+  for (const sc::SurvivalRow& r : rows) {
+    if (r.group == "overall") continue;
+    if (r.group != group) std::printf("  %s:\n", (group = r.group).c_str());
+    std::printf("    %-16s %4d/%-4d = %5.1f%%  (%.1f%% - %.1f%%)\n", r.name.c_str(), r.survived, r.runs,
+                100.0 * r.survived / r.runs, 100.0 * r.ci.lo, 100.0 * r.ci.hi);
+  }
 }
 
 int report(const std::vector<sc::RunRecord>& records, int expected_runs, int worst, double min_survival) {
@@ -127,12 +146,20 @@ int report(const std::vector<sc::RunRecord>& records, int expected_runs, int wor
   std::printf("scenario expectations held in %d/%d runs; run time %.1f s in total\n", expect_passed, n, wall);
   if (errors) std::printf("runs that failed with an error: %d (see runs.csv)\n", errors);
   if (n < expected_runs) std::printf("warning: %d of the sweep's %d runs are missing\n", expected_runs - n, expected_runs);
+  print_survival_table(records);
   const auto worst_runs = sc::worst_cases(records, static_cast<std::size_t>(worst));
   if (!worst_runs.empty()) std::printf("worst cases:\n");
   for (const auto& r : worst_runs) {
     std::string what = r.survived ? "survived" : "FAILED at " + std::to_string(r.fall_time_s).substr(0, 5) + " s (" +
                                                      r.fall_reason + ")";
     if (r.error) what = "ERROR " + r.fall_reason;
+    if (r.fall_event) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, ", %.1f s after %s in %s at %.1f s", r.fall_event_before_s,
+                    sc::operator_event_name(r.fall_event->type), std::string(gait_name(r.fall_event->gait)).c_str(),
+                    r.fall_event->t_s);
+      what += buf;
+    }
     std::printf("  #%-4d %s; max |roll| %.1f deg, |pitch| %.1f deg; %s\n", r.variant.index, what.c_str(),
                 r.max_abs_roll_deg, r.max_abs_pitch_deg, describe_variant(r.variant).c_str());
   }
@@ -155,10 +182,18 @@ bool parse_shard(const std::string& text, int& index, int& count) {
 }
 
 int run_one_variant(const SweepArgs& a, const sc::Scenario& base, const sc::SweepSpec& spec) {
-  const RobotModel robot = load_robot_model(base.robot_path);
-  const sc::Variant v = sc::make_variant(base, spec, a.index, robot.total_mass_kg());
+  const sc::SweepRobot robot = sc::load_sweep_robot(base, spec);
+  const sc::Variant v = sc::make_variant(base, spec, a.index, robot);
   const sc::Scenario s = sc::apply_variant(base, v);
   std::printf("variant #%d: %s\n", v.index, describe_variant(v).c_str());
+  if (v.program) {
+    std::printf("terrain: %s, friction %.3f, sized for %.1f m of travel%s\ntimeline:\n",
+                sc::terrain_class_name(v.program->terrain_class), v.program->terrain.friction, v.program->reach_m,
+                v.program->patch_half_m < v.program->reach_m && v.program->terrain_class >= sc::TerrainClass::kRough
+                    ? (" (patch +-" + std::to_string(static_cast<int>(v.program->patch_half_m)) + " m)").c_str()
+                    : "");
+    for (const sc::OperatorEvent& e : v.program->timeline) std::printf("  %s\n", sc::describe_event(e).c_str());
+  }
   const std::string out_dir = a.out_dir.empty() ? "out/" + base.name + "-sweep-" + std::to_string(a.index) : a.out_dir;
   const sc::RunResult r = sc::run_scenario(s, sc::RunOptions{});
   sc::write_run_outputs(r, out_dir);
@@ -171,7 +206,11 @@ int run_sweep_command(const SweepArgs& a) {
   const auto vary = sc::parse_vary(a.vary);
   if (!vary) {
     std::cerr << "cmpc sweep: bad input: --vary '" << a.vary
-              << "': expected push, friction, payload, terrain_seed, noise or all (comma-separated)\n";
+              << "': expected push, friction, payload, terrain_seed, noise, all or operator (comma-separated)\n";
+    return kExitBadInput;
+  }
+  if (const std::string why = sc::vary_conflict(*vary); !why.empty()) {
+    std::cerr << "cmpc sweep: bad input: --vary '" << a.vary << "': " << why << "\n";
     return kExitBadInput;
   }
   sc::SweepSpec spec;
@@ -210,7 +249,7 @@ int run_sweep_command(const SweepArgs& a) {
   const std::vector<sc::RunRecord> records = sc::run_sweep(base, spec, first, last, opt);
   if (!opt.out_dir.empty()) {
     sc::SweepMeta meta{a.scenario, base.name, a.sets, spec, shard - 1, shards};
-    sc::write_sweep_meta(opt.out_dir + "/sweep.json", meta);
+    sc::write_sweep_meta(opt.out_dir + "/sweep.json", meta, &records);
     sc::write_runs_csv(opt.out_dir + "/runs.csv", records);
   }
   const int rc = report(records, last - first, a.worst, a.min_survival);
@@ -344,7 +383,7 @@ int merge_command(const SweepArgs& a) {
     meta.shard_index = 0;
     meta.shard_count = 1;
     meta.merged_slices = static_cast<int>(inputs.size());
-    sc::write_sweep_meta(a.out_dir + "/sweep.json", meta);
+    sc::write_sweep_meta(a.out_dir + "/sweep.json", meta, &records);
     sc::write_runs_csv(a.out_dir + "/runs.csv", records);
     if (a.gather_runs && !gather_run_folders(run_sources, a.out_dir)) return kExitFailed;
   }
@@ -366,6 +405,9 @@ int sweep_main(const SweepArgs& a) {
   } catch (const YamlError& e) {
     std::cerr << "cmpc sweep: bad input: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const std::invalid_argument& e) {  // --vary operator without an envelope file
+    std::cerr << "cmpc sweep: bad input: " << e.what() << "\n";
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "cmpc sweep: error: " << e.what() << "\n";
     return a.merge.empty() ? kExitFailed : kExitBadInput;
@@ -378,7 +420,9 @@ void add_sweep(CLI::App& app, int* exit_code) {
                                               "survival rate with a 95% confidence interval");
   cmd->add_option("scenario", a->scenario, "scenario file (YAML)");
   cmd->add_option("--runs", a->runs, "variants in the whole sweep")->capture_default_str()->check(CLI::Range(1, 10000000));
-  cmd->add_option("--vary", a->vary, "what varies: push, friction, payload, terrain_seed, noise (the sensor-noise seed alone: every variant has its own), all, or a comma list")
+  cmd->add_option("--vary", a->vary, "what varies: push, friction, payload, terrain_seed, noise (the sensor-noise seed alone: every variant has its own), all, "
+                  "operator (random operator commands, terrain and pushes inside the robot's envelope: docs/reliability.md; "
+                  "with noise and payload only), or a comma list")
       ->capture_default_str();
   cmd->add_option("--jobs", a->jobs, "parallel runs (default: the number of cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("--out", a->out_dir, "write DIR/runs.csv, DIR/sweep.json and DIR/runs/<index>/ (summary, log)");

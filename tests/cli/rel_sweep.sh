@@ -24,7 +24,7 @@ grep -q "3/3" "$out/all.err" || { echo "FAIL: no progress"; cat "$out/all.err"; 
 "$cmpc" sweep "${common[@]}" --jobs 1 --shard 2/2 --out "$out/s2" > /dev/null 2>&1 || { echo "FAIL: shard 2/2"; fail=1; }
 "$cmpc" sweep --merge "$out/s1" "$out/s2" --out "$out/merged" > "$out/merge.txt" 2>&1 \
   || { echo "FAIL: merge"; cat "$out/merge.txt"; fail=1; }
-strip() { cut -d, -f1-23 "$1"; }
+strip() { cut -d, -f1-23,26- "$1"; }
 diff <(strip "$out/all/runs.csv") <(strip "$out/merged/runs.csv") > /dev/null \
   || { echo "FAIL: merged shards differ from the whole sweep"; diff <(strip "$out/all/runs.csv") <(strip "$out/merged/runs.csv"); fail=1; }
 # --payload-max-kg bounds the payload draws (column 9 of runs.csv) and is recorded in sweep.json

@@ -54,6 +54,13 @@ TEST(Sweep, ParsesVary) {
   EXPECT_EQ(parse_vary("friction,payload"), kVaryFriction | kVaryPayload);
   EXPECT_EQ(parse_vary("all"), kVaryAll);
   EXPECT_FALSE(parse_vary("wind"));
+  EXPECT_EQ(parse_vary("operator,noise"), kVaryOperator | kVaryNoise);
+  EXPECT_EQ(vary_name(kVaryOperator | kVaryPayload), "payload,operator");
+  EXPECT_EQ(*parse_vary(vary_name(kVaryOperator)), kVaryOperator);
+  EXPECT_EQ(vary_conflict(kVaryOperator | kVaryNoise | kVaryPayload), "");
+  EXPECT_NE(vary_conflict(kVaryOperator | kVaryPush), "");
+  EXPECT_NE(vary_conflict(kVaryOperator | kVaryAll), "");
+  EXPECT_EQ(vary_conflict(kVaryAll), "");
   EXPECT_FALSE(parse_vary(""));
   EXPECT_EQ(vary_name(kVaryFriction | kVaryPayload), "friction,payload");
   EXPECT_EQ(vary_name(kVaryAll), "all");
@@ -136,7 +143,9 @@ TEST(Sweep, RunsCsvRoundTripsAndRejectsGarbage) {
     EXPECT_EQ(header,  // the columns of runs.csv, in order (scripts and --merge read them)
               "index,seed,push_t_s,push_impulse_Ns,push_direction,push_fx_body_N,push_fy_body_N,friction,payload_kg,"
               "terrain_seed,survived,completed,fell,fall_time_s,fall_reason,diverged,safe_mode,expect_passed,error,"
-              "max_abs_roll_deg,max_abs_pitch_deg,mpc_failures,mpc_qp_failures,mpc_overruns,wall_time_s");
+              "max_abs_roll_deg,max_abs_pitch_deg,mpc_failures,mpc_qp_failures,mpc_overruns,wall_time_s,"
+              "duration_s,op_terrain,op_gaits,op_events,op_pushes,fall_event,fall_event_gait,fall_event_t_s,"
+              "fall_event_before_s");
   }
   const std::vector<RunRecord> back = read_runs_csv(path);
   ASSERT_EQ(back.size(), 3u);
@@ -230,6 +239,123 @@ TEST(Sweep, RunsWithoutFilesAsWithThem) {
     EXPECT_EQ(j["max_abs_roll_deg"].get<double>(), b[i].max_abs_roll_deg);
   }
   std::filesystem::remove_all(files.out_dir);
+}
+
+// --vary operator: the program is drawn from the robot's envelope, the variant's seed and friction
+// are those of the other variants' draws, the scenario takes the program's commands and terrain.
+TEST(Sweep, OperatorVariantsCarryTheirProgramAndTags) {
+  const Scenario base = load_scenario(kSource + "/scenarios/trot_forward.yaml");
+  SweepSpec spec;
+  spec.vary = kVaryOperator;
+  const SweepRobot robot = load_sweep_robot(base, spec);
+  ASSERT_TRUE(robot.envelope.present());
+  EXPECT_THROW(make_variant(base, spec, 0, robot.mass_kg), std::invalid_argument);  // no envelope
+  SweepSpec noise = spec;
+  noise.vary = kVaryNoise;
+  for (int i = 0; i < 5; ++i) {
+    const Variant v = make_variant(base, spec, i, robot);
+    ASSERT_TRUE(v.program && v.op);
+    EXPECT_EQ(v.seed, make_variant(base, noise, i, robot).seed);  // the same run seeds as --vary noise
+    EXPECT_EQ(v.op->gaits, v.program->gaits);
+    EXPECT_EQ(v.op->duration_s, v.program->duration_s);
+    EXPECT_EQ(*v.friction, v.program->terrain.friction);
+    const Scenario s = apply_variant(base, v);
+    EXPECT_EQ(s.duration_s, v.program->duration_s);
+    EXPECT_EQ(s.commands.size(), v.program->commands.size());
+    EXPECT_EQ(s.disturbances.size(), v.program->pushes.size());
+    EXPECT_EQ(s.seed, v.seed);
+    EXPECT_EQ(s.initial_lying, base.initial_lying);
+  }
+  // a robot without an envelope file cannot be driven by the random operator
+  const Scenario mini = load_scenario(kSource + "/scenarios/mini_cheetah/trot_forward.yaml");
+  try {
+    load_sweep_robot(mini, spec);
+    FAIL() << "no error for a robot without an envelope file";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("no envelope file"), std::string::npos) << e.what();
+  }
+}
+
+// The survival table: per terrain the rows add up to the operator runs; a run counts for every gait
+// and event type it holds; runs.csv keeps the tags and the last event before a fall.
+TEST(Sweep, SurvivalTableAddsUpAndTagsRoundTrip) {
+  std::vector<RunRecord> records(7);
+  const TerrainClass classes[7] = {TerrainClass::kFlat, TerrainClass::kFlat, TerrainClass::kSlope,
+                                   TerrainClass::kRough, TerrainClass::kDebris, TerrainClass::kLowFriction,
+                                   TerrainClass::kFlat};
+  for (int i = 0; i < 7; ++i) {
+    RunRecord& r = records[i];
+    r.variant.index = i;
+    r.variant.op = OperatorTags{};
+    r.variant.op->terrain = classes[i];
+    r.variant.op->gaits = 1u | (i % 2 ? 1u << static_cast<int>(GaitId::kBound) : 1u << static_cast<int>(GaitId::kTrot));
+    r.variant.op->events = 1u << static_cast<int>(OperatorEventType::kPush) |
+                           (i < 3 ? 1u << static_cast<int>(OperatorEventType::kReversal) : 0u);
+    r.variant.op->pushes = i % 3;
+    r.variant.op->duration_s = 20.0 + i;
+    r.survived = i != 1 && i != 4;
+    r.completed = true;
+    r.fell = !r.survived;
+    if (r.fell) {
+      r.fall_time_s = 12.5;
+      r.fall_event = OperatorEvent{11.0, OperatorEventType::kReversal, GaitId::kBound, GaitId::kBound, 0.9};
+      r.fall_event_before_s = 1.5;
+    }
+  }
+  const std::vector<SurvivalRow> rows = survival_table(records);
+  auto row = [&](const std::string& group, const std::string& name) -> const SurvivalRow* {
+    for (const SurvivalRow& r : rows)
+      if (r.group == group && r.name == name) return &r;
+    return nullptr;
+  };
+  ASSERT_TRUE(row("overall", "all"));
+  EXPECT_EQ(row("overall", "all")->runs, 7);
+  EXPECT_EQ(row("overall", "all")->survived, 5);
+  int terrain_runs = 0, terrain_survived = 0;
+  for (const SurvivalRow& r : rows)
+    if (r.group == "terrain") terrain_runs += r.runs, terrain_survived += r.survived;
+  EXPECT_EQ(terrain_runs, 7);
+  EXPECT_EQ(terrain_survived, 5);
+  ASSERT_TRUE(row("terrain", "flat"));
+  EXPECT_EQ(row("terrain", "flat")->runs, 3);
+  EXPECT_EQ(row("terrain", "flat")->survived, 2);
+  EXPECT_EQ(row("gait", "stand")->runs, 7);
+  EXPECT_EQ(row("gait", "bound")->runs, 3);     // i = 1, 3, 5
+  EXPECT_EQ(row("gait", "bound")->survived, 2);
+  EXPECT_EQ(row("gait", "trot")->runs, 4);
+  EXPECT_EQ(row("event", "reversal")->runs, 3);
+  EXPECT_EQ(row("event", "reversal")->survived, 2);
+  EXPECT_EQ(row("event", "push")->runs, 7);
+  EXPECT_FALSE(row("gait", "gallop"));          // no run used it
+  const Interval ci = wilson_interval(2, 3);
+  EXPECT_EQ(row("terrain", "flat")->ci.lo, ci.lo);
+
+  const std::string path = (std::filesystem::temp_directory_path() / "cmpc_sweep_test_op_runs.csv").string();
+  write_runs_csv(path, records);
+  const std::vector<RunRecord> back = read_runs_csv(path);
+  std::filesystem::remove(path);
+  ASSERT_EQ(back.size(), 7u);
+  for (int i = 0; i < 7; ++i) {
+    SCOPED_TRACE(i);
+    ASSERT_TRUE(back[i].variant.op);
+    EXPECT_EQ(back[i].variant.op->terrain, classes[i]);
+    EXPECT_EQ(back[i].variant.op->gaits, records[i].variant.op->gaits);
+    EXPECT_EQ(back[i].variant.op->events, records[i].variant.op->events);
+    EXPECT_EQ(back[i].variant.op->pushes, records[i].variant.op->pushes);
+    EXPECT_EQ(back[i].variant.op->duration_s, records[i].variant.op->duration_s);
+    EXPECT_EQ(back[i].fall_event.has_value(), records[i].fall_event.has_value());
+  }
+  EXPECT_EQ(back[4].fall_event->type, OperatorEventType::kReversal);
+  EXPECT_EQ(back[4].fall_event->gait, GaitId::kBound);
+  EXPECT_EQ(back[4].fall_event->t_s, 11.0);
+  EXPECT_EQ(back[4].fall_event_before_s, 1.5);
+  const std::vector<SurvivalRow> again = survival_table(back);
+  ASSERT_EQ(again.size(), rows.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_EQ(again[k].name, rows[k].name);
+    EXPECT_EQ(again[k].survived, rows[k].survived);
+    EXPECT_EQ(again[k].runs, rows[k].runs);
+  }
 }
 
 }  // namespace

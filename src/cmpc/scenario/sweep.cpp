@@ -12,33 +12,16 @@
 #include <thread>
 
 #include "cmpc/control/safety.hpp"
+#include "cmpc/config/envelope_file.hpp"
 #include "cmpc/config/robot_file.hpp"
 #include "cmpc/robot/robot_model.hpp"
+#include "cmpc/scenario/draws.hpp"
 #include "cmpc/scenario/run_outputs.hpp"
 #include "cmpc/scenario/runner.hpp"
 
 namespace cmpc::scenario {
 
 namespace {
-
-/// splitmix64: a small, portable, well-mixed generator (std:: distributions differ between
-/// standard libraries; these draws must not).
-class Draws {
- public:
-  explicit Draws(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  /// Uniform in [0, 1).
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-  double uniform(const Range& r) { return r[0] + (r[1] - r[0]) * uniform(); }
-
- private:
-  std::uint64_t state_;
-};
 
 Range default_push_window(const Scenario& sc) {
   // From 0.5 s after the last command settles (its ramp done) to 1.5 s before the end.
@@ -65,6 +48,7 @@ std::optional<unsigned> parse_vary(const std::string& text) {
     else if (word == "terrain_seed") flags |= kVaryTerrainSeed;
     else if (word == "noise") flags |= kVaryNoise;
     else if (word == "all") flags |= kVaryAll;
+    else if (word == "operator") flags |= kVaryOperator;
     else return std::nullopt;
   }
   if (flags == 0) return std::nullopt;
@@ -84,10 +68,40 @@ std::string vary_name(unsigned vary) {
   add(kVaryPayload, "payload");
   add(kVaryTerrainSeed, "terrain_seed");
   add(kVaryNoise, "noise");
+  add(kVaryOperator, "operator");
   return s;
 }
 
+std::string vary_conflict(unsigned vary) {
+  if ((vary & kVaryOperator) && (vary & (kVaryPush | kVaryFriction | kVaryTerrainSeed)))
+    return "operator draws its own pushes, friction and terrain: it combines with noise and payload only";
+  return "";
+}
+
+SweepRobot load_sweep_robot(const Scenario& base, const SweepSpec& spec) {
+  const RobotModel robot = load_robot_model(base.robot_path);
+  SweepRobot r;
+  r.mass_kg = robot.total_mass_kg();
+  r.nominal_body_height_m = robot.nominal_body_height_m;
+  if (spec.vary & kVaryOperator) {
+    if (robot.envelope_file.empty())
+      throw std::invalid_argument("--vary operator: the robot " + robot.name + " (" + base.robot_path +
+                                  ") has no envelope file (its `envelope:` key): the random operator draws its "
+                                  "commands inside the envelope (robots/envelopes/<robot>.yaml, tools/envelope.py)");
+    r.envelope = load_envelope(robot.envelope_file, robot.name);
+  }
+  return r;
+}
+
 Variant make_variant(const Scenario& base, const SweepSpec& spec, int index, double robot_mass_kg) {
+  if (spec.vary & kVaryOperator) throw std::invalid_argument("make_variant: --vary operator needs the robot's envelope");
+  SweepRobot robot;
+  robot.mass_kg = robot_mass_kg;
+  return make_variant(base, spec, index, robot);
+}
+
+Variant make_variant(const Scenario& base, const SweepSpec& spec, int index, const SweepRobot& robot) {
+  const double robot_mass_kg = robot.mass_kg;
   // Every draw is taken whatever `vary` says, in a fixed order: variant i's push is the same
   // whether or not friction varies too.
   Draws d(spec.seed * 0xD1B54A32D192ED03ull + static_cast<std::uint64_t>(index) + 1);
@@ -101,6 +115,21 @@ Variant make_variant(const Scenario& base, const SweepSpec& spec, int index, dou
   const double friction = d.uniform(spec.friction_range);
   const double payload = d.uniform(spec.payload_range_kg);
   const std::uint64_t terrain_seed = d.next() >> 33;
+  const std::uint64_t program_seed = d.next();
+  if (spec.vary & kVaryOperator) {
+    if (!robot.envelope.present()) throw std::invalid_argument("make_variant: --vary operator needs the robot's envelope");
+    OperatorSpec os = spec.operator_spec;
+    os.length_scale = robot.nominal_body_height_m / kOperatorReferenceHeight_m;
+    v.program = make_operator_program(robot.envelope, os, robot.mass_kg, robot.nominal_body_height_m, program_seed);
+    OperatorTags tags;
+    tags.terrain = v.program->terrain_class;
+    tags.gaits = v.program->gaits;
+    tags.events = v.program->events;
+    tags.pushes = static_cast<int>(v.program->pushes.size());
+    tags.duration_s = v.program->duration_s;
+    v.op = tags;
+    v.friction = v.program->terrain.friction;  // what the run stands on (runs.csv's friction)
+  }
   if (spec.vary & kVaryPush) {
     v.push = true;
     v.push_t_s = push_t;
@@ -116,7 +145,7 @@ Variant make_variant(const Scenario& base, const SweepSpec& spec, int index, dou
 }
 
 Scenario apply_variant(const Scenario& base, const Variant& v) {
-  Scenario s = base;
+  Scenario s = v.program ? apply_operator_program(base, *v.program) : base;
   s.seed = v.seed;
   if (v.push) {
     Disturbance d;
@@ -158,6 +187,30 @@ std::vector<RunRecord> worst_cases(std::vector<RunRecord> r, std::size_t count) 
   });
   if (r.size() > count) r.resize(count);
   return r;
+}
+
+std::vector<SurvivalRow> survival_table(const std::vector<RunRecord>& records) {
+  std::vector<SurvivalRow> rows;
+  auto add = [&](const std::string& group, const std::string& name, auto member) {
+    SurvivalRow row{group, name, 0, 0, {}};
+    for (const RunRecord& r : records)
+      if (member(r)) {
+        ++row.runs;
+        row.survived += r.survived;
+      }
+    row.ci = wilson_interval(row.survived, row.runs);
+    if (row.runs > 0 || group == "overall") rows.push_back(row);
+  };
+  add("overall", "all", [](const RunRecord&) { return true; });
+  for (int g = 0; g < kNumGaits; ++g)
+    add("gait", std::string(kGaitNames[g]), [g](const RunRecord& r) { return r.variant.op && (r.variant.op->gaits >> g & 1u); });
+  for (int c = 0; c < kNumTerrainClasses; ++c)
+    add("terrain", terrain_class_name(static_cast<TerrainClass>(c)),
+        [c](const RunRecord& r) { return r.variant.op && static_cast<int>(r.variant.op->terrain) == c; });
+  for (int e = 0; e < kNumOperatorEventTypes; ++e)
+    add("event", operator_event_name(static_cast<OperatorEventType>(e)),
+        [e](const RunRecord& r) { return r.variant.op && (r.variant.op->events >> e & 1u); });
+  return rows;
 }
 
 // --- runs.csv ------------------------------------------------------------------------------------
@@ -258,6 +311,45 @@ const CsvColumn kCsvColumns[] = {
     count_column<&RunRecord::mpc_qp_failures>("mpc_qp_failures"),
     count_column<&RunRecord::mpc_overruns>("mpc_overruns"),
     number_column<&RunRecord::wall_time_s>("wall_time_s"),
+    // --vary operator (empty otherwise); read after `fell` and `survived`
+    {"duration_s", [](const RunRecord& r) { return r.variant.op ? num(r.variant.op->duration_s) : ""; },
+     [](const std::string& f, RunRecord& r) {
+       if (f.empty()) return;
+       r.variant.op = OperatorTags{};
+       r.variant.op->duration_s = std::stod(f);
+     }},
+    {"op_terrain", [](const RunRecord& r) { return r.variant.op ? std::string(terrain_class_name(r.variant.op->terrain)) : ""; },
+     [](const std::string& f, RunRecord& r) {
+       if (r.variant.op && !parse_terrain_class(f, r.variant.op->terrain))
+         throw std::invalid_argument("unknown terrain class '" + f + "'");
+     }},
+    {"op_gaits", [](const RunRecord& r) { return r.variant.op ? gait_set_text(r.variant.op->gaits) : ""; },
+     [](const std::string& f, RunRecord& r) {
+       if (r.variant.op && !parse_gait_set(f, r.variant.op->gaits)) throw std::invalid_argument("unknown gait in '" + f + "'");
+     }},
+    {"op_events", [](const RunRecord& r) { return r.variant.op ? event_set_text(r.variant.op->events) : ""; },
+     [](const std::string& f, RunRecord& r) {
+       if (r.variant.op && !parse_event_set(f, r.variant.op->events)) throw std::invalid_argument("unknown event in '" + f + "'");
+     }},
+    {"op_pushes", [](const RunRecord& r) { return r.variant.op ? std::to_string(r.variant.op->pushes) : ""; },
+     [](const std::string& f, RunRecord& r) { if (r.variant.op) r.variant.op->pushes = std::stoi(f); }},
+    {"fall_event", [](const RunRecord& r) { return r.fall_event ? std::string(operator_event_name(r.fall_event->type)) : ""; },
+     [](const std::string& f, RunRecord& r) {
+       if (f.empty()) return;
+       r.fall_event = OperatorEvent{};
+       if (!parse_operator_event(f, r.fall_event->type)) throw std::invalid_argument("unknown event '" + f + "'");
+     }},
+    {"fall_event_gait", [](const RunRecord& r) { return r.fall_event ? std::string(gait_name(r.fall_event->gait)) : ""; },
+     [](const std::string& f, RunRecord& r) {
+       if (!r.fall_event) return;
+       const std::optional<GaitId> g = parse_gait(f);
+       if (!g) throw std::invalid_argument("unknown gait '" + f + "'");
+       r.fall_event->gait = *g;
+     }},
+    {"fall_event_t_s", [](const RunRecord& r) { return r.fall_event ? num(r.fall_event->t_s) : ""; },
+     [](const std::string& f, RunRecord& r) { if (r.fall_event) r.fall_event->t_s = std::stod(f); }},
+    {"fall_event_before_s", [](const RunRecord& r) { return r.fall_event ? num(r.fall_event_before_s) : ""; },
+     [](const std::string& f, RunRecord& r) { if (r.fall_event) r.fall_event_before_s = std::stod(f); }},
 };
 constexpr std::size_t kCsvColumnCount = std::size(kCsvColumns);
 
@@ -313,7 +405,7 @@ std::vector<RunRecord> read_runs_csv(const std::string& path) {
 
 // --- sweep.json ----------------------------------------------------------------------------------
 
-void write_sweep_meta(const std::string& path, const SweepMeta& m) {
+void write_sweep_meta(const std::string& path, const SweepMeta& m, const std::vector<RunRecord>* records) {
   nlohmann::ordered_json j;
   j["scenario_file"] = m.scenario_file;
   j["scenario"] = m.scenario_name;
@@ -328,6 +420,13 @@ void write_sweep_meta(const std::string& path, const SweepMeta& m) {
   j["payload_range_kg"] = m.spec.payload_range_kg;
   j["shard"] = {m.shard_index + 1, m.shard_count};
   if (m.merged_slices > 0) j["merged_slices"] = m.merged_slices;
+  if (records) {
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+    for (const SurvivalRow& r : survival_table(*records))
+      rows.push_back({{"group", r.group}, {"name", r.name}, {"survived", r.survived}, {"runs", r.runs},
+                      {"ci95", {rounded(r.ci.lo, 1e4), rounded(r.ci.hi, 1e4)}}});
+    j["survival"] = rows;
+  }
   std::ofstream f(path);
   f << j.dump(2) << "\n";
   if (!f) throw std::runtime_error("cannot write " + path);
@@ -396,6 +495,12 @@ RunRecord run_variant(const Scenario& base, const Variant& v, const SweepOptions
     if (rec.diverged && rec.fall_reason.empty()) rec.fall_reason = "simulation diverged";
     rec.survived = m.completed && !m.fell && !m.diverged && !rec.safe_mode;
     if (rec.safe_mode && !rec.fell) rec.fall_time_s = rounded(*safe_mode_t, 1e3).get<double>();
+    if (!rec.survived && v.program) {
+      const double t_end = rec.fell || rec.safe_mode ? rec.fall_time_s : m.sim_time_s;
+      for (const OperatorEvent& e : v.program->timeline)
+        if (e.t_s <= t_end) rec.fall_event = e;
+      if (rec.fall_event) rec.fall_event_before_s = t_end - rec.fall_event->t_s;
+    }
   } catch (const std::exception& e) {
     rec.error = true;
     rec.fall_reason = std::string("error: ") + e.what();
@@ -407,8 +512,8 @@ RunRecord run_variant(const Scenario& base, const Variant& v, const SweepOptions
 
 std::vector<RunRecord> run_sweep(const Scenario& base, const SweepSpec& spec, int first, int last,
                                  const SweepOptions& opt) {
-  const RobotModel robot = load_robot_model(base.robot_path);
-  const double mass = robot.total_mass_kg();
+  if (const std::string why = vary_conflict(spec.vary); !why.empty()) throw std::invalid_argument("--vary: " + why);
+  const SweepRobot robot = load_sweep_robot(base, spec);
   const int total = std::max(0, last - first);
   std::vector<RunRecord> records(static_cast<std::size_t>(total));
   std::atomic<int> next{0};
@@ -416,7 +521,7 @@ std::vector<RunRecord> run_sweep(const Scenario& base, const SweepSpec& spec, in
   int done = 0;
   auto worker = [&] {
     for (int k = next++; k < total; k = next++) {
-      const Variant v = make_variant(base, spec, first + k, mass);
+      const Variant v = make_variant(base, spec, first + k, robot);
       records[static_cast<std::size_t>(k)] = run_variant(base, v, opt);
       std::lock_guard<std::mutex> lock(done_mutex);
       ++done;
