@@ -20,6 +20,11 @@ Usage: /usr/bin/python3 tools/results.py [--only PART,PART,...] [--cmpc build/cm
              when it can be (docs/benchmark.md)
   horizons   the look-ahead study of issue 21 (docs/results.md "Horizon"): five suite scenarios and
              three 40-run sweeps at mpc.horizon_steps = 10, 16, 24, 32 (about 10 minutes)
+  operator   the random operator (issue 19): `cmpc sweep scenarios/trot_forward.yaml --runs 400 --vary
+             operator` (Cheetah 3, Kalman estimator, lying start, 20-40 s each; about 12000 s of
+             simulation, 10-30 minutes with --jobs 2): survival overall, on flat ground, per gait,
+             per terrain and per event type, and the runs that fell with their last event
+             (docs/reliability.md "The random operator")
   robots     each other robot's suite (`cmpc suite scenarios/<robot>`: closed loop, estimator errors
              and MPC solve times) and its robustness sweep, docs/results.md "Other robots"
 
@@ -49,7 +54,7 @@ sys.dont_write_bytecode = True  # no __pycache__ in tools/
 import doc_blocks  # noqa: E402  (tools/doc_blocks.py, beside this script)
 
 ROOT = doc_blocks.ROOT
-PARTS = ["envelope", "suite", "estimator", "sweeps", "bench", "horizons", "robots"]
+PARTS = ["envelope", "suite", "estimator", "sweeps", "bench", "horizons", "operator", "robots"]
 TOOL = "results.py"
 
 # tools/envelope.py sets: name -> (robot, arguments, whether it writes robots/envelopes/<robot>.yaml).
@@ -112,6 +117,12 @@ HORIZON_SWEEPS = {
     "trot_all": ("trot_forward", ["--vary", "all"], "trot 1 m/s, push + friction + payload"),
 }
 HORIZON_SWEEP_RUNS = 40
+
+# The random operator (issue 19): its scenario (robot, estimator, lying start), its runs and the
+# goals it is held to (survival overall and on flat ground).
+OPERATOR_SCENARIO = "trot_forward"
+OPERATOR_RUNS = 400
+OPERATOR_GOALS = {"overall": 0.97, "flat": 0.99}
 
 
 # --- running ---------------------------------------------------------------------------------------
@@ -326,6 +337,18 @@ def run_horizons(a, out):
                 + extra + horizon_set(k), os.path.join(kd, name + ".log"), ok=(0, 1))
 
 
+def operator_args(runs):
+    return ["--runs", str(runs), "--vary", "operator"]
+
+
+def run_operator(a, out):
+    d = fresh_dir(os.path.join(out, "operator"))
+    write_stamp(d, a.cmpc)
+    run([a.cmpc, "sweep", os.path.join(ROOT, "scenarios", OPERATOR_SCENARIO + ".yaml"), "--jobs", str(a.jobs),
+         "--out", os.path.join(d, "sweep"), "--worst", "0"] + operator_args(a.sweep_runs or OPERATOR_RUNS),
+        os.path.join(d, "sweep.log"), ok=(0, 1))
+
+
 # --- rendering -------------------------------------------------------------------------------------
 
 def load_json(path):
@@ -509,6 +532,45 @@ def render_horizons(out):
     return {"horizons": text}
 
 
+def render_operator(out):
+    d = os.path.join(out, "operator")
+    sweep = load_json(os.path.join(d, "sweep", "sweep.json"))
+    with open(os.path.join(d, "sweep", "runs.csv"), newline="") as f:
+        rows = list(csv.DictReader(f))
+    n = len(rows)
+    cmd = " ".join(["build/cmpc sweep", f"scenarios/{OPERATOR_SCENARIO}.yaml"] + operator_args(n))
+    names = {"overall": "all runs", "gait": "runs that command", "terrain": "terrain", "event": "runs with a"}
+    lines = ["| runs | survived | % | 95% CI (Wilson) | goal |", "|---|---|---|---|---|"]
+    for t in sweep["survival"]:
+        goal = OPERATOR_GOALS.get("overall" if t["group"] == "overall" else t["name"] if t["group"] == "terrain" else "")
+        goal_text = "-" if goal is None else (f"{100 * goal:.0f}%: " + ("met" if t["survived"] >= goal * t["runs"] - 1e-9
+                                                                     else "**not met**"))
+        label = names[t["group"]] + ("" if t["group"] == "overall" else f" `{t['name']}`")
+        lines.append(f"| {label} | {t['survived']}/{t['runs']} | {100 * t['survived'] / t['runs']:.1f} | "
+                     f"{100 * t['ci95'][0]:.1f}-{100 * t['ci95'][1]:.1f}% | {goal_text} |")
+    fell = [r for r in rows if r["survived"] != "1"]
+    fell.sort(key=lambda r: (r["fall_event"], r["fall_event_gait"], int(r["index"])))
+    worst = ["| run | terrain (friction) | gaits | what happened | last event before it |", "|---|---|---|---|---|"]
+    for r in fell:
+        what = (f"{r['fall_reason'] or 'failed'} at {float(r['fall_time_s']):.1f} s" if r["fall_time_s"]
+                else r["fall_reason"] or "failed")
+        event = (f"`{r['fall_event']}` in {r['fall_event_gait']}, {float(r['fall_event_before_s']):.1f} s before"
+                 if r["fall_event"] else "-")
+        worst.append(f"| {r['index']} | {r['op_terrain']} ({float(r['friction']):.2f}) | {r['op_gaits']} | {what} | "
+                     f"{event} |")
+    by_event = {}
+    for r in fell:
+        key = f"`{r['fall_event'] or 'none'}` in {r['fall_event_gait'] or '-'}"
+        by_event[key] = by_event.get(key, 0) + 1
+    summary = ", ".join(f"{k}: {v}" for k, v in sorted(by_event.items(), key=lambda kv: (-kv[1], kv[0])))
+    text = (f"`{cmd}` ({n} random-operator runs of 20-40 s: Cheetah 3, Kalman estimator, lying start; each "
+            f"run's scenario is drawn from its seed inside `robots/envelopes/cheetah3.yaml`):\n\n" + "\n".join(lines)
+            + "\n\n" + (f"The {len(fell)} runs that did not survive, by their last event before the fall: {summary}. "
+                         f"Each re-runs alone with `{cmd} --index RUN` (its timeline printed, a full log):\n\n"
+                         + "\n".join(worst) if fell else "Every run survived.") + "\n\n" + stamp_text(d))
+    return {"operator": text}
+
+
 def render_paper_table(out):
     """The README's comparison with the paper: from the suite, the top speeds and the sweeps."""
     s = lambda name: load_json(os.path.join(out, "suite", "summaries", name + ".json"))  # noqa: E731
@@ -578,6 +640,8 @@ def render(out):
         blocks.update(render_bench(out))
     if have(out, "horizons/stamp.json", *(f"horizons/k{k}/{n}/runs.csv" for k in HORIZONS for n in HORIZON_SWEEPS)):
         blocks.update(render_horizons(out))
+    if have(out, "operator/stamp.json", "operator/sweep/runs.csv", "operator/sweep/sweep.json"):
+        blocks.update(render_operator(out))
     if have(out, "robots/stamp.json"):
         blocks.update(render_robots(out))
     if all(b in blocks for b in ("suite", "envelope_cheetah3", "envelope_gallop_15", "envelope_gallop_30",

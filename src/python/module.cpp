@@ -188,6 +188,37 @@ py::dict record_dict(const sc::RunRecord& r) {
   d["mpc_qp_failures"] = r.mpc_qp_failures;
   d["mpc_overruns"] = r.mpc_overruns;
   d["wall_time_s"] = r.wall_time_s;
+  // --vary operator: the tags, the program's timeline and the last event before a fall
+  auto event_dict = [](const sc::OperatorEvent& e) {
+    py::dict x;
+    x["t_s"] = e.t_s;
+    x["type"] = std::string(sc::operator_event_name(e.type));
+    x["gait"] = std::string(cmpc::gait_name(e.gait));
+    x["from_gait"] = std::string(cmpc::gait_name(e.from_gait));
+    x["size"] = e.size;
+    return x;
+  };
+  auto names = [](std::uint32_t bits, auto name_of, int n) {
+    py::list out;
+    for (int i = 0; i < n; ++i)
+      if (bits >> i & 1u) out.append(std::string(name_of(i)));
+    return out;
+  };
+  if (v.op) {
+    d["duration_s"] = v.op->duration_s;
+    d["terrain_class"] = std::string(sc::terrain_class_name(v.op->terrain));
+    d["gaits"] = names(v.op->gaits, [](int i) { return cmpc::kGaitNames[i]; }, cmpc::kNumGaits);
+    d["events"] = names(v.op->events, [](int i) { return sc::operator_event_name(static_cast<sc::OperatorEventType>(i)); },
+                        sc::kNumOperatorEventTypes);
+    d["pushes"] = v.op->pushes;
+  }
+  if (v.program) {
+    py::list timeline;
+    for (const sc::OperatorEvent& e : v.program->timeline) timeline.append(event_dict(e));
+    d["timeline"] = timeline;
+  }
+  d["fall_event"] = r.fall_event ? py::object(event_dict(*r.fall_event)) : py::object(py::none());
+  d["fall_event_before_s"] = r.fall_event ? py::object(py::float_(r.fall_event_before_s)) : py::object(py::none());
   return d;
 }
 
@@ -215,7 +246,9 @@ py::list sweep(const sc::Scenario& scenario, int runs, const std::string& vary, 
   const auto flags = sc::parse_vary(vary);
   if (!flags)
     throw py::value_error("sweep: vary '" + vary +
-                          "': expected push, friction, payload, terrain_seed, noise or all (comma-separated)");
+                          "': expected push, friction, payload, terrain_seed, noise, all or operator (comma-separated)");
+  if (const std::string why = sc::vary_conflict(*flags); !why.empty())
+    throw py::value_error("sweep: vary '" + vary + "': " + why);
   if (runs < 1) throw py::value_error("sweep: runs: expected an integer >= 1");
   if (jobs < 1) throw py::value_error("sweep: jobs: expected an integer >= 1");
   sc::SweepSpec spec;

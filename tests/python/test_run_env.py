@@ -35,6 +35,17 @@ def test_sweep_returns_records():
         cmpc.sweep(SHORT, runs=0)
 
 
+def test_operator_sweep_returns_its_tags():
+    # one random-operator run (20-40 s simulated; the scenario's robot, estimator and lying start)
+    (r,) = cmpc.sweep("scenarios/trot_forward.yaml", runs=1, vary="operator", seed=1)
+    assert r["terrain_class"] in ("flat", "low_friction", "slope", "rough", "debris")
+    assert "stand" in r["gaits"] and 20.0 <= r["duration_s"] <= 40.0
+    assert r["timeline"] and set(e["type"] for e in r["timeline"]) == set(r["events"])
+    assert r["survived"] == (r["fall_event"] is None)
+    with pytest.raises(ValueError, match="noise and payload only"):
+        cmpc.sweep(SHORT, vary="operator,push")
+
+
 def test_env_interface_and_determinism():
     assert "gymnasium" not in sys.modules and "gym" not in sys.modules
     env = LocomotionEnv(ticks_per_step=20, max_duration_s=1.0, render_mode="rgb_array", render_size=(64, 48))

@@ -169,7 +169,11 @@ TEST(OperatorProgram, TerrainCoversTheTravelBound) {
     const OperatorProgram p = make_operator_program(env, spec, kMass, 0.45, seed);
     ++seen[static_cast<int>(p.terrain_class)];
     EXPECT_GT(p.reach_m, 2.0);
-    EXPECT_NEAR(p.patch_half_m, std::min(p.reach_m, spec.patch_half_max_m), 1e-9);
+    if (p.terrain_class == TerrainClass::kDebris) {
+      EXPECT_NEAR(p.patch_half_m, std::min(p.reach_m, 0.5 * std::sqrt(spec.debris_max_count / spec.debris_per_m2)), 1e-9);
+    } else {
+      EXPECT_NEAR(p.patch_half_m, std::min(p.reach_m, spec.patch_half_max_m), 1e-9);
+    }
     const double mu = p.terrain.friction;
     switch (p.terrain_class) {
       case TerrainClass::kFlat:
@@ -219,6 +223,7 @@ TEST(OperatorProgram, TerrainCoversTheTravelBound) {
         const sim::TerrainFeature& f = p.terrain.features[0];
         EXPECT_EQ(f.type, sim::TerrainFeatureType::kDebris);
         EXPECT_LE(f.count, spec.debris_max_count);
+        EXPECT_NEAR(f.count, spec.debris_per_m2 * 4.0 * p.patch_half_m * p.patch_half_m, 1.0);  // the density
         EXPECT_GT(f.count, 0);
         EXPECT_EQ(f.region_m[0], -p.patch_half_m);
         break;

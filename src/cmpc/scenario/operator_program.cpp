@@ -412,9 +412,12 @@ sim::TerrainSpec make_terrain(const OperatorSpec& s, TerrainClass cls, double re
       sim::TerrainFeature f;
       f.type = sim::TerrainFeatureType::kDebris;
       f.size_m = {s.debris_size_m[0] * s.length_scale, s.debris_size_m[1] * s.length_scale};
-      f.region_m = {-half, half, -half, half};
-      const double area = 4.0 * half * half;
-      f.count = std::min(s.debris_max_count, static_cast<int>(std::lround(s.debris_per_m2 * area)));
+      // debris_per_m2 everywhere on the square; the square shrinks to hold at most debris_max_count
+      // (every static box costs the simulation time at every step)
+      const double density = s.debris_per_m2 / (s.length_scale * s.length_scale);
+      patch_half_m = std::min(half, 0.5 * std::sqrt(s.debris_max_count / density));
+      f.region_m = {-patch_half_m, patch_half_m, -patch_half_m, patch_half_m};
+      f.count = std::min(s.debris_max_count, static_cast<int>(std::lround(density * 4.0 * patch_half_m * patch_half_m)));
       f.seed = seed;
       t.features.push_back(f);
       break;

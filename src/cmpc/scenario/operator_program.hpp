@@ -38,12 +38,15 @@
 //     friction (flat, low_friction), slope (a saw-tooth along x of ramps up and down at a uniform
 //     angle in slope_deg, lengths slope_length_m, level parts slope_level_m between them, infinite
 //     in y; the start is level), rough (a heightfield of amplitude uniform in rough_amplitude_m)
-//     or debris (boxes of edges in debris_size_m, debris_per_m2 of them); slope, rough and debris
-//     with a friction uniform in friction. The terrain covers where the robot can go: `reach_m`
-//     is a bound on its travel (1.2 times the commanded path length, plus 1 m per push and 2 m),
-//     the slopes span +-reach_m in x and y; rough and debris cover the square +-min(reach_m,
-//     patch_half_max_m) (a heightfield's cells grow past rough_max_cells, a debris count is capped
-//     at debris_max_count; beyond the square the ground is flat and the program says so).
+//     or debris (static boxes of edges in debris_size_m, debris_per_m2 of them); slope, rough and
+//     debris with a friction uniform in friction. The terrain covers where the robot can go:
+//     `reach_m` bounds its travel (1.2 times the commanded path length, plus 1 m per push and
+//     2 m); the slopes span +-reach_m in x and y; rough ground covers the square
+//     +-min(reach_m, patch_half_max_m) (its cells grow past rough_max_cells); debris covers
+//     the square +-min(reach_m, patch_half_max_m, half the side that holds debris_max_count boxes:
+//     14 m), since every static box costs simulation time at every step (2000 boxes: 3x real time).
+//     Beyond the square the ground is flat (patch_half_m says how far it reaches). In the first
+//     400-run measurement the robot's largest distance from the start was about 20 m.
 // Lengths of the terrain scale with length_scale (the robot's nominal body height over Cheetah 3's
 // 0.45 m); angles, frictions and push speeds do not.
 #include <array>
@@ -129,7 +132,7 @@ struct OperatorSpec {
   double rough_max_cells = 2.0e6;
   Range debris_size_m{0.02, 0.05};
   double debris_per_m2 = 0.5;
-  int debris_max_count = 2000;
+  int debris_max_count = 400;
   double patch_half_max_m = 35.0;
   double length_scale = 1.0;
 };
@@ -144,7 +147,7 @@ struct OperatorProgram {
   std::uint32_t events = 0;  ///< bit 1 << OperatorEventType of every event type present
   std::vector<OperatorEvent> timeline;  ///< in time order
   double reach_m = 0.0;      ///< the travel bound the terrain was sized for
-  double patch_half_m = 0.0; ///< rough, debris: the half side of their square (< reach_m: capped)
+  double patch_half_m = 0.0; ///< rough, debris: the half side of their square (< reach_m: capped; header comment)
 };
 
 /// The program of `seed` (header comment). `env` must list `stand` (load_envelope checks it) and
