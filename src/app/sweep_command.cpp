@@ -98,8 +98,8 @@ std::string describe_variant(const sc::Variant& v) {
   if (v.payload_kg) s << (any ? ", " : "") << "payload " << *v.payload_kg << " kg", any = true;
   if (v.terrain_seed) s << (any ? ", " : "") << "terrain seed " << *v.terrain_seed, any = true;
   if (v.op) {
-    s << (any ? ", " : "") << sc::terrain_class_name(v.op->terrain) << " " << v.op->duration_s << " s, gaits "
-      << sc::gait_set_text(v.op->gaits) << ", " << v.op->pushes << " pushes";
+    s << (any ? ", " : "") << "terrain " << sc::terrain_class_name(v.op->terrain) << ", " << v.op->duration_s
+      << " s, gaits " << sc::gait_set_text(v.op->gaits) << ", " << v.op->pushes << (v.op->pushes == 1 ? " push" : " pushes");
     any = true;
   }
   s << (any ? ", " : "") << "seed " << v.seed;
