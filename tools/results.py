@@ -542,6 +542,8 @@ def render_operator(out):
     names = {"overall": "all runs", "gait": "runs that command", "terrain": "terrain", "event": "runs with a"}
     lines = ["| runs | survived | % | 95% CI (Wilson) | goal |", "|---|---|---|---|---|"]
     for t in sweep["survival"]:
+        if t["group"] == "gait" and t["name"] == "stand":
+            continue  # every run commands it: the overall row
         goal = OPERATOR_GOALS.get("overall" if t["group"] == "overall" else t["name"] if t["group"] == "terrain" else "")
         goal_text = "-" if goal is None else (f"{100 * goal:.0f}%: " + ("met" if t["survived"] >= goal * t["runs"] - 1e-9
                                                                      else "**not met**"))

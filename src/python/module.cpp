@@ -196,6 +196,7 @@ py::dict record_dict(const sc::RunRecord& r) {
     x["gait"] = std::string(cmpc::gait_name(e.gait));
     x["from_gait"] = std::string(cmpc::gait_name(e.from_gait));
     x["size"] = e.size;
+    x["direction_deg"] = e.direction_deg;
     return x;
   };
   auto names = [](std::uint32_t bits, auto name_of, int n) {

@@ -469,7 +469,7 @@ OperatorProgram make_operator_program(const Envelope& env, const OperatorSpec& s
     dist.force_in_body_frame = true;
     p.pushes.push_back(dist);
     const GaitId g = gait_at(p.commands, t);
-    p.timeline.push_back({t, OperatorEventType::kPush, g, g, dv});
+    p.timeline.push_back({t, OperatorEventType::kPush, g, g, dv, angle * kRadToDeg});
     push_travel_m += 1.0;
   }
   std::stable_sort(p.timeline.begin(), p.timeline.end(),
@@ -505,7 +505,8 @@ std::string describe_event(const OperatorEvent& e) {
       std::snprintf(buf, sizeof buf, "%6.2f s %s in %s to %.3f m", e.t_s, operator_event_name(e.type), to.c_str(), e.size);
       break;
     case OperatorEventType::kPush:
-      std::snprintf(buf, sizeof buf, "%6.2f s push in %s, %.2f m/s", e.t_s, to.c_str(), e.size);
+      std::snprintf(buf, sizeof buf, "%6.2f s push in %s, %.2f m/s towards %.0f deg (body frame, 0 forward, 90 left)",
+                    e.t_s, to.c_str(), e.size, e.direction_deg);
       break;
     default:
       std::snprintf(buf, sizeof buf, "%6.2f s %s in %s (%.2f of the envelope)", e.t_s, operator_event_name(e.type),

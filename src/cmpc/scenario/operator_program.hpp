@@ -45,8 +45,10 @@
 //     +-min(reach_m, patch_half_max_m) (its cells grow past rough_max_cells); debris covers
 //     the square +-min(reach_m, patch_half_max_m, half the side that holds debris_max_count boxes:
 //     14 m), since every static box costs simulation time at every step (2000 boxes: 3x real time).
-//     Beyond the square the ground is flat (patch_half_m says how far it reaches). In the first
-//     400-run measurement the robot's largest distance from the start was about 20 m.
+//     Beyond the square the ground is flat (patch_half_m says how far it reaches). In the 400-run
+//     measurement of docs/reliability.md (2026-12-22) the largest of |x|, |y| a run reached was
+//     8 m for the median run, 23 m at the 95th percentile, 43 m at most; 16 of the 69 debris runs
+//     and 1 of the 73 rough runs left their square for a while.
 // Lengths of the terrain scale with length_scale (the robot's nominal body height over Cheetah 3's
 // 0.45 m); angles, frictions and push speeds do not.
 #include <array>
@@ -86,6 +88,7 @@ struct OperatorEvent {
   /// after (stop_at_speed, switch_at_speed: before) the event, 0..1; height_change, the new height
   /// (m); push, the speed change it gives the robot (m/s).
   double size = 0.0;
+  double direction_deg = 0.0;  ///< push: its direction in the body frame (0 forward, 90 left)
 };
 
 /// Relative weights of the operator's actions.
