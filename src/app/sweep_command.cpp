@@ -187,11 +187,7 @@ int run_one_variant(const SweepArgs& a, const sc::Scenario& base, const sc::Swee
   const sc::Scenario s = sc::apply_variant(base, v);
   std::printf("variant #%d: %s\n", v.index, describe_variant(v).c_str());
   if (v.program) {
-    std::printf("terrain: %s, friction %.3f, sized for %.1f m of travel%s\ntimeline:\n",
-                sc::terrain_class_name(v.program->terrain_class), v.program->terrain.friction, v.program->reach_m,
-                v.program->patch_half_m < v.program->reach_m && v.program->terrain_class >= sc::TerrainClass::kRough
-                    ? (" (patch +-" + std::to_string(static_cast<int>(v.program->patch_half_m)) + " m)").c_str()
-                    : "");
+    std::printf("terrain %s\ntimeline:\n", sc::describe_terrain(*v.program).c_str());
     for (const sc::OperatorEvent& e : v.program->timeline) std::printf("  %s\n", sc::describe_event(e).c_str());
   }
   const std::string out_dir = a.out_dir.empty() ? "out/" + base.name + "-sweep-" + std::to_string(a.index) : a.out_dir;

@@ -491,6 +491,28 @@ Scenario apply_operator_program(const Scenario& base, const OperatorProgram& p) 
   return s;
 }
 
+std::string describe_terrain(const OperatorProgram& p) {
+  char buf[200];
+  const std::vector<sim::TerrainFeature>& f = p.terrain.features;
+  const char* name = terrain_class_name(p.terrain_class);
+  if (p.terrain_class == TerrainClass::kSlope && f.size() >= 2) {
+    const double level = f[1].start_x_m - f[0].start_x_m - f[0].length_m;
+    std::snprintf(buf, sizeof buf, "%s: ramps at %.1f deg (%s first), %.1f m long, %.1f m level between, over +-%.1f m",
+                  name, std::abs(f[0].angle_deg), f[0].angle_deg > 0 ? "up" : "down", f[0].length_m, level, p.reach_m);
+  } else if (p.terrain_class == TerrainClass::kRough && !f.empty()) {
+    std::snprintf(buf, sizeof buf, "%s: %.1f cm heightfield, cells %.3f m, over +-%.1f m (travel bound %.1f m)", name,
+                  100.0 * f[0].amplitude_m, f[0].cell_m, p.patch_half_m, p.reach_m);
+  } else if (p.terrain_class == TerrainClass::kDebris && !f.empty()) {
+    std::snprintf(buf, sizeof buf, "%s: %d boxes of %.0f-%.0f cm over +-%.1f m (travel bound %.1f m)", name, f[0].count,
+                  100.0 * f[0].size_m[0], 100.0 * f[0].size_m[1], p.patch_half_m, p.reach_m);
+  } else {
+    std::snprintf(buf, sizeof buf, "%s", name);
+  }
+  char mu[40];
+  std::snprintf(mu, sizeof mu, "; friction %.3f", p.terrain.friction);
+  return std::string(buf) + mu;
+}
+
 std::string describe_event(const OperatorEvent& e) {
   char buf[160];
   const std::string from(gait_name(e.from_gait)), to(gait_name(e.gait));

@@ -164,6 +164,9 @@ OperatorProgram make_operator_program(const Envelope& env, const OperatorSpec& s
 /// estimator, initial state, overrides and seed kept; its expectations reduced to no fall).
 Scenario apply_operator_program(const Scenario& base, const OperatorProgram& p);
 
+/// "slope: ramps at 12.3 deg, 3.4 m long, 2.1 m level between, over +-37.6 m; friction 0.553".
+std::string describe_terrain(const OperatorProgram& p);
+
 /// "12.30 s switch_at_speed trot -> bound (0.85)", one line per event.
 std::string describe_event(const OperatorEvent& e);
 
