@@ -47,6 +47,7 @@ struct SweepArgs {
   std::vector<double> push_window_s;
   double push_speed_mps = 1.2;
   double payload_max_kg = sc::SweepSpec{}.payload_range_kg[1];
+  std::string operator_terrain;
   int index = -1;
   int worst = 5;
   double min_survival = 0.0;
@@ -215,6 +216,23 @@ int run_sweep_command(const SweepArgs& a) {
   spec.seed = a.seed >= 0 ? static_cast<std::uint64_t>(a.seed) : base.seed;
   spec.push_speed_mps = a.push_speed_mps;
   spec.payload_range_kg = {0.0, a.payload_max_kg};
+  if (!a.operator_terrain.empty()) {
+    // only these classes, with their default weights (flat counts double)
+    std::array<double, sc::kNumTerrainClasses> w{};
+    std::stringstream in(a.operator_terrain);
+    std::string word;
+    while (std::getline(in, word, ',')) {
+      sc::TerrainClass c;
+      if (!sc::parse_terrain_class(word, c) || !(spec.vary & sc::kVaryOperator)) {
+        std::cerr << "cmpc sweep: bad input: --operator-terrain '" << a.operator_terrain
+                  << "': expected, with --vary operator, a comma-separated list of flat, low_friction, slope, rough, "
+                     "debris\n";
+        return kExitBadInput;
+      }
+      w[static_cast<int>(c)] = spec.operator_spec.terrain_weights[static_cast<int>(c)];
+    }
+    spec.operator_spec.terrain_weights = w;
+  }
   if (!a.push_window_s.empty()) {
     if (a.push_window_s.size() != 2 || a.push_window_s[0] > a.push_window_s[1] || a.push_window_s[0] < 0) {
       std::cerr << "cmpc sweep: bad input: --push-window-s: expected two times FROM TO with 0 <= FROM <= TO\n";
@@ -258,7 +276,8 @@ bool same_sweep(const sc::SweepMeta& a, const sc::SweepMeta& b) {
   return a.scenario_file == b.scenario_file && a.sets == b.sets && a.spec.runs == b.spec.runs &&
          a.spec.vary == b.spec.vary && a.spec.seed == b.spec.seed && a.spec.push_speed_mps == b.spec.push_speed_mps &&
          a.spec.push_window_s == b.spec.push_window_s && a.spec.friction_range == b.spec.friction_range &&
-         a.spec.payload_range_kg == b.spec.payload_range_kg && a.shard_count == b.shard_count;
+         a.spec.payload_range_kg == b.spec.payload_range_kg && a.shard_count == b.shard_count &&
+         a.spec.operator_spec.terrain_weights == b.spec.operator_spec.terrain_weights;
 }
 
 /// True when `dir` names the folder `out` (an existing folder through any spelling or link, or the
@@ -434,6 +453,9 @@ void add_sweep(CLI::App& app, int* exit_code) {
                   "largest payload of --vary payload, uniform from 0 (10 kg is 21% of Cheetah 3; give 20% of another "
                   "robot's mass)")
       ->capture_default_str()->check(kNonNegative);
+  cmd->add_option("--operator-terrain", a->operator_terrain,
+                  "with --vary operator: draw only these terrain classes, comma-separated (flat, low_friction, slope, "
+                  "rough, debris; default all, flat twice as often); a run's other draws stay as they were");
   cmd->add_option("--index", a->index, "run only variant K, with a full log (reproduces one run of the sweep)")
       ->check(kNonNegative);
   cmd->add_option("--worst", a->worst, "worst cases to print")->capture_default_str()->check(CLI::Range(0, 1000));

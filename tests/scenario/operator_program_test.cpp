@@ -234,6 +234,27 @@ TEST(OperatorProgram, TerrainCoversTheTravelBound) {
   EXPECT_GT(seen[0], seen[1]);  // flat is drawn twice as often
 }
 
+// --operator-terrain: weights of 0 leave a class out; the commands and pushes do not change with them.
+TEST(OperatorProgram, TerrainWeightsChooseTheClassesAndNothingElse) {
+  const Envelope env = cheetah3_envelope();
+  OperatorSpec slope_only;
+  slope_only.terrain_weights = {0.0, 0.0, 1.0, 0.0, 0.0};
+  OperatorSpec debris_only;
+  debris_only.terrain_weights = {0.0, 0.0, 0.0, 0.0, 1.0};
+  for (std::uint64_t seed = 0; seed < 50; ++seed) {
+    const OperatorProgram a = make_operator_program(env, OperatorSpec{}, kMass, 0.45, seed);
+    const OperatorProgram s = make_operator_program(env, slope_only, kMass, 0.45, seed);
+    const OperatorProgram d = make_operator_program(env, debris_only, kMass, 0.45, seed);
+    EXPECT_EQ(s.terrain_class, TerrainClass::kSlope);
+    EXPECT_EQ(d.terrain_class, TerrainClass::kDebris);
+    EXPECT_EQ(s.duration_s, a.duration_s);
+    EXPECT_EQ(s.commands.size(), a.commands.size());
+    EXPECT_EQ(s.timeline.size(), a.timeline.size());
+    ASSERT_EQ(s.pushes.size(), a.pushes.size());
+    for (std::size_t i = 0; i < a.pushes.size(); ++i) EXPECT_EQ(s.pushes[i].force_N, a.pushes[i].force_N);
+  }
+}
+
 TEST(OperatorProgram, ApplyReplacesCommandsTerrainPushesAndDuration) {
   const Envelope env = cheetah3_envelope();
   Scenario base;

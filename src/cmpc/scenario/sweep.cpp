@@ -418,6 +418,7 @@ void write_sweep_meta(const std::string& path, const SweepMeta& m, const std::ve
   j["push_window_s"] = m.spec.push_window_s ? nlohmann::json(*m.spec.push_window_s) : nlohmann::json(nullptr);
   j["friction_range"] = m.spec.friction_range;
   j["payload_range_kg"] = m.spec.payload_range_kg;
+  if (m.spec.vary & kVaryOperator) j["operator_terrain_weights"] = m.spec.operator_spec.terrain_weights;
   j["shard"] = {m.shard_index + 1, m.shard_count};
   if (m.merged_slices > 0) j["merged_slices"] = m.merged_slices;
   if (records) {
@@ -451,6 +452,9 @@ SweepMeta read_sweep_meta(const std::string& path) {
     if (!j.at("push_window_s").is_null()) m.spec.push_window_s = j.at("push_window_s").get<Range>();
     m.spec.friction_range = j.at("friction_range").get<Range>();
     m.spec.payload_range_kg = j.at("payload_range_kg").get<Range>();
+    if (j.contains("operator_terrain_weights"))
+      m.spec.operator_spec.terrain_weights =
+          j.at("operator_terrain_weights").get<std::array<double, kNumTerrainClasses>>();
     m.shard_index = j.at("shard").at(0).get<int>() - 1;
     m.shard_count = j.at("shard").at(1).get<int>();
     m.merged_slices = j.value("merged_slices", 0);
