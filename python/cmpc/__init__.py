@@ -187,12 +187,14 @@ def run(scenario, overrides=None, seed=None, out_dir=None, log_hz=1000.0):
 
 
 def sweep(scenario, overrides=None, runs=10, vary="push", seed=None, jobs=1, push_speed_mps=1.2,
-          push_window_s=None, first=None, last=None):
+          push_window_s=None, first=None, last=None, operator_terrain=None):
     """The robustness sweep of `cmpc sweep` (runs variants [first, last) of ``runs``, ``jobs``
     threads); returns one dict per run (the columns of runs.csv). ``vary="operator"`` draws random
     operator programs inside the robot's envelope file (docs/reliability.md): each dict then also
     holds ``terrain_class``, ``gaits``, ``events``, ``pushes``, ``duration_s``, ``timeline`` (the
     program's events: ``t_s``, ``type``, ``gait``, ``from_gait``, ``size``) and, for a run that did
-    not survive, ``fall_event`` (the last event before the fall) and ``fall_event_before_s``."""
+    not survive, ``fall_event`` (the last event before the fall) and ``fall_event_before_s``.
+    ``operator_terrain``: a list of terrain classes to draw from (as ``--operator-terrain``)."""
     return _cmpc._sweep(load_scenario(scenario, overrides), int(runs), vary, seed, int(jobs), float(push_speed_mps),
-                        tuple(push_window_s) if push_window_s is not None else None, first, last)
+                        tuple(push_window_s) if push_window_s is not None else None, first, last,
+                        list(operator_terrain) if operator_terrain is not None else None)

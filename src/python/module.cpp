@@ -243,7 +243,7 @@ py::dict run(const sc::Scenario& scenario, std::optional<std::uint64_t> seed, co
 
 py::list sweep(const sc::Scenario& scenario, int runs, const std::string& vary, std::optional<std::uint64_t> seed,
                int jobs, double push_speed_mps, std::optional<std::array<double, 2>> push_window_s,
-               std::optional<int> first, std::optional<int> last) {
+               std::optional<int> first, std::optional<int> last, std::optional<std::vector<std::string>> operator_terrain) {
   const auto flags = sc::parse_vary(vary);
   if (!flags)
     throw py::value_error("sweep: vary '" + vary +
@@ -261,6 +261,18 @@ py::list sweep(const sc::Scenario& scenario, int runs, const std::string& vary, 
     if ((*push_window_s)[0] < 0 || (*push_window_s)[0] > (*push_window_s)[1])
       throw py::value_error("sweep: push_window_s: expected (FROM, TO) with 0 <= FROM <= TO");
     spec.push_window_s = *push_window_s;
+  }
+  if (operator_terrain) {
+    if (!(spec.vary & sc::kVaryOperator)) throw py::value_error("sweep: operator_terrain: only with vary='operator'");
+    std::array<double, sc::kNumTerrainClasses> w{};
+    for (const std::string& name : *operator_terrain) {
+      sc::TerrainClass c;
+      if (!sc::parse_terrain_class(name, c))
+        throw py::value_error("sweep: operator_terrain: '" + name + "': expected flat, low_friction, slope, rough or debris");
+      w[static_cast<int>(c)] = spec.operator_spec.terrain_weights[static_cast<int>(c)];
+    }
+    if (operator_terrain->empty()) throw py::value_error("sweep: operator_terrain: expected at least one class");
+    spec.operator_spec.terrain_weights = w;
   }
   const int lo = first.value_or(0), hi = last.value_or(runs);
   if (lo < 0 || hi > runs || lo > hi) throw py::value_error("sweep: expected 0 <= first <= last <= runs");
@@ -334,7 +346,8 @@ PYBIND11_MODULE(_cmpc, m) {
         py::arg("log_hz") = 1000.0);
   m.def("_sweep", &sweep, py::arg("scenario"), py::arg("runs") = 10, py::arg("vary") = "push",
         py::arg("seed") = py::none(), py::arg("jobs") = 1, py::arg("push_speed_mps") = 1.2,
-        py::arg("push_window_s") = py::none(), py::arg("first") = py::none(), py::arg("last") = py::none());
+        py::arg("push_window_s") = py::none(), py::arg("first") = py::none(), py::arg("last") = py::none(),
+        py::arg("operator_terrain") = py::none());
   m.attr("SENSOR_SIZE") = kSensorSize;
   py::list gaits;
   for (auto g : cmpc::kGaitNames) gaits.append(std::string(g));

@@ -42,6 +42,8 @@ def test_operator_sweep_returns_its_tags():
     assert "stand" in r["gaits"] and 20.0 <= r["duration_s"] <= 40.0
     assert r["timeline"] and set(e["type"] for e in r["timeline"]) == set(r["events"])
     assert r["survived"] == (r["fall_event"] is None)
+    with pytest.raises(ValueError, match="operator_terrain: 'ice'"):
+        cmpc.sweep(SHORT, vary="operator", operator_terrain=["ice"])
     with pytest.raises(ValueError, match="noise and payload only"):
         cmpc.sweep(SHORT, vary="operator,push")
 
