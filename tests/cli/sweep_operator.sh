@@ -5,8 +5,8 @@
 # survives (the runs are deterministic, so this is a pass/fail claim on these four programs), the
 # merge keeps the tags, and sweep.json's survival table adds up (terrain rows to the runs, every
 # gait and event row within them); `--index K` re-runs run K alone and gets the same result;
-# --operator-terrain chooses the terrain class; bad combinations, an unknown class and a robot
-# without an envelope file exit 2 with a message.
+# bad combinations, an unknown --operator-terrain class and a robot without an envelope file exit 2
+# with a message (the classes it chooses: tests/scenario/operator_program_test.cpp).
 set -u
 cmpc="$1"
 out="$(mktemp -d)"
@@ -67,9 +67,6 @@ diff = [k for k in keys if a[k] != b[k]]
 print("FAIL: --index 1 differs from the sweep's run 1 in " + ", ".join(diff) if diff else "", end="")
 sys.exit(1 if diff else 0)
 PY
-# --operator-terrain chooses the class: run 0 on a slope
-"$cmpc" sweep "${common[@]}" --operator-terrain slope --index 0 --out "$out/slope0" > "$out/slope0.txt" 2>&1
-grep -q "^terrain slope: ramps at" "$out/slope0.txt" || { echo "FAIL: --operator-terrain slope"; cat "$out/slope0.txt"; fail=1; }
 # bad input: operator with push; an unknown terrain class; a robot without an envelope file
 "$cmpc" sweep "${common[@]}" --operator-terrain ice > "$out/bad.txt" 2>&1
 [ $? -eq 2 ] && grep -q -- "--operator-terrain 'ice'" "$out/bad.txt" || { echo "FAIL: --operator-terrain ice"; cat "$out/bad.txt"; fail=1; }
