@@ -47,6 +47,7 @@ struct SweepArgs {
   std::vector<double> push_window_s;
   double push_speed_mps = 1.2;
   double payload_max_kg = sc::SweepSpec{}.payload_range_kg[1];
+  std::string operator_terrain;
   int index = -1;
   int worst = 5;
   double min_survival = 0.0;
@@ -97,6 +98,11 @@ std::string describe_variant(const sc::Variant& v) {
   if (v.friction) s << (any ? ", " : "") << "friction " << *v.friction, any = true;
   if (v.payload_kg) s << (any ? ", " : "") << "payload " << *v.payload_kg << " kg", any = true;
   if (v.terrain_seed) s << (any ? ", " : "") << "terrain seed " << *v.terrain_seed, any = true;
+  if (v.op) {
+    s << (any ? ", " : "") << "terrain " << sc::terrain_class_name(v.op->terrain) << ", " << v.op->duration_s
+      << " s, gaits " << sc::gait_set_text(v.op->gaits) << ", " << v.op->pushes << (v.op->pushes == 1 ? " push" : " pushes");
+    any = true;
+  }
   s << (any ? ", " : "") << "seed " << v.seed;
   return s.str();
 }
@@ -109,6 +115,20 @@ bool make_out_dir(const std::string& dir, const char* command) {
   std::filesystem::create_directories(dir, ec);
   if (ec) std::cerr << command << ": bad input: --out " << dir << ": " << ec.message() << "\n";
   return !ec;
+}
+
+/// The survival table of a random-operator sweep (overall, per gait, per terrain, per event type).
+void print_survival_table(const std::vector<sc::RunRecord>& records) {
+  const std::vector<sc::SurvivalRow> rows = sc::survival_table(records);
+  if (rows.size() <= 1) return;
+  std::printf("survival by group (95%% CI, Wilson):\n");
+  std::string group;
+  for (const sc::SurvivalRow& r : rows) {
+    if (r.group == "overall") continue;
+    if (r.group != group) std::printf("  %s:\n", (group = r.group).c_str());
+    std::printf("    %-16s %4d/%-4d = %5.1f%%  (%.1f%% - %.1f%%)\n", r.name.c_str(), r.survived, r.runs,
+                100.0 * r.survived / r.runs, 100.0 * r.ci.lo, 100.0 * r.ci.hi);
+  }
 }
 
 int report(const std::vector<sc::RunRecord>& records, int expected_runs, int worst, double min_survival) {
@@ -127,12 +147,20 @@ int report(const std::vector<sc::RunRecord>& records, int expected_runs, int wor
   std::printf("scenario expectations held in %d/%d runs; run time %.1f s in total\n", expect_passed, n, wall);
   if (errors) std::printf("runs that failed with an error: %d (see runs.csv)\n", errors);
   if (n < expected_runs) std::printf("warning: %d of the sweep's %d runs are missing\n", expected_runs - n, expected_runs);
+  print_survival_table(records);
   const auto worst_runs = sc::worst_cases(records, static_cast<std::size_t>(worst));
   if (!worst_runs.empty()) std::printf("worst cases:\n");
   for (const auto& r : worst_runs) {
     std::string what = r.survived ? "survived" : "FAILED at " + std::to_string(r.fall_time_s).substr(0, 5) + " s (" +
                                                      r.fall_reason + ")";
     if (r.error) what = "ERROR " + r.fall_reason;
+    if (r.fall_event) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, ", %.1f s after %s in %s at %.1f s", r.fall_event_before_s,
+                    sc::operator_event_name(r.fall_event->type), std::string(gait_name(r.fall_event->gait)).c_str(),
+                    r.fall_event->t_s);
+      what += buf;
+    }
     std::printf("  #%-4d %s; max |roll| %.1f deg, |pitch| %.1f deg; %s\n", r.variant.index, what.c_str(),
                 r.max_abs_roll_deg, r.max_abs_pitch_deg, describe_variant(r.variant).c_str());
   }
@@ -155,10 +183,14 @@ bool parse_shard(const std::string& text, int& index, int& count) {
 }
 
 int run_one_variant(const SweepArgs& a, const sc::Scenario& base, const sc::SweepSpec& spec) {
-  const RobotModel robot = load_robot_model(base.robot_path);
-  const sc::Variant v = sc::make_variant(base, spec, a.index, robot.total_mass_kg());
+  const sc::SweepRobot robot = sc::load_sweep_robot(base, spec);
+  const sc::Variant v = sc::make_variant(base, spec, a.index, robot);
   const sc::Scenario s = sc::apply_variant(base, v);
   std::printf("variant #%d: %s\n", v.index, describe_variant(v).c_str());
+  if (v.program) {
+    std::printf("terrain %s\ntimeline:\n", sc::describe_terrain(*v.program).c_str());
+    for (const sc::OperatorEvent& e : v.program->timeline) std::printf("  %s\n", sc::describe_event(e).c_str());
+  }
   const std::string out_dir = a.out_dir.empty() ? "out/" + base.name + "-sweep-" + std::to_string(a.index) : a.out_dir;
   const sc::RunResult r = sc::run_scenario(s, sc::RunOptions{});
   sc::write_run_outputs(r, out_dir);
@@ -171,7 +203,11 @@ int run_sweep_command(const SweepArgs& a) {
   const auto vary = sc::parse_vary(a.vary);
   if (!vary) {
     std::cerr << "cmpc sweep: bad input: --vary '" << a.vary
-              << "': expected push, friction, payload, terrain_seed, noise or all (comma-separated)\n";
+              << "': expected push, friction, payload, terrain_seed, noise, all or operator (comma-separated)\n";
+    return kExitBadInput;
+  }
+  if (const std::string why = sc::vary_conflict(*vary); !why.empty()) {
+    std::cerr << "cmpc sweep: bad input: --vary '" << a.vary << "': " << why << "\n";
     return kExitBadInput;
   }
   sc::SweepSpec spec;
@@ -180,6 +216,23 @@ int run_sweep_command(const SweepArgs& a) {
   spec.seed = a.seed >= 0 ? static_cast<std::uint64_t>(a.seed) : base.seed;
   spec.push_speed_mps = a.push_speed_mps;
   spec.payload_range_kg = {0.0, a.payload_max_kg};
+  if (!a.operator_terrain.empty()) {
+    // only these classes, with their default weights (flat counts double)
+    std::array<double, sc::kNumTerrainClasses> w{};
+    std::stringstream in(a.operator_terrain);
+    std::string word;
+    while (std::getline(in, word, ',')) {
+      sc::TerrainClass c;
+      if (!sc::parse_terrain_class(word, c) || !(spec.vary & sc::kVaryOperator)) {
+        std::cerr << "cmpc sweep: bad input: --operator-terrain '" << a.operator_terrain
+                  << "': expected, with --vary operator, a comma-separated list of flat, low_friction, slope, rough, "
+                     "debris\n";
+        return kExitBadInput;
+      }
+      w[static_cast<int>(c)] = spec.operator_spec.terrain_weights[static_cast<int>(c)];
+    }
+    spec.operator_spec.terrain_weights = w;
+  }
   if (!a.push_window_s.empty()) {
     if (a.push_window_s.size() != 2 || a.push_window_s[0] > a.push_window_s[1] || a.push_window_s[0] < 0) {
       std::cerr << "cmpc sweep: bad input: --push-window-s: expected two times FROM TO with 0 <= FROM <= TO\n";
@@ -210,7 +263,7 @@ int run_sweep_command(const SweepArgs& a) {
   const std::vector<sc::RunRecord> records = sc::run_sweep(base, spec, first, last, opt);
   if (!opt.out_dir.empty()) {
     sc::SweepMeta meta{a.scenario, base.name, a.sets, spec, shard - 1, shards};
-    sc::write_sweep_meta(opt.out_dir + "/sweep.json", meta);
+    sc::write_sweep_meta(opt.out_dir + "/sweep.json", meta, &records);
     sc::write_runs_csv(opt.out_dir + "/runs.csv", records);
   }
   const int rc = report(records, last - first, a.worst, a.min_survival);
@@ -223,7 +276,8 @@ bool same_sweep(const sc::SweepMeta& a, const sc::SweepMeta& b) {
   return a.scenario_file == b.scenario_file && a.sets == b.sets && a.spec.runs == b.spec.runs &&
          a.spec.vary == b.spec.vary && a.spec.seed == b.spec.seed && a.spec.push_speed_mps == b.spec.push_speed_mps &&
          a.spec.push_window_s == b.spec.push_window_s && a.spec.friction_range == b.spec.friction_range &&
-         a.spec.payload_range_kg == b.spec.payload_range_kg && a.shard_count == b.shard_count;
+         a.spec.payload_range_kg == b.spec.payload_range_kg && a.shard_count == b.shard_count &&
+         a.spec.operator_spec.terrain_weights == b.spec.operator_spec.terrain_weights;
 }
 
 /// True when `dir` names the folder `out` (an existing folder through any spelling or link, or the
@@ -344,7 +398,7 @@ int merge_command(const SweepArgs& a) {
     meta.shard_index = 0;
     meta.shard_count = 1;
     meta.merged_slices = static_cast<int>(inputs.size());
-    sc::write_sweep_meta(a.out_dir + "/sweep.json", meta);
+    sc::write_sweep_meta(a.out_dir + "/sweep.json", meta, &records);
     sc::write_runs_csv(a.out_dir + "/runs.csv", records);
     if (a.gather_runs && !gather_run_folders(run_sources, a.out_dir)) return kExitFailed;
   }
@@ -366,6 +420,9 @@ int sweep_main(const SweepArgs& a) {
   } catch (const YamlError& e) {
     std::cerr << "cmpc sweep: bad input: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const std::invalid_argument& e) {  // --vary operator without an envelope file
+    std::cerr << "cmpc sweep: bad input: " << e.what() << "\n";
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "cmpc sweep: error: " << e.what() << "\n";
     return a.merge.empty() ? kExitFailed : kExitBadInput;
@@ -378,7 +435,9 @@ void add_sweep(CLI::App& app, int* exit_code) {
                                               "survival rate with a 95% confidence interval");
   cmd->add_option("scenario", a->scenario, "scenario file (YAML)");
   cmd->add_option("--runs", a->runs, "variants in the whole sweep")->capture_default_str()->check(CLI::Range(1, 10000000));
-  cmd->add_option("--vary", a->vary, "what varies: push, friction, payload, terrain_seed, noise (the sensor-noise seed alone: every variant has its own), all, or a comma list")
+  cmd->add_option("--vary", a->vary, "what varies: push, friction, payload, terrain_seed, noise (the sensor-noise seed alone: every variant has its own), all, "
+                  "operator (random operator commands, terrain and pushes inside the robot's envelope: docs/reliability.md; "
+                  "with noise and payload only), or a comma list")
       ->capture_default_str();
   cmd->add_option("--jobs", a->jobs, "parallel runs (default: the number of cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("--out", a->out_dir, "write DIR/runs.csv, DIR/sweep.json and DIR/runs/<index>/ (summary, log)");
@@ -394,6 +453,9 @@ void add_sweep(CLI::App& app, int* exit_code) {
                   "largest payload of --vary payload, uniform from 0 (10 kg is 21% of Cheetah 3; give 20% of another "
                   "robot's mass)")
       ->capture_default_str()->check(kNonNegative);
+  cmd->add_option("--operator-terrain", a->operator_terrain,
+                  "with --vary operator: draw only these terrain classes, comma-separated (flat, low_friction, slope, "
+                  "rough, debris; default all, flat twice as often); a run's other draws stay as they were");
   cmd->add_option("--index", a->index, "run only variant K, with a full log (reproduces one run of the sweep)")
       ->check(kNonNegative);
   cmd->add_option("--worst", a->worst, "worst cases to print")->capture_default_str()->check(CLI::Range(0, 1000));

@@ -188,6 +188,38 @@ py::dict record_dict(const sc::RunRecord& r) {
   d["mpc_qp_failures"] = r.mpc_qp_failures;
   d["mpc_overruns"] = r.mpc_overruns;
   d["wall_time_s"] = r.wall_time_s;
+  // --vary operator: the tags, the program's timeline and the last event before a fall
+  auto event_dict = [](const sc::OperatorEvent& e) {
+    py::dict x;
+    x["t_s"] = e.t_s;
+    x["type"] = std::string(sc::operator_event_name(e.type));
+    x["gait"] = std::string(cmpc::gait_name(e.gait));
+    x["from_gait"] = std::string(cmpc::gait_name(e.from_gait));
+    x["size"] = e.size;
+    x["direction_deg"] = e.direction_deg;
+    return x;
+  };
+  auto names = [](std::uint32_t bits, auto name_of, int n) {
+    py::list out;
+    for (int i = 0; i < n; ++i)
+      if (bits >> i & 1u) out.append(std::string(name_of(i)));
+    return out;
+  };
+  if (v.op) {
+    d["duration_s"] = v.op->duration_s;
+    d["terrain_class"] = std::string(sc::terrain_class_name(v.op->terrain));
+    d["gaits"] = names(v.op->gaits, [](int i) { return cmpc::kGaitNames[i]; }, cmpc::kNumGaits);
+    d["events"] = names(v.op->events, [](int i) { return sc::operator_event_name(static_cast<sc::OperatorEventType>(i)); },
+                        sc::kNumOperatorEventTypes);
+    d["pushes"] = v.op->pushes;
+  }
+  if (v.program) {
+    py::list timeline;
+    for (const sc::OperatorEvent& e : v.program->timeline) timeline.append(event_dict(e));
+    d["timeline"] = timeline;
+  }
+  d["fall_event"] = r.fall_event ? py::object(event_dict(*r.fall_event)) : py::object(py::none());
+  d["fall_event_before_s"] = r.fall_event ? py::object(py::float_(r.fall_event_before_s)) : py::object(py::none());
   return d;
 }
 
@@ -211,11 +243,13 @@ py::dict run(const sc::Scenario& scenario, std::optional<std::uint64_t> seed, co
 
 py::list sweep(const sc::Scenario& scenario, int runs, const std::string& vary, std::optional<std::uint64_t> seed,
                int jobs, double push_speed_mps, std::optional<std::array<double, 2>> push_window_s,
-               std::optional<int> first, std::optional<int> last) {
+               std::optional<int> first, std::optional<int> last, std::optional<std::vector<std::string>> operator_terrain) {
   const auto flags = sc::parse_vary(vary);
   if (!flags)
     throw py::value_error("sweep: vary '" + vary +
-                          "': expected push, friction, payload, terrain_seed, noise or all (comma-separated)");
+                          "': expected push, friction, payload, terrain_seed, noise, all or operator (comma-separated)");
+  if (const std::string why = sc::vary_conflict(*flags); !why.empty())
+    throw py::value_error("sweep: vary '" + vary + "': " + why);
   if (runs < 1) throw py::value_error("sweep: runs: expected an integer >= 1");
   if (jobs < 1) throw py::value_error("sweep: jobs: expected an integer >= 1");
   sc::SweepSpec spec;
@@ -227,6 +261,18 @@ py::list sweep(const sc::Scenario& scenario, int runs, const std::string& vary, 
     if ((*push_window_s)[0] < 0 || (*push_window_s)[0] > (*push_window_s)[1])
       throw py::value_error("sweep: push_window_s: expected (FROM, TO) with 0 <= FROM <= TO");
     spec.push_window_s = *push_window_s;
+  }
+  if (operator_terrain) {
+    if (!(spec.vary & sc::kVaryOperator)) throw py::value_error("sweep: operator_terrain: only with vary='operator'");
+    std::array<double, sc::kNumTerrainClasses> w{};
+    for (const std::string& name : *operator_terrain) {
+      sc::TerrainClass c;
+      if (!sc::parse_terrain_class(name, c))
+        throw py::value_error("sweep: operator_terrain: '" + name + "': expected flat, low_friction, slope, rough or debris");
+      w[static_cast<int>(c)] = spec.operator_spec.terrain_weights[static_cast<int>(c)];
+    }
+    if (operator_terrain->empty()) throw py::value_error("sweep: operator_terrain: expected at least one class");
+    spec.operator_spec.terrain_weights = w;
   }
   const int lo = first.value_or(0), hi = last.value_or(runs);
   if (lo < 0 || hi > runs || lo > hi) throw py::value_error("sweep: expected 0 <= first <= last <= runs");
@@ -300,7 +346,8 @@ PYBIND11_MODULE(_cmpc, m) {
         py::arg("log_hz") = 1000.0);
   m.def("_sweep", &sweep, py::arg("scenario"), py::arg("runs") = 10, py::arg("vary") = "push",
         py::arg("seed") = py::none(), py::arg("jobs") = 1, py::arg("push_speed_mps") = 1.2,
-        py::arg("push_window_s") = py::none(), py::arg("first") = py::none(), py::arg("last") = py::none());
+        py::arg("push_window_s") = py::none(), py::arg("first") = py::none(), py::arg("last") = py::none(),
+        py::arg("operator_terrain") = py::none());
   m.attr("SENSOR_SIZE") = kSensorSize;
   py::list gaits;
   for (auto g : cmpc::kGaitNames) gaits.append(std::string(g));
