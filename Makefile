@@ -53,9 +53,9 @@ docs: build
 	/usr/bin/python3 tools/gen_docs.py --cmpc $(BUILD_DIR)/cmpc
 
 # Every published figure re-run and rewritten in docs/results.md, README.md and the docs pages
-# (tools/results.py; about an hour on a quiet 2-core machine, not part of `make test`).
-# RESULTS_ONLY=suite,bench runs some of the parts: suite, top_speed, estimator, sweeps, bench, horizons, robots.
-RESULTS_ONLY ?= suite,top_speed,estimator,sweeps,bench,horizons,robots
+# (tools/results.py; about 2.5 hours on a quiet 2-core machine, 1.5 of them the envelopes; not part of `make test`).
+# RESULTS_ONLY=suite,bench runs some of the parts: envelope, suite, estimator, sweeps, bench, horizons, operator, robots.
+RESULTS_ONLY ?= envelope,suite,estimator,sweeps,bench,horizons,operator,robots
 results: build
 	/usr/bin/python3 tools/results.py --cmpc $(BUILD_DIR)/cmpc --only $(RESULTS_ONLY)
 

@@ -4,12 +4,15 @@
 Usage: /usr/bin/python3 tools/results.py [--only PART,PART,...] [--cmpc build/cmpc] [--out out/results]
            [--jobs J] [--sweep-runs N] [--bench-repeat N] [--render-only] [--root DIR]
 
-`make results` runs every part (about an hour on a quiet 2-core machine, longer when it is shared):
+`make results` runs every part (about 2.5 hours on a quiet 2-core machine, 1.5 of them the envelopes):
 
   envelope   tools/envelope.py: every robot's operating envelope on 20 noise seeds, written to
              robots/envelopes/<robot>.yaml (what the controller clamps to: it runs first, so the
              other parts run with the new envelope) and tabulated in docs/results.md; Cheetah 3's
              gallop with the paper's 15 and 30 rad/s legs (about 90 minutes in all)
+  friction   each Cheetah 3 gait commanded to its envelope's forward limit on friction 0.4, 20 noise
+             seeds, with the envelope's speed limits fixed and following the felt friction
+             (docs/results.md "Operating envelope"; about 5 minutes)
   suite      `cmpc suite scenarios --markdown`: the closed-loop table (docs/results.md), the
              paper comparison (README.md) and the MPC solve times in closed loop
   estimator  the estimator table (docs/estimation.md) from seven scenarios' summary.json
@@ -54,7 +57,7 @@ sys.dont_write_bytecode = True  # no __pycache__ in tools/
 import doc_blocks  # noqa: E402  (tools/doc_blocks.py, beside this script)
 
 ROOT = doc_blocks.ROOT
-PARTS = ["envelope", "suite", "estimator", "sweeps", "bench", "horizons", "operator", "robots"]
+PARTS = ["envelope", "friction", "suite", "estimator", "sweeps", "bench", "horizons", "operator", "robots"]
 TOOL = "results.py"
 
 # tools/envelope.py sets: name -> (robot, arguments, whether it writes robots/envelopes/<robot>.yaml).
@@ -120,6 +123,11 @@ HORIZON_SWEEP_RUNS = 40
 
 # The random operator (issue 19): its scenario (robot, estimator, lying start), its runs and the
 # goals it is held to (survival overall and on flat ground).
+# The friction part: each Cheetah 3 gait commanded to its envelope's forward limit on this floor.
+FRICTION_FLOOR = 0.4
+FRICTION_RUNS = 20
+FRICTION_GAITS = ["trot", "flying_trot", "pace", "bound", "pronk", "gallop", "three_leg"]
+
 OPERATOR_SCENARIO = "trot_forward"
 OPERATOR_RUNS = 400
 OPERATOR_GOALS = {"overall": 0.97, "flat": 0.99}
@@ -337,6 +345,61 @@ def run_horizons(a, out):
                 + extra + horizon_set(k), os.path.join(kd, name + ".log"), ok=(0, 1))
 
 
+def envelope_forward_limits(path):
+    """gait -> forward limit (m/s) of an envelope file (the few lines this needs)."""
+    limits, gait = {}, None
+    with open(path) as f:
+        for line in f:
+            code = line.split("#")[0].rstrip()
+            if code.startswith("  ") and not code.startswith("   ") and code.strip().endswith(":"):
+                gait = code.strip()[:-1]
+            elif gait and code.strip().startswith("vx_mps:"):
+                limits[gait] = float(code.split("[")[1].split("]")[0].split(",")[1])
+    return limits
+
+
+def friction_scenario(gait, speed):
+    ramp = max(0.5, speed / 0.6)
+    end = 2.5 + ramp + 6.0
+    return f"""name: friction_{gait}
+description: "{gait} commanded to its envelope's {speed:g} m/s on friction {FRICTION_FLOOR:g}"
+robot: cheetah3
+duration_s: {end:.2f}
+seed: 1
+estimator: kalman
+initial: lying
+terrain:
+  friction: {FRICTION_FLOOR:g}
+commands:
+  - {{t_s: 0.0, gait: stand}}
+  - {{t_s: 2.0, gait: {gait}}}
+  - {{t_s: 2.5, vx_mps: {speed:g}, ramp_s: {ramp:.2f}}}
+expect:
+  no_fall: true
+  max_abs_roll_deg: 30
+  max_abs_pitch_deg: 30
+  windows:
+    - {{from_s: {end - 2.0:.2f}, to_s: {end:.2f}}}
+"""
+
+
+def run_friction(a, out):
+    d = fresh_dir(os.path.join(out, "friction"))
+    write_stamp(d, a.cmpc)
+    limits = envelope_forward_limits(os.path.join(a.root, "robots", "envelopes", "cheetah3.yaml"))
+    for gait in FRICTION_GAITS:
+        if gait not in limits:
+            continue
+        path = os.path.join(d, gait + ".yaml")
+        with open(path, "w") as f:
+            f.write(friction_scenario(gait, limits[gait]))
+        for mode in ("true", "false"):
+            run([a.cmpc, "sweep", path, "--runs", str(a.sweep_runs or FRICTION_RUNS), "--vary", "noise", "--jobs",
+                 str(a.jobs), "--worst", "0", "--out", os.path.join(d, f"{gait}_{mode}"), "--set",
+                 f"controller_overrides.transitions.envelope_follows_friction={mode}"],
+                os.path.join(d, f"{gait}_{mode}.log"), ok=(0, 1))
+
+
 def operator_args(runs):
     return ["--runs", str(runs), "--vary", "operator"]
 
@@ -532,6 +595,37 @@ def render_horizons(out):
     return {"horizons": text}
 
 
+def render_friction(out):
+    d = os.path.join(out, "friction")
+    lines = [f"| gait | commanded (the envelope's forward limit) | limits fixed: safe runs | following the felt friction: "
+             f"safe runs | its median speed over the last 2 s |", "|---|---|---|---|---|"]
+    for gait in FRICTION_GAITS:
+        if not os.path.isfile(os.path.join(d, gait + ".yaml")):
+            continue
+        with open(os.path.join(d, gait + ".yaml")) as f:
+            speed = re.search(r"vx_mps: ([0-9.]+), ramp_s", f.read()).group(1)
+        cells = []
+        for mode in ("false", "true"):
+            with open(os.path.join(d, f"{gait}_{mode}", "runs.csv"), newline="") as f:
+                rows = list(csv.DictReader(f))
+            safe = sum(r["survived"] == "1" and float(r["max_abs_roll_deg"]) < 30 and float(r["max_abs_pitch_deg"]) < 30
+                       for r in rows)
+            cells.append(f"{safe}/{len(rows)}")
+        speeds = []
+        for i in range(len(rows)):
+            p = os.path.join(d, f"{gait}_true", "runs", str(i), "summary.json")
+            if os.path.isfile(p):
+                w = load_json(p).get("windows") or []
+                if w and w[0].get("vx_mps") is not None and not load_json(p).get("fell"):
+                    speeds.append(w[0]["vx_mps"])
+        median = sorted(speeds)[len(speeds) // 2] if speeds else None
+        lines.append(f"| {gait} | {speed} m/s | {cells[0]} | {cells[1]} | {fmt(median, '.2f')} m/s |")
+    cmd = (f"`build/cmpc sweep SCENARIO --runs {FRICTION_RUNS} --vary noise --set "
+           f"controller_overrides.transitions.envelope_follows_friction=true|false` (the scenarios: "
+           f"out/results/friction/GAIT.yaml)")
+    return {"friction_top_speed": cmd + "\n\n" + "\n".join(lines) + "\n\n" + stamp_text(d)}
+
+
 def render_operator(out):
     d = os.path.join(out, "operator")
     sweep = load_json(os.path.join(d, "sweep", "sweep.json"))
@@ -642,6 +736,8 @@ def render(out):
         blocks.update(render_bench(out))
     if have(out, "horizons/stamp.json", *(f"horizons/k{k}/{n}/runs.csv" for k in HORIZONS for n in HORIZON_SWEEPS)):
         blocks.update(render_horizons(out))
+    if have(out, "friction/stamp.json"):
+        blocks.update(render_friction(out))
     if have(out, "operator/stamp.json", "operator/sweep/runs.csv", "operator/sweep/sweep.json"):
         blocks.update(render_operator(out))
     if have(out, "robots/stamp.json"):

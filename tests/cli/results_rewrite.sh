@@ -57,6 +57,14 @@ row = lambda i, ok: f"{i},1,,,,,,,,,{ok},1,{1 - ok},,,0,0,{ok},0,1,1,0,0,0,1\n"
 for name in ("push_kalman", "friction_payload_kalman", "all_kalman", "push_ground_truth",
              "friction_payload_ground_truth", "stairs"):
     write(f"{out}/sweeps/{name}/runs.csv", header + row(0, 1) + row(1, 1) + row(2, 0))
+# the friction part: two gaits at their envelope's limit on friction 0.4, fixed and following the felt friction
+write(f"{out}/friction/stamp.json", json.dumps(stamp))
+for g, v in (("trot", 2.5), ("pace", 2.5)):
+    write(f"{out}/friction/{g}.yaml", f"commands:\n  - {{t_s: 2.5, vx_mps: {v:g}, ramp_s: 4.17}}\n")
+    for mode, ok in (("false", 0), ("true", 1)):
+        write(f"{out}/friction/{g}_{mode}/runs.csv", header + row(0, 1) + row(1, ok) + row(2, ok))
+        for i in range(3):
+            write(f"{out}/friction/{g}_{mode}/runs/{i}/summary.json", json.dumps({"fell": False, "windows": [{"vx_mps": 1.5 + 0.1 * i}]}))
 # the look-ahead study: each horizon's scenario summaries (the gallop falls at k = 32) and sweeps
 write(f"{out}/horizons/stamp.json", json.dumps(stamp))
 for k in (10, 16, 24, 32):
@@ -88,6 +96,7 @@ grep -q '_Measured by `make results` (tools/results.py): commit c0ffee1, 2026-01
   root/docs/results.md || fail "no stamp with the commit and the machine-speed line"
 [ "$(grep -c '| gallop | 7.5 | -1.5 | 1.25 | 360 |' root/docs/results.md)" -eq 5 ] || fail "the envelope tables were not rewritten"
 grep -q 'top speed 7.5 m/s held on 19+ of 20 seeds (8 m/s: 5 of 20 not safe)' root/README.md || fail "the README's paper table does not quote the envelope"
+grep -q '| pace | 2.5 m/s | 1/3 | 3/3 | 1.60 m/s |' root/docs/results.md || fail "the friction table was not rewritten"
 grep -q 'survives 2 of 3 runs' root/docs/results.md || fail "the stairs sweep sentence was not rewritten"
 grep -q '| trot_forward (1 m/s) | 0.012 | 0.046 | 0.079 | 0.42% |' root/docs/estimation.md \
   || fail "the estimator table was not rewritten"
