@@ -2,8 +2,8 @@
 # `cmpc sweep --vary operator` (the random operator, docs/reliability.md): the suite's short one.
 # Four random-operator runs of scenarios/trot_forward.yaml (Cheetah 3, Kalman estimator, lying
 # start; 20-40 s each, drawn inside robots/envelopes/cheetah3.yaml, so a new envelope draws new
-# programs: base seed 4 is one whose four all survive on the measured envelope of 3854c2b; seeds
-# 2, 3 and 6 hold a fall, a finding for docs/reliability.md, not for this test) as two shards: every run
+# programs: base seed 5 is one whose four all survive on the measured envelope and felt-friction
+# limits of 76c9df2; seeds 6-12 hold a fall, a finding for docs/reliability.md, not for this test) as two shards: every run
 # survives (the runs are deterministic, so this is a pass/fail claim on these four programs), the
 # merge keeps the tags, and sweep.json's survival table adds up (terrain rows to the runs, every
 # gait and event row within them); `--index K` re-runs run K alone and gets the same result;
@@ -14,7 +14,7 @@ cmpc="$1"
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 fail=0
-common=(scenarios/trot_forward.yaml --runs 4 --vary operator --seed 4)
+common=(scenarios/trot_forward.yaml --runs 4 --vary operator --seed 5)
 "$cmpc" sweep "${common[@]}" --shard 1/2 --jobs 2 --out "$out/s1" > "$out/s1.txt" 2>&1 &
 "$cmpc" sweep "${common[@]}" --shard 2/2 --jobs 1 --out "$out/s2" > "$out/s2.txt" 2>&1
 wait $! || true
@@ -74,7 +74,8 @@ PY
 [ $? -eq 2 ] && grep -q -- "--operator-terrain 'ice'" "$out/bad.txt" || { echo "FAIL: --operator-terrain ice"; cat "$out/bad.txt"; fail=1; }
 "$cmpc" sweep scenarios/trot_forward.yaml --vary operator,push --runs 1 > "$out/bad.txt" 2>&1
 [ $? -eq 2 ] && grep -q "noise and payload only" "$out/bad.txt" || { echo "FAIL: --vary operator,push"; cat "$out/bad.txt"; fail=1; }
-"$cmpc" sweep scenarios/mini_cheetah/trot_forward.yaml --vary operator --runs 1 > "$out/bad.txt" 2>&1
+grep -v '^envelope:' robots/mini_cheetah.yaml > "$out/no_envelope.yaml"
+"$cmpc" sweep scenarios/mini_cheetah/trot_forward.yaml --vary operator --runs 1 --set "robot=$out/no_envelope.yaml" > "$out/bad.txt" 2>&1
 [ $? -eq 2 ] && grep -q "has no envelope file" "$out/bad.txt" || { echo "FAIL: a robot without an envelope"; cat "$out/bad.txt"; fail=1; }
 [ "$fail" -eq 0 ] && sed -n 2,3p "$out/all.txt"
 exit $fail

@@ -267,7 +267,14 @@ TEST(Sweep, OperatorVariantsCarryTheirProgramAndTags) {
     EXPECT_EQ(s.initial_lying, base.initial_lying);
   }
   // a robot without an envelope file cannot be driven by the random operator
-  const Scenario mini = load_scenario(kSource + "/scenarios/mini_cheetah/trot_forward.yaml");
+  const std::string no_envelope = (std::filesystem::temp_directory_path() / "cmpc_no_envelope.yaml").string();
+  {
+    std::ifstream in(kSource + "/robots/mini_cheetah.yaml");
+    std::ofstream out(no_envelope);
+    for (std::string line; std::getline(in, line);)
+      if (line.rfind("envelope:", 0) != 0) out << line << "\n";
+  }
+  const Scenario mini = load_scenario(kSource + "/scenarios/mini_cheetah/trot_forward.yaml", {"robot=" + no_envelope});
   try {
     load_sweep_robot(mini, spec);
     FAIL() << "no error for a robot without an envelope file";
