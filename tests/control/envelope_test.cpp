@@ -130,8 +130,8 @@ TEST(Envelope, RuleZeroRefusesUnlistedGaitsAndBoundsStandByTheSteppingGait) {
   EXPECT_EQ(flags, 0u);
 }
 
-TEST(Envelope, TheGuardFollowsTheClampedCommand) {
-  const TransitionParams params;
+/// Every gait entered at up to 3 m/s, 1.5 m/s, 240 deg/s; stand at up to 0.15 m/s forward.
+GaitTable entry_gaits() {
   GaitTable gaits;
   for (int g = 0; g < kNumGaits; ++g) {
     gaits[g].id = static_cast<GaitId>(g);
@@ -139,6 +139,13 @@ TEST(Envelope, TheGuardFollowsTheClampedCommand) {
     gaits[g].entry_max_vy_mps = 1.5;
     gaits[g].entry_max_yaw_rate_dps = 240;
   }
+  gaits[static_cast<int>(GaitId::kStand)].entry_max_vx_mps = 0.15;
+  return gaits;
+}
+
+TEST(Envelope, TheGuardFollowsTheClampedCommand) {
+  const TransitionParams params;
+  GaitTable gaits = entry_gaits();
   const Envelope env = envelope();
   GuardState state = settled_guard_state(params);
   GuardInput in;
@@ -154,14 +161,7 @@ TEST(Envelope, TheGuardFollowsTheClampedCommand) {
 
 TEST(Envelope, AGaitIsNotEnteredFasterThanItHolds) {
   const TransitionParams params;
-  GaitTable gaits;
-  for (int g = 0; g < kNumGaits; ++g) {
-    gaits[g].id = static_cast<GaitId>(g);
-    gaits[g].entry_max_vx_mps = 3.0;
-    gaits[g].entry_max_vy_mps = 1.5;
-    gaits[g].entry_max_yaw_rate_dps = 240;
-  }
-  gaits[static_cast<int>(GaitId::kStand)].entry_max_vx_mps = 0.15;
+  GaitTable gaits = entry_gaits();
   Envelope env = envelope();
   GaitEnvelope bound = trot_envelope();
   bound.vx_max_mps = 2.0;  // bound holds 2 m/s: entered at 2.8 it would not
