@@ -54,8 +54,8 @@ docs: build
 
 # Every published figure re-run and rewritten in docs/results.md, README.md and the docs pages
 # (tools/results.py; about 2.5 hours on a quiet 2-core machine, 1.5 of them the envelopes; not part of `make test`).
-# RESULTS_ONLY=suite,bench runs some of the parts: envelope, suite, estimator, sweeps, bench, horizons, operator, robots.
-RESULTS_ONLY ?= envelope,suite,estimator,sweeps,bench,horizons,operator,robots
+# RESULTS_ONLY=suite,bench runs some of the parts: envelope, friction, suite, estimator, sweeps, bench, horizons, operator, robots.
+RESULTS_ONLY ?= envelope,friction,suite,estimator,sweeps,bench,horizons,operator,robots
 results: build
 	/usr/bin/python3 tools/results.py --cmpc $(BUILD_DIR)/cmpc --only $(RESULTS_ONLY)
 

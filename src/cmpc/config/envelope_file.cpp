@@ -36,9 +36,7 @@ GaitEnvelope read_gait(const YamlMap& m, bool stand) {
   return e;
 }
 
-}  // namespace
-
-Envelope load_envelope(const std::string& path, const std::string& robot_name) {
+Envelope load_envelope_checked(const std::string& path, const std::string& robot_name) {
   const YamlMap root(load_yaml_file(path), path, "");
   root.check_keys({"robot", "seeds", "min_held", "measured_at", "gaits"});
   Envelope env;
@@ -57,6 +55,16 @@ Envelope load_envelope(const std::string& path, const std::string& robot_name) {
     if (gaits.has(names[i])) env.gaits[i] = read_gait(gaits.map(names[i]), i == static_cast<int>(GaitId::kStand));
   if (!env.of(GaitId::kStand).listed) gaits.fail("stand", "expected the stand gait (its body height range)");
   return env;
+}
+
+}  // namespace
+
+Envelope load_envelope(const std::string& path, const std::string& robot_name) {
+  try {
+    return load_envelope_checked(path, robot_name);
+  } catch (const YAML::Exception& e) {
+    throw yaml_error_from(e, path);  // a reader that missed a check: still bad input, in this file
+  }
 }
 
 }  // namespace cmpc
