@@ -11,7 +11,7 @@ DEBIAN_PACKAGES := build-essential cmake libeigen3-dev libmujoco-dev libqhull-de
 SANITIZE_DIR ?= build-asan
 FUZZ_DIR ?= build-fuzz
 FUZZ_SECONDS ?= 60
-FUZZ_TARGETS := qp_solver scenario_loader qp_file
+FUZZ_TARGETS := qp_solver scenario_loader qp_file envelope_loader
 # Sanitizer and fuzz builds: -O1 with debug info, only the targets they run.
 DEBUG_O1 := -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g"
 export ASAN_OPTIONS ?= abort_on_error=1:detect_leaks=1
