@@ -38,6 +38,7 @@ import os
 import subprocess
 import sys
 
+sys.dont_write_bytecode = True  # no __pycache__ in tools/
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 import top_speed  # noqa: E402  (the scenario text)
@@ -173,14 +174,19 @@ def reusable(path, text, runs_csv, args):
     return m.get("runs") == args.seeds and list(m.get("sets", [])) == list(args.set)
 
 
+def is_safe(row):
+    """A runs.csv row of a safe run: it survived with |roll| and |pitch| under MAX_TILT_DEG."""
+    return (row["survived"] == "1" and float(row["max_abs_roll_deg"]) < MAX_TILT_DEG
+            and float(row["max_abs_pitch_deg"]) < MAX_TILT_DEG)
+
+
 def counts(args, gait, axis, level, runs_csv):
     with open(runs_csv) as f:
         rows = list(csv.DictReader(f))
     if len(rows) != args.seeds:
         sys.exit(f"envelope.py: {runs_csv}: {len(rows)} runs, expected {args.seeds}")
     survived = sum(r["survived"] == "1" for r in rows)
-    safe = sum(r["survived"] == "1" and float(r["max_abs_roll_deg"]) < MAX_TILT_DEG
-               and float(r["max_abs_pitch_deg"]) < MAX_TILT_DEG for r in rows)
+    safe = sum(is_safe(r) for r in rows)
     passed = sum(r["expect_passed"] == "1" for r in rows)
     tracked = passed >= args.min_held
     return {"gait": gait, "axis": axis, "level": level, "survived": survived, "safe": safe, "passed": passed,

@@ -55,6 +55,7 @@ import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in tools/
 import doc_blocks  # noqa: E402  (tools/doc_blocks.py, beside this script)
+import envelope  # noqa: E402  (tools/envelope.py: what a safe run is)
 
 ROOT = doc_blocks.ROOT
 PARTS = ["envelope", "friction", "suite", "estimator", "sweeps", "bench", "horizons", "operator", "robots"]
@@ -280,7 +281,7 @@ def envelope_stop(levels, gait, axis):
     """The first level of gait's axis on which too many runs fell: (level, survived, runs) or None."""
     for r in levels["levels"]:
         if r["gait"] == gait and r["axis"] == axis and r["stop"]:
-            return r["level"], r.get("safe", r["survived"]), r["runs"]
+            return r["level"], r["safe"], r["runs"]
     return None
 
 
@@ -608,8 +609,7 @@ def render_friction(out):
         for mode in ("false", "true"):
             with open(os.path.join(d, f"{gait}_{mode}", "runs.csv"), newline="") as f:
                 rows = list(csv.DictReader(f))
-            safe = sum(r["survived"] == "1" and float(r["max_abs_roll_deg"]) < 30 and float(r["max_abs_pitch_deg"]) < 30
-                       for r in rows)
+            safe = sum(envelope.is_safe(r) for r in rows)
             cells.append(f"{safe}/{len(rows)}")
         speeds = []
         for i in range(len(rows)):

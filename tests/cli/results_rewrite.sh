@@ -46,7 +46,8 @@ limits = {"vx": [-1.5, 7.5], "vy": 1.25, "yaw": 360, "height": [0.4, 0.5]}
 for name in ("cheetah3", "mini_cheetah", "go2", "gallop_15", "gallop_30"):
     these = ["gallop"] if name.startswith("gallop") else gaits
     write(f"{out}/envelope/{name}.md", head + "".join(f"| {g} | 7.5 | -1.5 | 1.25 | 360 | 0.4-0.5 | vx 8 |\n" for g in these))
-    levels = [{"gait": g, "axis": "vx", "level": 8, "survived": 15, "passed": 10, "runs": 20, "held": False, "stop": True}
+    levels = [{"gait": g, "axis": "vx", "level": 8, "survived": 15, "safe": 15, "passed": 10, "runs": 20, "held": False,
+               "stop": True}
               for g in these]
     write(f"{out}/envelope/{name}/levels.json", json.dumps({"robot": "cheetah3", "seeds": 20, "min_held": 19, "levels": levels,
                                                             "envelope": {**{g: limits for g in these}, "stand": [0.4, 0.5]}}))
