@@ -75,11 +75,15 @@ locomotion:
   gait_reference_body_height_m: 0.45  # config/gaits.yaml's periods are Cheetah 3's (0.45 m); a robot of nominal height h runs them x sqrt(h / 0.45)
 
 # The ground the feet feel (src/cmpc/estimate/ground_plane.hpp): a line through the stance feet
-# along the heading, low-passed; blind (joint encoders and the IMU only).
+# along the heading, or, on tilted ground, the plane the stance feet's height differences measure;
+# low-passed; blind (joint encoders and the IMU only).
 ground_plane:
   filter_time_s: 0.1                # low-pass time constant of the ground height and slope
   max_slope: 0.7                    # clamp of the estimated |dz/dx| (35 deg)
   min_fore_aft_variance_m2: 0.01    # the stance feet must be spread this much fore-aft (variance, ~0.2 m apart) to measure the slope
+  tilt_enter_deg: 5.0               # above this tilt the stance plane is used (turning with the body, across it too; the friction pyramid leans with it)
+  tilt_leave_deg: 3.5               # ... below this the stance line again (level ground: the line, as tuned)
+  max_tilt_deg: 20.0                # steeper is taken for stairs (level treads, where the line was tuned): the line
 
 # The friction the feet feel (src/cmpc/estimate/friction_estimate.hpp): a stance foot that slides
 # (after settle_s, faster than slip_speed_mps for slip_time_s, while carrying min_load_fraction of

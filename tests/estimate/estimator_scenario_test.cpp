@@ -85,7 +85,8 @@ TEST(EstimatorScenario, FeltFrictionHoldsAPushOnALowFrictionFloor) {
 
 TEST(EstimatorScenario, FeltFrictionSlowsATopSpeedRunOnASlipperyFloor) {
   // pace and three_leg commanded to their top speed on friction 0.4: the envelope's speed limits
-  // shrink with the felt friction and they slow down; with the limits fixed they fall (seed 1)
+  // shrink with the felt friction and they slow down; with the limits fixed they fail (seed 1:
+  // three_leg falls, pace rolls past the scenario's 30 deg)
   for (const char* name : {"pace_top_speed_low_friction", "three_leg_top_speed_low_friction"}) {
     const std::string path = std::string(CMPC_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
     RunOptions o;
@@ -94,7 +95,7 @@ TEST(EstimatorScenario, FeltFrictionSlowsATopSpeedRunOnASlipperyFloor) {
     EXPECT_TRUE(scaled.passed) << name;
     const RunMetrics fixed =
         run_scenario(load_scenario(path, {"controller_overrides.transitions.envelope_follows_friction=false"}), o).metrics;
-    EXPECT_TRUE(fixed.fell) << name;
+    EXPECT_FALSE(fixed.passed) << name;
   }
 }
 

@@ -2,6 +2,8 @@
 // the MPC's mu towards the ratio that slipped, one bounded step per episode; it recovers without.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "cmpc/estimate/friction_estimate.hpp"
 
 namespace cmpc {
@@ -121,6 +123,28 @@ TEST(FrictionEstimate, ContactPointSlidesAlongTheGroundOnly) {
   EXPECT_FALSE(contact_point_sliding(p, Vec3(0.2, 0.1, 0.0)));   // still
   EXPECT_FALSE(contact_point_sliding(p, Vec3(0.5, 0.0, -0.5)));  // reaching down, not on the ground
   EXPECT_FALSE(contact_point_sliding(p, Vec3(std::nan(""), 0.0, 0.0)));
+}
+
+// On a slope the ratio that slipped is read in the ground's frame: a foot braking down a 15 deg
+// slope with a world force of ratio 0.2 (what the level pyramid would call safe) pushes at
+// (0.2 + tan 15) / (1 - 0.2 tan 15) = 0.50 of its normal force along the ground.
+TEST(FrictionEstimate, OnASlopeTheRatioIsTheGroundsFrames) {
+  FrictionEstimateParams p;
+  p.max_step = 1.0;
+  const double theta = 15.0 * 3.14159265358979323846 / 180.0;
+  const Vec3 n(std::sin(theta), 0.0, std::cos(theta));  // the ground falls towards +x
+  FrictionEstimate est = initial_friction_estimate(p, kMu);
+  std::array<FrictionFoot, kNumLegs> f{};
+  f[1] = FrictionFoot{true, 0.1, 0.1, true, Vec3(-0.2 * 200.0, 0.0, 200.0)};
+  for (int i = 0; i < 10; ++i) update_friction_estimate(p, kMu, kWeight, f, kDt, est, n);
+  const double ground_ratio = (0.2 + std::tan(theta)) / (1.0 - 0.2 * std::tan(theta));
+  EXPECT_EQ(est.slips, 1);
+  EXPECT_NEAR(est.mu, p.margin * ground_ratio, 1e-9);
+  // level ground: the world's ratio, which is below min_mu here and so not taken for the friction
+  FrictionEstimate level = initial_friction_estimate(p, kMu);
+  for (int i = 0; i < 10; ++i) update_friction_estimate(p, kMu, kWeight, f, kDt, level, Vec3::UnitZ());
+  EXPECT_EQ(level.slips, 0);
+  EXPECT_DOUBLE_EQ(level.mu, kMu);
 }
 
 }  // namespace

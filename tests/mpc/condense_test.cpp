@@ -150,5 +150,68 @@ TEST(Condense, ForceConstraintRows) {
   EXPECT_FALSE(satisfied(u));
 }
 
+// On a slope the pyramid leans with the ground: its rows are the level pyramid's in the ground's
+// frame (t1, t2, n). A force is accepted exactly when its ground-frame components satisfy the
+// level rows; level ground (n = z exactly) gives the paper's rows, value for value.
+TEST(Condense, ForceConstraintRowsLeanWithTheGround) {
+  Fixture f = random_fixture(2, 2);
+  f.contacts[0] = {true, true, false, false};
+  f.contacts[1] = {false, false, true, false};
+  CondenseWorkspace ws;
+  CondensedQp level(2), tilted(2);
+  condense(f.params, f.model, f.contacts, f.x0, f.x_ref, ws, level);
+  tilted = level;
+  const double mu = 0.5;
+  force_constraints(f.params, mu, level, Vec3::UnitZ());
+  const Vec3 n = Vec3(-0.25, 0.1, 1.0).normalized();  // a 15 deg slope, rising along +x, falling to +y
+  force_constraints(f.params, mu, tilted, n);
+  const int m = tilted.num_constraints, nv = tilted.num_variables;
+  ASSERT_EQ(m, 15);
+  ASSERT_EQ(nv, 9);
+  // the ground frame by its definition
+  const Vec3 t1 = (Vec3::UnitX() - n.x() * n).normalized(), t2 = n.cross(t1);
+  EXPECT_NEAR(t1.dot(n), 0.0, 1e-15);
+  Eigen::Matrix3d frame;
+  frame << t1.transpose(), t2.transpose(), n.transpose();
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int inside = 0, outside = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    Eigen::VectorXd U(nv), U_ground(nv);
+    for (int foot = 0; foot < 3; ++foot) {
+      const Vec3 g(300 * u(rng), 300 * u(rng), 350 + 340 * u(rng));  // ground-frame force
+      U_ground.segment<3>(3 * foot) = g;
+      U.segment<3>(3 * foot) = frame.transpose() * g;  // world
+    }
+    auto ok = [&](const CondensedQp& qp, const Eigen::VectorXd& x) {
+      const Eigen::VectorXd cu = qp.C.topLeftCorner(m, nv) * x;
+      return ((cu.array() >= qp.lb.head(m).array() - 1e-9) && (cu.array() <= qp.ub.head(m).array() + 1e-9)).all();
+    };
+    const bool accepted = ok(tilted, U);
+    EXPECT_EQ(accepted, ok(level, U_ground)) << "trial " << trial;
+    (accepted ? inside : outside)++;
+    // the compressed rows are the same matrix
+    Eigen::VectorXd cu = Eigen::VectorXd::Zero(m);
+    const CompressedRowsView v = tilted.C_rows.view();
+    ASSERT_EQ(v.rows, m);
+    for (int i = 0; i < m; ++i)
+      for (int t = v.row_start[i]; t < v.row_start[i + 1]; ++t) cu[i] += v.value[t] * U[v.col[t]];
+    EXPECT_LT((cu - tilted.C.topLeftCorner(m, nv) * U).cwiseAbs().maxCoeff(), 1e-9);
+  }
+  EXPECT_GT(inside, 10);
+  EXPECT_GT(outside, 10);
+  // a vertical force that holds the robot still is inside (15 deg < atan 0.5)
+  Eigen::VectorXd still = Eigen::VectorXd::Zero(nv);
+  for (int foot = 0; foot < 3; ++foot) still[3 * foot + 2] = 150.0;
+  const Eigen::VectorXd cs = tilted.C.topLeftCorner(m, nv) * still;
+  EXPECT_TRUE(((cs.array() >= tilted.lb.head(m).array()) && (cs.array() <= tilted.ub.head(m).array())).all());
+  // level: at most two nonzeros a row, and exactly the rows of condense()
+  CondensedQp again(2);
+  condense(f.params, f.model, f.contacts, f.x0, f.x_ref, ws, again);
+  force_constraints(f.params, mu, again);
+  EXPECT_EQ(again.C.topLeftCorner(m, nv), level.C.topLeftCorner(m, nv));
+  EXPECT_EQ(level.C_rows.view().row_start[m], 1 * 3 + 2 * 4 * 3);
+}
+
 }  // namespace
 }  // namespace cmpc

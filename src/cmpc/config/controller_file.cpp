@@ -199,6 +199,10 @@ const FieldTable<GroundPlaneParams>& ground_plane_fields() {
       {"max_slope", &P::max_slope, "", closed(0, 2), "clamp of the estimated |dz/dx| along the heading (0.7: 35 deg)"},
       {"min_fore_aft_variance_m2", &P::min_fore_aft_variance_m2, "m^2", closed(0, 1),
        "the stance feet's fore-aft variance below this keeps the last slope (feet too close fore-aft)"},
+      {"tilt_enter_deg", &P::tilt_enter_deg, "deg", closed(0, 45),
+       "the stance plane is used (slope and cross slope turning with the body, the friction pyramid leaning with it) above this tilt"},
+      {"tilt_leave_deg", &P::tilt_leave_deg, "deg", closed(0, 45), "... and the stance line again below this (<= tilt_enter_deg)"},
+      {"max_tilt_deg", &P::max_tilt_deg, "deg", closed(0, 90), "steeper is taken for stairs (level treads): the stance line is used"},
   };
   return t;
 }
@@ -450,6 +454,9 @@ ControllerConfig read_controller_file(const YamlMap& root) {
   read_section(root, "contact", contact_fields(), c.contact);
   c.locomotion = read_locomotion(root);
   read_section(root, "ground_plane", ground_plane_fields(), c.ground_plane);
+  if (c.ground_plane.tilt_leave_deg > c.ground_plane.tilt_enter_deg)
+    root.map("ground_plane").fail("tilt_leave_deg", "expected a tilt <= tilt_enter_deg (" +
+                                                        number_text(c.ground_plane.tilt_enter_deg) + ")");
   read_section(root, "friction", friction_fields(), c.friction);
   c.estimator = read_estimator(root);
   read_section(root, "standup", standup_fields(), c.standup);

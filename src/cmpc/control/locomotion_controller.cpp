@@ -109,7 +109,9 @@ void LocomotionController::update_contacts(double dt) {
     obs.leg_can_land = gait.stance_fractions[leg] > 0.0;
     obs.force_contact = l.observer.in_contact();
     const ContactDetectorParams& cp = config_.contact;
-    obs.near_ground = l.p_foot_world_m.z() < ground_.z_m + robot_.foot_radius_m + cp.touchdown_band_m;
+    obs.near_ground = l.p_foot_world_m.z() < ground_height_at_m(ground_, state_.p_world_m, state_.rpy_rad.z(),
+                                                                l.p_foot_world_m) +
+                                                 robot_.foot_radius_m + cp.touchdown_band_m;
     // in stance the observer's force is the ground's reaction to what the leg is commanded
     const double f_cmd_z = f_cmd_world_N_[leg].z();
     const bool pushing_on_nothing = l.contact && f_cmd_z > cp.lost_contact_min_force_N &&
@@ -153,7 +155,7 @@ void LocomotionController::update_friction(double dt) {
                              f_cmd_world_N_[leg]};
   }
   update_friction_estimate(config_.friction, config_.mpc.mu, config_.mpc.body.mass_kg * config_.mpc.gravity_mps2, feet, dt,
-                           friction_);
+                           friction_, ground_normal_world(ground_));
 }
 
 void LocomotionController::update_ground_plane(double dt) {
@@ -219,6 +221,7 @@ void LocomotionController::plan_footholds(const BodyState& state) {
   request.body_height_m = filter_.command.body_height_m;
   request.ground_z_m = ground_.z_m + robot_.foot_radius_m - config_.leg.touchdown_depth_m;
   request.ground_slope = ground_.slope * config_.locomotion.footholds_follow_slope;
+  request.ground_slope_cross = ground_.slope_cross * config_.locomotion.footholds_follow_slope;
   request.gravity_mps2 = robot_.gravity_mps2;
   std::array<Vec3, kNumLegs> footholds;
   cmpc::plan_footholds(scheduler_.gait(), config_.footholds, request, footholds);
@@ -259,6 +262,7 @@ void LocomotionController::run_mpc(const BodyState& state) {
   build_mpc_input(gait, scheduler_.phase(), horizon, dt, config_.mpc.gravity_mps2, plan, mpc_input_);
   mpc_input_.warm_start_shift_steps = std::max(0, static_cast<int>(std::lround(time_since_mpc_s_ / dt)));
   mpc_input_.friction_scale = std::min(1.0, friction_.mu / config_.mpc.mu);
+  mpc_input_.ground_normal_world = ground_normal_world(ground_);
   const MpcOutput& out = supervisor_.update(mpc, mpc_input_, horizon, dt, f_cmd_world_N_);
   mpc_gait_ = gid;
   mpc_solve_us_ = out.info.total_us;

@@ -17,16 +17,27 @@ bool contact_point_sliding(const FrictionEstimateParams& params, const Vec3& v) 
 }
 
 bool update_friction_estimate(const FrictionEstimateParams& params, double mu_nominal, double weight_N,
-                              const std::array<FrictionFoot, kNumLegs>& feet, double dt_s, FrictionEstimate& est) {
+                              const std::array<FrictionFoot, kNumLegs>& feet, double dt_s, FrictionEstimate& est,
+                              const Vec3& normal) {
   const double nominal = std::max(params.min_mu, mu_nominal);
   if (!params.enabled || !(dt_s > 0.0)) {
     if (!params.enabled) est.mu = nominal;
     return false;
   }
+  // the force in the ground's frame (t1, t2, n) of the MPC's pyramid; level: the world's
+  const bool level = normal.x() == 0.0 && normal.y() == 0.0;
+  Eigen::Matrix3d frame = Eigen::Matrix3d::Identity();
+  if (!level) {
+    const Vec3 t1 = (Vec3::UnitX() - normal.x() * normal).normalized();
+    frame.row(0) = t1.transpose();
+    frame.row(1) = normal.cross(t1).transpose();
+    frame.row(2) = normal.transpose();
+  }
   bool lowered = false;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const FrictionFoot& f = feet[leg];
-    const double fz = f.f_cmd_world_N.z();
+    const Vec3 force = level ? f.f_cmd_world_N : Vec3(frame * f.f_cmd_world_N);
+    const double fz = force.z();
     const bool pushing = f.contact && f.time_in_contact_s >= params.settle_s &&
                          f.stance_time_left_s >= params.settle_s && fz >= params.min_load_fraction * weight_N;
     const bool sliding = pushing && f.sliding;
@@ -37,7 +48,7 @@ bool update_friction_estimate(const FrictionEstimateParams& params, double mu_no
     if (!(before_s < threshold_s && est.sliding_s[leg] >= threshold_s)) continue;
     // the pyramid's bound in the direction the foot pushed is mu / max(|cos|, |sin|) of that
     // direction: the new mu puts it at margin x the ratio that slipped
-    const Eigen::Vector2d f_xy = f.f_cmd_world_N.head<2>();
+    const Eigen::Vector2d f_xy = force.head<2>();
     const double f_t = f_xy.norm();
     if (!(f_t > 0.0) || !std::isfinite(f_t)) continue;
     const double bound = params.margin * f_xy.cwiseAbs().maxCoeff() / fz;

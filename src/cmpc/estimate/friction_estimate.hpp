@@ -21,6 +21,9 @@
 // edge, or barely loaded, slides at any force ratio) and is ignored. Without a slip
 // mu_est recovers towards the nominal mu (a slippery patch ends):
 //   mu_est <- min(mu_nominal, mu_est + recovery_per_s dt).
+// On a felt slope (the ground's normal n not vertical, estimate/ground_plane.hpp) f_x, f_y and
+// f_z are the force's components along the tangents t1, t2 and n of the MPC's leaning pyramid
+// (mpc/condense.hpp, force_constraints), so the estimate is the ground's own friction there too.
 // Feet that have just landed (impact, the foot still moving) are not judged. Slips on a ground
 // with more friction than mpc.mu cannot raise the estimate above it.
 //
@@ -66,7 +69,9 @@ bool contact_point_sliding(const FrictionEstimateParams& params, const Vec3& v_c
 FrictionEstimate initial_friction_estimate(const FrictionEstimateParams& params, double mu_nominal);
 
 /// One tick (see the header comment). Returns true when a slip lowered mu_est this tick.
+/// ground_normal_world: the felt ground's unit normal ((0, 0, 1) on level ground).
 bool update_friction_estimate(const FrictionEstimateParams& params, double mu_nominal, double weight_N,
-                              const std::array<FrictionFoot, kNumLegs>& feet, double dt_s, FrictionEstimate& est);
+                              const std::array<FrictionFoot, kNumLegs>& feet, double dt_s, FrictionEstimate& est,
+                              const Vec3& ground_normal_world = Vec3::UnitZ());
 
 }  // namespace cmpc

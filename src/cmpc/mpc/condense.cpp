@@ -7,7 +7,7 @@ namespace cmpc {
 
 
 CondensedQp::CondensedQp(int max_horizon)
-    : C_rows(kRowsPerFoot * kNumLegs * max_horizon, 2 * kRowsPerFoot * kNumLegs * max_horizon) {
+    : C_rows(kRowsPerFoot * kNumLegs * max_horizon, 3 * kRowsPerFoot * kNumLegs * max_horizon) {
   const int n_max = 3 * kNumLegs * max_horizon;
   const int m_max = kRowsPerFoot * kNumLegs * max_horizon;
   H.setZero(n_max, n_max);
@@ -154,38 +154,63 @@ void condense_gradient(const MpcParams& params, const HorizonModel& model, const
   }
 }
 
-void force_constraints(const MpcParams& params, double mu, CondensedQp& qp) {
+void force_constraints(const MpcParams& params, double mu, CondensedQp& qp, const Vec3& normal) {
   // C is block diagonal, one 5 x 3 block per stance foot: only the blocks are written, the
   // rest of C stays zero from construction.
   const int n = qp.layout.num_variables;
   const int m = kRowsPerFoot * n / 3;
   constexpr double kInf = std::numeric_limits<double>::infinity();
+  const bool level = normal.x() == 0.0 && normal.y() == 0.0;
+  // the ground frame: rows of `frame` are t1, t2, n (level: the identity)
+  Eigen::Matrix3d frame = Eigen::Matrix3d::Identity();
+  if (!level) {
+    const Vec3 t1 = (Vec3::UnitX() - normal.x() * normal).normalized();
+    frame.row(0) = t1.transpose();
+    frame.row(1) = normal.cross(t1).transpose();
+    frame.row(2) = normal.transpose();
+  }
   qp.C_rows.clear(n);
   for (int foot = 0; foot < n / 3; ++foot) {
     const int r = kRowsPerFoot * foot, c = 3 * foot;
     auto block = qp.C.block<kRowsPerFoot, 3>(r, c);
     block.setZero();
-    block(0, 2) = 1.0;  // f_min <= fz <= f_max            (22)
-    qp.lb[r] = params.f_min_N;
+    qp.lb[r] = params.f_min_N;  // f_min <= n . f <= f_max            (22)
     qp.ub[r] = params.f_max_N;
-    qp.C_rows.begin_row();
-    qp.C_rows.add(c + 2, 1.0);
-    for (int axis = 0; axis < 2; ++axis) {  // -mu fz <= f_x,y <= mu fz   (23)-(24)
+    for (int axis = 0; axis < 2; ++axis) {  // -mu n . f <= t . f <= mu n . f   (23)-(24)
       const int ra = 1 + 2 * axis;
-      block(ra, axis) = 1.0;
-      block(ra, 2) = -mu;
       qp.lb[r + ra] = -kInf;
       qp.ub[r + ra] = 0.0;
-      block(ra + 1, axis) = 1.0;
-      block(ra + 1, 2) = mu;
       qp.lb[r + ra + 1] = 0.0;
       qp.ub[r + ra + 1] = kInf;
+    }
+    if (level) {
+      block(0, 2) = 1.0;
       qp.C_rows.begin_row();
-      qp.C_rows.add(c + axis, 1.0);
-      qp.C_rows.add(c + 2, -mu);
+      qp.C_rows.add(c + 2, 1.0);
+      for (int axis = 0; axis < 2; ++axis) {
+        const int ra = 1 + 2 * axis;
+        block(ra, axis) = 1.0;
+        block(ra, 2) = -mu;
+        block(ra + 1, axis) = 1.0;
+        block(ra + 1, 2) = mu;
+        qp.C_rows.begin_row();
+        qp.C_rows.add(c + axis, 1.0);
+        qp.C_rows.add(c + 2, -mu);
+        qp.C_rows.begin_row();
+        qp.C_rows.add(c + axis, 1.0);
+        qp.C_rows.add(c + 2, mu);
+      }
+      continue;
+    }
+    block.row(0) = frame.row(2);
+    for (int axis = 0; axis < 2; ++axis) {
+      const int ra = 1 + 2 * axis;
+      block.row(ra) = frame.row(axis) - mu * frame.row(2);
+      block.row(ra + 1) = frame.row(axis) + mu * frame.row(2);
+    }
+    for (int row = 0; row < kRowsPerFoot; ++row) {
       qp.C_rows.begin_row();
-      qp.C_rows.add(c + axis, 1.0);
-      qp.C_rows.add(c + 2, mu);
+      for (int k = 0; k < 3; ++k) qp.C_rows.add(c + k, block(row, k));
     }
   }
   qp.num_constraints = m;

@@ -44,13 +44,14 @@ struct CondensedQp {
   Eigen::MatrixXd H;   ///< (n x n) used part, symmetric positive definite
   Eigen::VectorXd g;   ///< (n)
   Eigen::MatrixXd C;   ///< (m x n) used part; zero outside the feet's 5 x 3 diagonal blocks
-  CompressedRows C_rows;  ///< the same rows compressed (m rows, 1-2 nonzeros each)
+  CompressedRows C_rows;  ///< the same rows compressed (m rows, 1-2 nonzeros each on level ground, 3 on a slope)
   Eigen::VectorXd lb;  ///< (m)
   Eigen::VectorXd ub;  ///< (m)
   VariableLayout layout;
 };
 
-/// Rows per stance foot: f_min <= fz <= f_max, fx - mu fz <= 0, fx + mu fz >= 0, and the same in y.
+/// Rows per stance foot: f_min <= fz <= f_max, fx - mu fz <= 0, fx + mu fz >= 0, and the same in y
+/// (in the ground's frame on a slope, force_constraints).
 inline constexpr int kRowsPerFoot = 5;
 
 /// Scratch blocks of the condensing recursion.
@@ -82,8 +83,14 @@ void condense_gradient(const MpcParams& params, const HorizonModel& model, const
                        const std::array<StateVec, kMaxHorizon>& x_ref, CondenseWorkspace& ws, CondensedQp& qp);
 
 /// Eqs. (22)-(24) for every stance foot at every step into qp.C, qp.lb, qp.ub, with the friction
-/// coefficient mu of this update (params.mu, or the controller's estimate of the ground's).
-void force_constraints(const MpcParams& params, double mu, CondensedQp& qp);
+/// coefficient mu of this update (params.mu, or the controller's estimate of the ground's), on
+/// ground of unit normal n (world). Level ground, n = (0, 0, 1) exactly, gives the paper's rows
+/// (one or two nonzeros each). Otherwise the pyramid leans with the ground: with the tangents
+///   t1 = (e_x - (e_x . n) n) / |...|,   t2 = n x t1,
+/// the rows are f_min <= n . f <= f_max, (t1 - mu n) . f <= 0 <= (t1 + mu n) . f and the same
+/// with t2 (three nonzeros each): the same pyramid in the ground's frame.
+void force_constraints(const MpcParams& params, double mu, CondensedQp& qp,
+                       const Vec3& ground_normal_world = Vec3::UnitZ());
 
 /// All of the above: the whole condensed QP of one MPC update, with friction params.mu
 /// (ConvexMpc::update runs the stages itself: the stage-wise form, the update's friction).

@@ -120,7 +120,8 @@ void ConvexMpc::clear_output(MpcStatus status) {
 const MpcOutput& ConvexMpc::update(const MpcInput& in) {
   const Clock::time_point t0 = Clock::now();
   out_.info = MpcSolveInfo{};
-  if (!input_is_finite(in) || in.warm_start_shift_steps < 0 || !(in.friction_scale > 0.0 && in.friction_scale <= 1.0)) {
+  if (!input_is_finite(in) || in.warm_start_shift_steps < 0 || !(in.friction_scale > 0.0 && in.friction_scale <= 1.0) ||
+      !(std::abs(in.ground_normal_world.norm() - 1.0) < 1e-6 && in.ground_normal_world.z() >= 0.5)) {
     clear_output(MpcStatus::kInvalidInput);
     return out_;
   }
@@ -136,7 +137,7 @@ const MpcOutput& ConvexMpc::update(const MpcInput& in) {
     condense_hessian(params_, model_, ws_, qp_);
   }
   condense_gradient(params_, model_, in.x0, in.x_ref, ws_, qp_);
-  force_constraints(params_, params_.mu * in.friction_scale, qp_);
+  force_constraints(params_, params_.mu * in.friction_scale, qp_, in.ground_normal_world);
   const int n = qp_.num_variables, m = qp_.num_constraints;
   out_.info.stagewise = stagewise;
   out_.info.variables = n;

@@ -34,6 +34,10 @@ struct MpcInput {
   /// The friction of eqs. (23)-(24) for this update as a fraction of MpcParams::mu, in (0, 1]: the
   /// controller's estimate of the ground's (estimate/friction_estimate.hpp); 1: the nominal mu.
   double friction_scale = 1.0;
+  /// The ground's unit normal (world) the friction pyramid of eqs. (22)-(24) stands on: (0, 0, 1)
+  /// is the paper's level ground; on a felt slope the pyramid leans with the plane
+  /// (force_constraints). Its z must be at least 0.5 (a slope up to 60 deg).
+  Vec3 ground_normal_world = Vec3::UnitZ();
 };
 
 /// Builds the 13-state of eq. (17) from its parts; the gravity state is -gravity_mps2.

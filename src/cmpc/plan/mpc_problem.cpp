@@ -31,6 +31,8 @@ void plan_footholds(const GaitParams& gait, const FootholdParams& params, const 
     const Vec3 rel = footholds[leg] - body.p_world_m;
     const double dx_heading = std::cos(yaw) * rel.x() + std::sin(yaw) * rel.y();
     footholds[leg].z() = ground_z_m + request.ground_slope * dx_heading;
+    if (request.ground_slope_cross != 0.0)
+      footholds[leg].z() += request.ground_slope_cross * (-std::sin(yaw) * rel.x() + std::cos(yaw) * rel.y());
   }
 }
 

@@ -34,13 +34,15 @@ struct FootholdRequest {
   double body_height_m = 0.45;                        ///< h of the centripetal term (footholds.hpp)
   double ground_z_m = 0.0;                            ///< foothold z under the COM, world frame
   double ground_slope = 0.0;                          ///< dz/dx of the footholds' plane along the heading
+  double ground_slope_cross = 0.0;                    ///< dz/dy of that plane across the heading (left)
   double gravity_mps2 = 9.8;                          ///< g of the centripetal term
 };
 
 /// Footholds of all legs by eq. (33) and the terms of footholds.hpp: for each leg, the hip's
 /// nominal foot point carried along the reference (commanded velocity and yaw rate) to the leg's
-/// next touch-down. The footholds' z lies on the plane z = ground_z_m + ground_slope * dx, dx the
-/// foothold's forward distance from the COM (heading frame).
+/// next touch-down. The footholds' z lies on the plane z = ground_z_m + ground_slope * dx +
+/// ground_slope_cross * dy, (dx, dy) the foothold's forward and left distance from the COM
+/// (heading frame).
 void plan_footholds(const GaitParams& gait, const FootholdParams& params, const FootholdRequest& request,
                     std::array<Vec3, kNumLegs>& footholds_world_m);
 
