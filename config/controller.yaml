@@ -83,7 +83,9 @@ ground_plane:
   min_fore_aft_variance_m2: 0.01    # the stance feet must be spread this much fore-aft (variance, ~0.2 m apart) to measure the slope
   tilt_enter_deg: 5.0               # above this tilt the stance plane is used (turning with the body, across it too; the friction pyramid leans with it)
   tilt_leave_deg: 3.5               # ... below this the stance line again (level ground: the line, as tuned)
-  max_tilt_deg: 20.0                # steeper is taken for stairs (level treads, where the line was tuned): the line
+  max_tilt_deg: 18.0                # steeper is taken for stairs (level treads, where the line was tuned): the line
+  bearing_after_s: 0.03             # the stance plane reads a foot this long after its touch-down, while its force observer feels the ground
+  bearing_max_speed_mps: 0.3        # ... and while it moves slower than this (not sliding, not swinging)
 
 # The friction the feet feel (src/cmpc/estimate/friction_estimate.hpp): a stance foot that slides
 # (after settle_s, faster than slip_speed_mps for slip_time_s, while carrying min_load_fraction of

@@ -6,7 +6,7 @@
 # higher speed waits while the velocity command is ramped down (the transition guard,
 # src/cmpc/control/transition_guard.hpp; `transitions:` in config/controller.yaml). max_accel_mps2
 # limits how fast the velocity command changes while the gait runs (locomotion.max_accel_mps2 when
-# that is lower).
+# that is lower). On felt ground steeper than max_tilt_deg the guard runs another gait.
 gaits:
   stand:
     period_s: 0.33
@@ -16,6 +16,7 @@ gaits:
     entry_max_vx_mps: 0.15
     entry_max_vy_mps: 0.15
     entry_max_yaw_rate_dps: 20.0
+    max_tilt_deg: 90.0
     max_accel_mps2: 3.0
   trot:                         # diagonal pairs, no flight
     period_s: 0.33
@@ -25,6 +26,7 @@ gaits:
     entry_max_vx_mps: 3.0
     entry_max_vy_mps: 1.5
     entry_max_yaw_rate_dps: 240.0
+    max_tilt_deg: 90.0
     max_accel_mps2: 3.0
   flying_trot:                  # diagonal pairs with two short flight phases per cycle
     period_s: 0.3
@@ -34,6 +36,7 @@ gaits:
     entry_max_vx_mps: 3.5
     entry_max_vy_mps: 2.0
     entry_max_yaw_rate_dps: 300.0
+    max_tilt_deg: 90.0
     max_accel_mps2: 3.0
   pace:                         # same-side pairs
     period_s: 0.33
@@ -43,6 +46,7 @@ gaits:
     entry_max_vx_mps: 3.0
     entry_max_vy_mps: 1.0
     entry_max_yaw_rate_dps: 240.0
+    max_tilt_deg: 90.0
     max_accel_mps2: 3.0
   bound:                        # paper: 90 ms stance, 210 ms swing per foot (3.3 Hz)
     period_s: 0.3
@@ -52,6 +56,7 @@ gaits:
     entry_max_vx_mps: 3.0
     entry_max_vy_mps: 1.0
     entry_max_yaw_rate_dps: 240.0
+    max_tilt_deg: 90.0
     max_accel_mps2: 3.0
   pronk:                        # paper: 150 ms on the ground, 350 ms flight
     period_s: 0.5
@@ -61,6 +66,7 @@ gaits:
     entry_max_vx_mps: 1.0
     entry_max_vy_mps: 0.5
     entry_max_yaw_rate_dps: 90.0
+    max_tilt_deg: 5.0            # level ground only: on ramps it fell most (docs/reliability.md)
     max_accel_mps2: 3.0
   gallop:                       # rotary sequence FR, FL, HR, HL
     period_s: 0.3
@@ -70,6 +76,7 @@ gaits:
     entry_max_vx_mps: 3.5
     entry_max_vy_mps: 1.0
     entry_max_yaw_rate_dps: 180.0
+    max_tilt_deg: 90.0
     max_accel_mps2: 3.0
   three_leg:                    # front right held up; the other three step in turn
     period_s: 0.45
@@ -79,4 +86,5 @@ gaits:
     entry_max_vx_mps: 0.2
     entry_max_vy_mps: 0.2
     entry_max_yaw_rate_dps: 20.0
+    max_tilt_deg: 5.0            # level ground only, as pronk
     max_accel_mps2: 0.5

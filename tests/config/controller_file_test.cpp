@@ -75,7 +75,7 @@ TEST(ControllerFile, TablesDocumentEveryKeyOfTheFile) {
     }
   }
   const std::vector<config::FieldDoc> gait = config::gait_field_docs();
-  ASSERT_EQ(gait.size(), 8u);
+  ASSERT_EQ(gait.size(), 9u);
   EXPECT_EQ(gait[0].key, "gaits.<name>.period_s");
   EXPECT_EQ(gait[0].unit, "s");
 }

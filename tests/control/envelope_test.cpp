@@ -24,6 +24,8 @@ GaitEnvelope trot_envelope() {
   return e;
 }
 
+const GaitTable kGaits{};  // every gait for any ground (max_tilt_deg 90)
+
 OperatorCommand command(GaitId gait, double vx, double vy, double yaw_rate_dps, double height_m = 0.45) {
   OperatorCommand c;
   c.gait = gait;
@@ -101,33 +103,62 @@ TEST(Envelope, RuleZeroRefusesUnlistedGaitsAndBoundsStandByTheSteppingGait) {
   const TransitionParams params;  // stepping gait: trot
   const Envelope env = envelope();
   std::uint32_t flags = 0;
-  OperatorCommand k = envelope_command(params, env, GaitId::kTrot, 1.0, command(GaitId::kGallop, 4.0, 0, 0), flags);
+  OperatorCommand k = envelope_command(params, kGaits, env, GaitId::kTrot, 1.0, 0.0, command(GaitId::kGallop, 4.0, 0, 0), flags);
   EXPECT_EQ(k.gait, GaitId::kTrot);
   EXPECT_NEAR(k.vx_mps, 2.5, 1e-12);
   EXPECT_TRUE(flags & kGuardRefused);
   EXPECT_TRUE(flags & kGuardEnvelope);
 
   flags = 0;  // stand with a velocity: trot's limits (it steps), stand's heights
-  k = envelope_command(params, env, GaitId::kStand, 1.0, command(GaitId::kStand, 3.0, 0, 0, 0.36), flags);
+  k = envelope_command(params, kGaits, env, GaitId::kStand, 1.0, 0.0, command(GaitId::kStand, 3.0, 0, 0, 0.36), flags);
   EXPECT_EQ(k.gait, GaitId::kStand);
   EXPECT_NEAR(k.vx_mps, 2.5, 1e-12);
   EXPECT_EQ(k.body_height_m, 0.36);
   EXPECT_EQ(flags, static_cast<std::uint32_t>(kGuardEnvelope));
 
   flags = 0;  // inside: untouched, no flag
-  k = envelope_command(params, env, GaitId::kTrot, 1.0, command(GaitId::kTrot, 1.0, 0, 0), flags);
+  k = envelope_command(params, kGaits, env, GaitId::kTrot, 1.0, 0.0, command(GaitId::kTrot, 1.0, 0, 0), flags);
   EXPECT_EQ(flags, 0u);
   EXPECT_EQ(k.vx_mps, 1.0);
 
   TransitionParams off = params;  // the clamp off, or no envelope: the command as given
   off.envelope_clamp = false;
   flags = 0;
-  k = envelope_command(off, env, GaitId::kTrot, 1.0, command(GaitId::kGallop, 4.0, 0, 0), flags);
+  k = envelope_command(off, kGaits, env, GaitId::kTrot, 1.0, 0.0, command(GaitId::kGallop, 4.0, 0, 0), flags);
   EXPECT_EQ(k.gait, GaitId::kGallop);
   EXPECT_EQ(k.vx_mps, 4.0);
-  k = envelope_command(params, Envelope{}, GaitId::kTrot, 1.0, command(GaitId::kGallop, 4.0, 0, 0), flags);
+  k = envelope_command(params, kGaits, Envelope{}, GaitId::kTrot, 1.0, 0.0, command(GaitId::kGallop, 4.0, 0, 0), flags);
   EXPECT_EQ(k.gait, GaitId::kGallop);
   EXPECT_EQ(flags, 0u);
+}
+
+TEST(Envelope, RuleZeroRunsAnotherGaitOnGroundTooSteepForTheCommandedOne) {
+  const TransitionParams params;  // stepping gait: trot
+  GaitTable gaits{};
+  gaits[static_cast<int>(GaitId::kPronk)].max_tilt_deg = 5.0;
+  gaits[static_cast<int>(GaitId::kThreeLeg)].max_tilt_deg = 5.0;
+  std::uint32_t flags = 0;
+  // on level ground (tilt 0) and at the limit: as commanded
+  OperatorCommand k = envelope_command(params, gaits, Envelope{}, GaitId::kBound, 1.0, 5.0, command(GaitId::kPronk, 1, 0, 0), flags);
+  EXPECT_EQ(k.gait, GaitId::kPronk);
+  EXPECT_EQ(flags, 0u);
+  // steeper: the running bound goes on (it may be used there), velocities kept
+  k = envelope_command(params, gaits, Envelope{}, GaitId::kBound, 1.0, 12.0, command(GaitId::kPronk, 1, 0, 0), flags);
+  EXPECT_EQ(k.gait, GaitId::kBound);
+  EXPECT_EQ(k.vx_mps, 1.0);
+  EXPECT_EQ(flags, static_cast<std::uint32_t>(kGuardTilt));
+  // running pronk itself when the ramp is felt: the stepping gait
+  flags = 0;
+  k = envelope_command(params, gaits, Envelope{}, GaitId::kPronk, 1.0, 12.0, command(GaitId::kPronk, 1, 0, 0), flags);
+  EXPECT_EQ(k.gait, GaitId::kTrot);
+  EXPECT_TRUE(flags & kGuardTilt);
+  // with an envelope the stepping gait's limits apply to the command
+  flags = 0;
+  k = envelope_command(params, gaits, envelope(), GaitId::kThreeLeg, 1.0, 8.0, command(GaitId::kThreeLeg, 4.0, 0, 0), flags);
+  EXPECT_EQ(k.gait, GaitId::kTrot);
+  EXPECT_NEAR(k.vx_mps, 2.5, 1e-12);
+  EXPECT_TRUE(flags & kGuardTilt);
+  EXPECT_TRUE(flags & kGuardEnvelope);
 }
 
 /// Every gait entered at up to 3 m/s, 1.5 m/s, 240 deg/s; stand at up to 0.15 m/s forward.

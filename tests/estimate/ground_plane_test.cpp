@@ -22,6 +22,7 @@ GroundFeet feet_on_line(double z0, double slope, double yaw, const std::array<do
     const double y = std::sin(yaw) * dx[leg] + std::cos(yaw) * side[leg];
     f.p_foot_world_m[leg] = Vec3(1.0 + x, 2.0 + y, z0 + slope * dx[leg] + kRadius);
     f.contact[leg] = true;
+    f.bearing[leg] = true;
   }
   return f;
 }
@@ -102,6 +103,7 @@ GroundFeet feet_on_plane(double z0, double gx, double gy, double yaw) {
     const double y = 2.0 + std::sin(yaw) * kDx[leg] + std::cos(yaw) * kSide[leg];
     f.p_foot_world_m[leg] = Vec3(x, y, z0 + gx * x + gy * y + kRadius);
     f.contact[leg] = true;
+    f.bearing[leg] = true;
   }
   return f;
 }
@@ -139,8 +141,8 @@ TEST(GroundPlane, PairsMeasureTheirDirectionAndKeepTheRest) {
   ASSERT_TRUE(g.tilted);
   ASSERT_NEAR(g.slope, -0.25, 1e-12);
   GroundFeet front = feet_on_plane(0.0, -0.1, 0.15, 0.0), hind = front;
-  front.contact = {true, true, false, false};
-  hind.contact = {false, false, true, true};
+  front.contact = front.bearing = {true, true, false, false};
+  hind.contact = hind.bearing = {false, false, true, true};
   for (int i = 0; i < 200; ++i) {
     update_ground_plane(p, front, kCom, 0.0, p.filter_time_s, g);
     update_ground_plane(p, hind, kCom, 0.0, p.filter_time_s, g);
@@ -159,7 +161,7 @@ TEST(GroundPlane, PairsMeasureTheirDirectionAndKeepTheRest) {
 
 TEST(GroundPlane, TiltHasHysteresisAndLevelGroundKeepsTheLine) {
   const GroundPlaneParams p;
-  const double deg = M_PI / 180.0;  // enter 5 deg, leave 3.5 deg, at most 20 deg
+  const double deg = M_PI / 180.0;  // enter 5 deg, leave 3.5 deg, at most 18 deg
   const double between = std::tan(4.2 * deg), below = std::tan(3.0 * deg), above = std::tan(5.5 * deg);
   GroundPlane g = level_ground_under_feet(feet_on_plane(0.0, 0.0, 0.0, 0.0));
   auto settle = [&](double gx) {

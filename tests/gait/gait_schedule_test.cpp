@@ -182,7 +182,7 @@ TEST(GaitSchedule, BadGaitFileNamesTheFileLineAndField) {
   std::string good = "gaits:\n";
   for (std::string_view name : kGaitNames)
     good += "  " + std::string(name) + ": {period_s: 0.3, horizon_steps: 10, offsets: [0, 0, 0, 0], stance_fractions: [1, 1, 1, 1], "
-            "entry_max_vx_mps: 1, entry_max_vy_mps: 1, entry_max_yaw_rate_dps: 90, max_accel_mps2: 3}\n";
+            "entry_max_vx_mps: 1, entry_max_vy_mps: 1, entry_max_yaw_rate_dps: 90, max_tilt_deg: 90, max_accel_mps2: 3}\n";
   EXPECT_EQ(error(good), "no error");
   std::string bad = good;
   bad.replace(bad.find("period_s: 0.3"), 13, "period_s: -1");

@@ -202,7 +202,12 @@ const FieldTable<GroundPlaneParams>& ground_plane_fields() {
       {"tilt_enter_deg", &P::tilt_enter_deg, "deg", closed(0, 45),
        "the stance plane is used (slope and cross slope turning with the body, the friction pyramid leaning with it) above this tilt"},
       {"tilt_leave_deg", &P::tilt_leave_deg, "deg", closed(0, 45), "... and the stance line again below this (<= tilt_enter_deg)"},
-      {"max_tilt_deg", &P::max_tilt_deg, "deg", closed(0, 90), "steeper is taken for stairs (level treads): the stance line is used"},
+      {"max_tilt_deg", &P::max_tilt_deg, "deg", closed(0, 90),
+       "steeper is taken for stairs (level treads): the stance line is used"},
+      {"bearing_after_s", &P::bearing_after_s, "s", closed(0, 1),
+       "the stance plane reads a foot this long after its touch-down, while its force observer feels the ground"},
+      {"bearing_max_speed_mps", &P::bearing_max_speed_mps, "m/s", closed(0, 10),
+       "... and while it moves slower than this (not sliding, not swinging)"},
   };
   return t;
 }
@@ -369,6 +374,8 @@ const FieldTable<GaitParams>& gait_fields() {
       {"entry_max_vy_mps", &P::entry_max_vy_mps, "m/s", closed(0, 20), "... and |sideways speed| up to this"},
       {"entry_max_yaw_rate_dps", &P::entry_max_yaw_rate_dps, "deg/s", closed(0, 2000),
        "... and |yaw rate| up to this"},
+      {"max_tilt_deg", &P::max_tilt_deg, "deg", closed(0, 90),
+       "the steepest felt ground (the stance plane's tilt) the gait is commanded on; steeper, the guard keeps the running gait if it may, else the stepping gait"},
       {"max_accel_mps2", &P::max_accel_mps2, "m/s^2", closed(0.1, 100),
        "rate limit of the forward and sideways commands while the gait runs (locomotion.max_accel_mps2 when lower)"},
   };

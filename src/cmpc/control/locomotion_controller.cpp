@@ -140,6 +140,9 @@ GroundFeet LocomotionController::ground_feet() const {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     feet.p_foot_world_m[leg] = legs_[leg].p_foot_world_m;
     feet.contact[leg] = legs_[leg].contact;
+    feet.bearing[leg] = legs_[leg].observer.in_contact() &&
+                        legs_[leg].time_in_contact_s >= config_.ground_plane.bearing_after_s &&
+                        legs_[leg].v_foot_world_mps.norm() < config_.ground_plane.bearing_max_speed_mps;
   }
   feet.foot_radius_m = robot_.foot_radius_m;
   return feet;
@@ -184,6 +187,7 @@ void LocomotionController::guard(const OperatorCommand& raw) {
   in.speed_scale = config_.transitions.envelope_follows_friction
                        ? std::min(1.0, friction_.mu / config_.transitions.envelope_full_speed_mu)
                        : 1.0;
+  in.ground_tilt_deg = ground_.tilted ? ground_tilt_rad(ground_) * 180.0 / kPi : 0.0;
   guard_command(config_.transitions, config_.gaits, config_.envelope, in, raw, tick_s_, guard_, guard_out_);
 }
 

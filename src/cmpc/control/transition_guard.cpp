@@ -49,10 +49,16 @@ GuardState settled_guard_state(const TransitionParams& params) {
   return s;
 }
 
-OperatorCommand envelope_command(const TransitionParams& p, const Envelope& envelope, GaitId running,
-                                 double speed_scale, const OperatorCommand& raw, std::uint32_t& flags) {
-  if (!p.envelope_clamp || !envelope.present()) return raw;
+OperatorCommand envelope_command(const TransitionParams& p, const GaitTable& gaits, const Envelope& envelope,
+                                 GaitId running, double speed_scale, double ground_tilt_deg, const OperatorCommand& raw,
+                                 std::uint32_t& flags) {
   OperatorCommand c = raw;
+  auto for_tilt = [&](GaitId g) { return ground_tilt_deg <= gaits[static_cast<int>(g)].max_tilt_deg; };
+  if (!for_tilt(c.gait)) {
+    flags |= kGuardTilt;
+    c.gait = for_tilt(running) ? running : p.stepping_gait;
+  }
+  if (!p.envelope_clamp || !envelope.present()) return c;
   if (!envelope.of(c.gait).listed) {
     flags |= kGuardRefused;
     c.gait = running;
@@ -73,7 +79,8 @@ OperatorCommand envelope_command(const TransitionParams& p, const Envelope& enve
 void guard_command(const TransitionParams& p, const GaitTable& gaits, const Envelope& envelope, const GuardInput& in,
                    const OperatorCommand& operator_command, double dt_s, GuardState& s, GuardOutput& out) {
   std::uint32_t envelope_flags = 0;
-  const OperatorCommand raw = envelope_command(p, envelope, in.running, in.speed_scale, operator_command, envelope_flags);
+  const OperatorCommand raw = envelope_command(p, gaits, envelope, in.running, in.speed_scale, in.ground_tilt_deg,
+                                               operator_command, envelope_flags);
   const double a = dt_s / (p.speed_filter_time_s + dt_s);
   s.vx_f_mps += a * (in.vx_mps - s.vx_f_mps);
   s.vy_f_mps += a * (in.vy_mps - s.vy_f_mps);

@@ -40,6 +40,10 @@
 //    slips on a slippery floor slows down (full speed from 0.58, a little below mpc.mu's 0.6: a
 //    gallop at 3 m/s on a grippy floor feels slips down to about 0.53 now and then; the value is a
 //    measured trade-off, docs/configuration.md).
+//    First of all, a gait commanded on ground steeper than its max_tilt_deg (config/gaits.yaml; the
+//    stance plane's tilt while it is tilted, estimate/ground_plane.hpp) is not run: the running
+//    gait goes on if it may be used there, else the stepping gait (kGuardTilt). Measured on the
+//    random operator's ramps (5-15 deg): pronk and three_leg fall there most (docs/reliability.md).
 //
 // The rules are data: per gait the entry speeds (config/gaits.yaml), the envelope, the rest the
 // `transitions:` section of config/controller.yaml (TransitionParams). The same for `cmpc run`,
@@ -81,6 +85,7 @@ enum GuardFlag : std::uint32_t {
   kGuardClamped = 1u << 4,       ///< rules 1, 2: the velocity command differs from the raw one (inside the envelope)
   kGuardRefused = 1u << 5,       ///< the commanded gait is not in the envelope: the running one goes on (rule 0)
   kGuardEnvelope = 1u << 6,      ///< the command was outside the envelope and was clamped to it (rule 0)
+  kGuardTilt = 1u << 7,          ///< the commanded gait is not for ground this steep: another runs (rule 0)
 };
 
 /// The measured motion the guard compares (the controller's estimate).
@@ -96,6 +101,8 @@ struct GuardInput {
   double followed_yaw_rate_radps = 0.0;
   /// Rule 0's speed scale s in (0, 1]: min(1, mu_felt / envelope_full_speed_mu), or 1 (envelope_follows_friction off).
   double speed_scale = 1.0;
+  /// The felt ground's tilt, deg: the stance plane's when it is tilted, else 0 (estimate/ground_plane.hpp).
+  double ground_tilt_deg = 0.0;
 };
 
 /// The guard's state over time.
@@ -121,10 +128,12 @@ GuardState settled_guard_state(const TransitionParams& params);
 void guard_command(const TransitionParams& params, const GaitTable& gaits, const Envelope& envelope,
                    const GuardInput& in, const OperatorCommand& raw, double dt_s, GuardState& state, GuardOutput& out);
 
-/// Rule 0 alone: `raw` inside the envelope (a copy when the envelope is absent or the clamp off),
-/// with kGuardRefused / kGuardEnvelope added to `flags`.
-OperatorCommand envelope_command(const TransitionParams& params, const Envelope& envelope, GaitId running,
-                                 double speed_scale, const OperatorCommand& raw, std::uint32_t& flags);
+/// Rule 0 alone: `raw` with a gait for ground of ground_tilt_deg (kGuardTilt), inside the
+/// envelope (unchanged when the envelope is absent or the clamp off), with kGuardRefused /
+/// kGuardEnvelope added to `flags`.
+OperatorCommand envelope_command(const TransitionParams& params, const GaitTable& gaits, const Envelope& envelope,
+                                 GaitId running, double speed_scale, double ground_tilt_deg, const OperatorCommand& raw,
+                                 std::uint32_t& flags);
 
 /// Rule 3's test: the signed distance (m, > 0 inside) of the capture point
 /// x_cp = p_xy + v_xy / sqrt(g / h) to the polygon of the four feet (x-y, in the leg order FR, FL,

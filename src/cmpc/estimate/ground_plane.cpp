@@ -20,9 +20,9 @@ bool stance_gradient(const GroundPlaneParams& params, const GroundFeet& feet, co
   Eigen::Vector2d r = Eigen::Vector2d::Zero();
   int pairs = 0;
   for (int i = 0; i < kNumLegs; ++i) {
-    if (!feet.contact[i]) continue;
+    if (!(feet.contact[i] && feet.bearing[i])) continue;
     for (int j = i + 1; j < kNumLegs; ++j) {
-      if (!feet.contact[j]) continue;
+      if (!(feet.contact[j] && feet.bearing[j])) continue;
       const Vec3 d = feet.p_foot_world_m[j] - feet.p_foot_world_m[i];
       M += d.head<2>() * d.head<2>().transpose();
       r += d.head<2>() * d.z();

@@ -13,7 +13,8 @@
 // used only when n >= 2 and var(dx) > min_fore_aft_variance_m2 (feet far enough apart fore-aft;
 // one foot, or feet side by side, keep the last line_slope).
 //
-// The stance plane (the tilt). Each tick, every pair (i, j) of stance feet measures the world
+// The stance plane (the tilt). Each tick, every pair (i, j) of stance feet bearing on the ground
+// (GroundFeet::bearing) measures the world
 // gradient g = (dz/dx, dz/dy) along the line between them, z_j - z_i = g . d_ij (d_ij: their
 // horizontal offset): a diagonal pair of a trot one direction, the next pair the other, a bound's
 // pairs the cross slope, a pronk all of it. Pairs on the ground at the same time only, so a drift of
@@ -47,7 +48,9 @@ struct GroundPlaneParams {
   double min_fore_aft_variance_m2 = 0.01;  ///< var(dx) of the stance feet below this keeps the slope (~0.2 m apart)
   double tilt_enter_deg = 5.0;             ///< the stance plane's tilt above which it is used
   double tilt_leave_deg = 3.5;             ///< ... and below which the stance line is used again
-  double max_tilt_deg = 20.0;              ///< steeper is taken for stairs: the stance line is used
+  double max_tilt_deg = 18.0;              ///< steeper is taken for stairs: the stance line is used
+  double bearing_after_s = 0.03;           ///< a foot bears on the ground this long after its touch-down
+  double bearing_max_speed_mps = 0.3;      ///< ... and while it moves slower than this (not sliding, not swinging)
 };
 
 /// The believed ground plane (see the header comment).
@@ -75,6 +78,11 @@ double ground_height_at_m(const GroundPlane& plane, const Vec3& p_com_world_m, d
 struct GroundFeet {
   std::array<Vec3, kNumLegs> p_foot_world_m{};  ///< foot (sphere) centres, world frame
   std::array<bool, kNumLegs> contact{};         ///< feet on the ground
+  /// ... and bearing on it: the leg feels the ground push back (its force observer), has been
+  /// down for GroundPlaneParams::bearing_after_s and moves slower than bearing_max_speed_mps. The
+  /// stance plane reads these only: a foot declared down near the ground, or by a force spike in a
+  /// fast swing, is not on it yet, and a sliding one is not where it was.
+  std::array<bool, kNumLegs> bearing{};
   double foot_radius_m = 0.0;                   ///< contact point = centre - radius in z
 };
 

@@ -26,6 +26,9 @@ struct GaitParams {
   double entry_max_vx_mps = 0.15;
   double entry_max_vy_mps = 0.15;
   double entry_max_yaw_rate_dps = 20.0;
+  /// The steepest felt ground (the stance plane's tilt, estimate/ground_plane.hpp) the gait is
+  /// commanded on, deg: on steeper ground the transition guard runs another gait (rule 0).
+  double max_tilt_deg = 90.0;
   /// The velocity command's rate limit while this gait runs (the command filter's
   /// locomotion.max_accel_mps2 when that is lower).
   double max_accel_mps2 = 3.0;
