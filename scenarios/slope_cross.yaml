@@ -26,8 +26,8 @@ commands:
   - {t_s: 18.5, gait: stand}
 expect:
   no_fall: true
-  max_abs_roll_deg: 10            # 20 noise seeds: at most 4.3
-  max_abs_pitch_deg: 38           # nose up 15 deg with the slope, the bound's swing on top: at most 31.2
+  max_abs_roll_deg: 10            # 20 noise seeds: at most 4.0
+  max_abs_pitch_deg: 38           # nose up 15 deg with the slope, the bound's swing on top: at most 31.4
   min_y_m: 0.5                    # crossed the ramp (1.2 m at the end)
   min_x_m: 1.2                    # still on the ramp (it starts at x = 1 m; 1.8 m at the end)
   min_z_m: 0.55                   # standing on it, 0.2 m up
