@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cmpc/math/rotation.hpp"
+
 namespace cmpc {
 
 FrictionEstimate initial_friction_estimate(const FrictionEstimateParams& params, double mu_nominal) {
@@ -26,13 +28,7 @@ bool update_friction_estimate(const FrictionEstimateParams& params, double mu_no
   }
   // the force in the ground's frame (t1, t2, n) of the MPC's pyramid; level: the world's
   const bool level = normal.x() == 0.0 && normal.y() == 0.0;
-  Eigen::Matrix3d frame = Eigen::Matrix3d::Identity();
-  if (!level) {
-    const Vec3 t1 = (Vec3::UnitX() - normal.x() * normal).normalized();
-    frame.row(0) = t1.transpose();
-    frame.row(1) = normal.cross(t1).transpose();
-    frame.row(2) = normal.transpose();
-  }
+  const Mat3 frame = level ? Mat3::Identity() : ground_frame(normal);
   bool lowered = false;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const FrictionFoot& f = feet[leg];

@@ -86,4 +86,13 @@ double wrap_angle(double a) {
   return a - kPi;
 }
 
+Mat3 ground_frame(const Vec3& n) {
+  const Vec3 t1 = (Vec3::UnitX() - n.x() * n).normalized();
+  Mat3 frame;
+  frame.row(0) = t1.transpose();
+  frame.row(1) = n.cross(t1).transpose();
+  frame.row(2) = n.transpose();
+  return frame;
+}
+
 }  // namespace cmpc

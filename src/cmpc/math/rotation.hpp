@@ -39,4 +39,10 @@ Mat3 inertia_world_approx(double yaw_rad, const Mat3& I_body);
 /// Wrap an angle to (-pi, pi].
 double wrap_angle(double angle_rad);
 
+/// The frame of ground with unit normal n (world): rows t1, t2, n with
+///   t1 = (e_x - (e_x . n) n) / |e_x - (e_x . n) n|,   t2 = n x t1
+/// (exactly the identity for n = e_z). Frame * f gives a world force's components along the
+/// ground and along its normal (the friction pyramid's frame, mpc/condense.hpp).
+Mat3 ground_frame(const Vec3& normal);
+
 }  // namespace cmpc

@@ -3,6 +3,8 @@
 #include <limits>
 #include <type_traits>
 
+#include "cmpc/math/rotation.hpp"
+
 namespace cmpc {
 
 
@@ -161,14 +163,7 @@ void force_constraints(const MpcParams& params, double mu, CondensedQp& qp, cons
   const int m = kRowsPerFoot * n / 3;
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const bool level = normal.x() == 0.0 && normal.y() == 0.0;
-  // the ground frame: rows of `frame` are t1, t2, n (level: the identity)
-  Eigen::Matrix3d frame = Eigen::Matrix3d::Identity();
-  if (!level) {
-    const Vec3 t1 = (Vec3::UnitX() - normal.x() * normal).normalized();
-    frame.row(0) = t1.transpose();
-    frame.row(1) = normal.cross(t1).transpose();
-    frame.row(2) = normal.transpose();
-  }
+  const Mat3 frame = level ? Mat3::Identity() : ground_frame(normal);  // rows t1, t2, n
   qp.C_rows.clear(n);
   for (int foot = 0; foot < n / 3; ++foot) {
     const int r = kRowsPerFoot * foot, c = 3 * foot;
