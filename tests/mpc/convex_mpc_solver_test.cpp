@@ -72,6 +72,8 @@ TEST(ConvexMpcSolvers, UpdateDoesNotAllocate) {
       std::mt19937 rng(3);
       std::vector<MpcInput> inputs;
       for (int i = 0; i < 20; ++i) inputs.push_back(random_input(p, rng));
+      // every other update on a felt ramp: the leaning pyramid (three nonzeros a row)
+      for (int i = 1; i < 20; i += 2) inputs[i].ground_normal_world = Vec3(-0.2, 0.1, 1.0).normalized();
       long allocations = 0, mallocs = 0;
       int ok = 0;
       {
