@@ -113,7 +113,12 @@ vendor:                                   # [sdk] JointIndex: 0 FR_hip, 1 FR_thi
 # (47.4 kg x 0.45 m). The contact thresholds stay the shared ones: weight-scaled (20 N) they passed
 # 9 of this robot's 15 scenarios, the shared 60 N 10 (Mini Cheetah's are weight-scaled: 12 of 15
 # against 10).
+# The step limit is the same fraction of the leg's horizontal reach at the nominal height as
+# Cheetah 3's (docs/robot.md): 0.30 m x 0.206 / 0.519 m. The reach is sqrt(l^2 - h^2), l the hip-to-foot
+# distance at the knee's least bend (0.838 rad: 0.389 m); the shared 0.30 m is out of this leg's reach.
 controller:
   standup:
     kp_Nm_per_rad: 100.0                   # Cheetah 3: 400 N m/rad
     kd_Nms_per_rad: 3.0                   # Cheetah 3: 12 N m s/rad
+  footholds:
+    max_step_from_hip_m: 0.12             # Cheetah 3: 0.30 m (a 1.4 m/s sideways kick rolled it 16-18 deg with 0.30, 14.7 with 0.12)

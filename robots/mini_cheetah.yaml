@@ -106,7 +106,9 @@ vendor:                                   # [MC.h] frames: the joint vector of C
 # The MPC's body is this file's multibody model at the nominal stance (no mpc.mass_kg here).
 # The contact thresholds scale with the weight, Cheetah 3's value x m / 47.4 kg (12 of this robot's
 # 15 scenarios pass, against 10 with the shared 60 N); the start-up joint stiffness with the
-# weight's torque at the hip, Cheetah 3's x (m h) / (47.4 kg x 0.45 m).
+# weight's torque at the hip, Cheetah 3's x (m h) / (47.4 kg x 0.45 m); the step limit is the same
+# fraction of the leg's horizontal reach at the nominal height as Cheetah 3's (docs/robot.md):
+# 0.30 m x 0.281 / 0.519 m, the reach sqrt(l^2 - h^2) with l = 0.404 m (knee straight), h = 0.29 m.
 controller:
   contact:
     force_threshold_N: 11.0               # Cheetah 3: 60 N (13% of its weight): a trot's foot carries about half the weight
@@ -117,3 +119,5 @@ controller:
   mpc:
     weights:
       theta: [2.0, 2.0, 1.0]              # Cheetah 3: [1, 1, 1]: with 1 a 1 m/s sideways kick rolls this light body 23 deg
+  footholds:
+    max_step_from_hip_m: 0.16             # Cheetah 3: 0.30 m (out of this leg's reach)

@@ -2,7 +2,7 @@
 """Re-run the published figures and rewrite them in docs/results.md, the docs pages and README.md.
 
 Usage: /usr/bin/python3 tools/results.py [--only PART,PART,...] [--cmpc build/cmpc] [--out out/results]
-           [--jobs J] [--sweep-runs N] [--bench-repeat N] [--render-only] [--root DIR]
+           [--envelope-sets NAME,...] [--jobs J] [--sweep-runs N] [--bench-repeat N] [--render-only] [--root DIR]
 
 `make results` runs every part (about 2.5 hours on a quiet 2-core machine, 1.5 of them the envelopes):
 
@@ -254,6 +254,8 @@ def run_envelope(a, out):
     d = fresh_dir(os.path.join(out, "envelope"))
     write_stamp(d, a.cmpc)
     for name, (robot, extra, writes) in envelope_sets().items():
+        if a.envelope_sets and name not in a.envelope_sets:
+            continue
         cmd = ["/usr/bin/python3", os.path.join(ROOT, "tools", "envelope.py"), "--cmpc", a.cmpc, "--robot", robot,
                "--jobs", str(a.jobs), "--out", os.path.join(d, name), "--markdown", os.path.join(d, name + ".md")] + extra
         if writes:
@@ -484,6 +486,8 @@ def render_envelope(out):
         if os.path.isfile(os.path.join(d, name + ".md")):
             with open(os.path.join(d, name + ".md")) as f:
                 blocks["envelope_" + name] = f.read() + "\n" + stamp_text(d)
+    if not os.path.isfile(os.path.join(d, "cheetah3", "levels.json")):  # --envelope-sets without cheetah3
+        return blocks
     levels = read_envelope_levels(os.path.join(d, "cheetah3", "levels.json"))
     names = {"trot": "trot", "flying_trot": "flying trot", "pace": "pace", "bound": "bound", "pronk": "pronk",
              "gallop": "gallop", "three_leg": "three legs"}
@@ -726,7 +730,7 @@ def render(out):
     blocks = {}
     if have(out, "suite/suite.md", "suite/stamp.json"):
         blocks.update(render_suite(out))
-    if have(out, "envelope/stamp.json", "envelope/cheetah3/levels.json"):
+    if have(out, "envelope/stamp.json"):
         blocks.update(render_envelope(out))
     if have(out, "estimator/stamp.json", *(f"estimator/{n}.json" for n, _ in ESTIMATOR_RUNS)):
         blocks.update(render_estimator(out))
@@ -757,12 +761,19 @@ def main():
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="sweep threads (default: all cores)")
     ap.add_argument("--sweep-runs", type=int, default=0, help="runs per sweep (default 200, stairs 100)")
     ap.add_argument("--bench-repeat", type=int, default=3000, help="cmpc bench --repeat (default 3000)")
+    ap.add_argument("--envelope-sets", default="",
+                    help="the envelope part measures only these sets, comma-separated (robot names, gallop_15, "
+                         "gallop_30; default all): re-measure the robots a change moves")
     ap.add_argument("--render-only", action="store_true", help="run nothing: rewrite the pages from --out")
     a = ap.parse_args()
     parts = [p for p in a.only.split(",") if p]
     unknown = [p for p in parts if p not in PARTS]
     if unknown:
         sys.exit(f"{TOOL}: unknown part(s) {', '.join(unknown)}; expected some of {', '.join(PARTS)}")
+    a.envelope_sets = [n for n in a.envelope_sets.split(",") if n]
+    unknown = [n for n in a.envelope_sets if n not in envelope_sets()]
+    if unknown:
+        sys.exit(f"{TOOL}: unknown envelope set(s) {', '.join(unknown)}; expected some of {', '.join(envelope_sets())}")
     a.cmpc = os.path.abspath(a.cmpc)
     out = os.path.abspath(a.out)
     if not a.render_only:

@@ -116,6 +116,28 @@ TEST(ControllerFile, TheMpcBodyComesFromTheRobot) {
   }
 }
 
+// The step limit follows the leg (docs/robot.md): every robot's footholds.max_step_from_hip_m is
+// the same fraction of its leg's horizontal reach at the nominal body height as Cheetah 3's shared
+// 0.30 m. The reach is sqrt(l^2 - h^2), l the hip-to-foot distance at the knee's least bend.
+double horizontal_reach_m(const RobotModel& r) {
+  const double a = r.thigh_m, b = r.shank_m, knee = r.q_min_rad[0].z();
+  const double l = std::sqrt(a * a + b * b + 2.0 * a * b * std::cos(knee));
+  return std::sqrt(l * l - r.nominal_body_height_m * r.nominal_body_height_m);
+}
+
+TEST(ControllerFile, StepLimitIsTheSameFractionOfEveryLegsReach) {
+  const RobotModel cheetah3 = load_robot_model(std::string(CMPC_SOURCE_DIR) + "/robots/cheetah3.yaml");
+  const double fraction = load_controller_config(kConfigDir, cheetah3).footholds.max_step_from_hip_m /
+                          horizontal_reach_m(cheetah3);
+  EXPECT_NEAR(fraction, 0.578, 0.001);
+  for (const char* name : {"mini_cheetah", "go2"}) {
+    const RobotModel r = load_robot_model(std::string(CMPC_SOURCE_DIR) + "/robots/" + name + ".yaml");
+    const double step_m = load_controller_config(kConfigDir, r).footholds.max_step_from_hip_m;
+    EXPECT_NEAR(step_m, fraction * horizontal_reach_m(r), 0.005) << name;
+    EXPECT_LT(step_m, horizontal_reach_m(r)) << name << ": a foothold the leg can reach";
+  }
+}
+
 // Gait timing follows the robot's height by the Froude rule: Cheetah 3 (the reference) runs
 // gaits.yaml as written, a smaller robot every period x sqrt(h / 0.45 m), horizon steps kept; the
 // entry speeds by the same rule (speeds x sqrt(h / 0.45 m), yaw rates / sqrt(h / 0.45 m)).
