@@ -118,6 +118,6 @@ controller:
     kd_Nms_per_rad: 2.0                   # Cheetah 3: 12 N m s/rad
   mpc:
     weights:
-      theta: [2.0, 2.0, 1.0]              # Cheetah 3: [1, 1, 1]: with 1 a 1 m/s sideways kick rolls this light body 23 deg
+      theta: [2.0, 2.0, 1.0]              # Cheetah 3: [1, 1, 1]: with 1 a 1.4 m/s sideways kick rolls this light body 19.5 deg (12.6 with 2)
   footholds:
     max_step_from_hip_m: 0.16             # Cheetah 3: 0.30 m (out of this leg's reach)

@@ -5,12 +5,12 @@
 robot: go2
 seeds: 20
 min_held: 19
-measured_at: "e464ba9"
+measured_at: "fa88189"
 gaits:
   stand: {body_height_m: [0.22, 0.367], entry: {vx_mps: 0.128, vy_mps: 0.128, yaw_rate_dps: 23.4}}
   trot:
     vx_mps: [-1.5, 2]
-    vy_mps: 1.75
+    vy_mps: 1.5
     yaw_rate_dps: 420
     body_height_m: [0.293, 0.33]
     entry: {vx_mps: 2.57, vy_mps: 1.28, yaw_rate_dps: 280}
@@ -21,7 +21,7 @@ gaits:
     body_height_m: [0.293, 0.33]
     entry: {vx_mps: 3, vy_mps: 1.71, yaw_rate_dps: 350}
   pace:
-    vx_mps: [-0.5, 1.5]
+    vx_mps: [-0.5, 1]
     vy_mps: 0.25
     yaw_rate_dps: 180
     body_height_m: [0.33, 0.33]

@@ -5,7 +5,7 @@
 robot: mini_cheetah
 seeds: 20
 min_held: 19
-measured_at: "e464ba9"
+measured_at: "fa88189"
 gaits:
   stand: {body_height_m: [0.193, 0.322], entry: {vx_mps: 0.12, vy_mps: 0.12, yaw_rate_dps: 24.9}}
   trot:
