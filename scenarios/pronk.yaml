@@ -14,4 +14,4 @@ expect:
   max_abs_roll_deg: 15
   max_abs_pitch_deg: 15
   windows:
-    - {from_s: 4.0, to_s: 22.0, vx_mps: [-0.2, 0.2], vy_mps: [-0.2, 0.2]}
+    - {from_s: 4.0, to_s: 22.0, vx_mps: [-0.2, 0.2], vy_mps: [-0.2, 0.2], airborne_fraction: [0.3, 1.0]}  # it jumps: about half the time in flight

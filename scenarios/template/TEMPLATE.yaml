@@ -99,3 +99,4 @@ expect:                             # optional: each key present is one check; e
       pitch_deg: [-5, 5]
       max_abs_roll_deg: 10          # largest |roll| within the window
       max_abs_pitch_deg: 10
+      airborne_fraction: [0, 0.05]  # of the window's ticks with no foot on the ground: a trot never flies (a pronk about half the time)

@@ -118,6 +118,25 @@ TEST(Runner, GroundTruthEstimatorHasNoError) {
   EXPECT_DOUBLE_EQ(r.estimator.height_rms_error_m.value(), 0.0);
 }
 
+// The airborne fraction counts the window's ticks with no foot on the ground: a standing robot
+// never flies, so a check that asks for flight fails and one that allows none holds.
+TEST(Runner, AirborneFractionCountsTicksWithNoFootDown) {
+  const RunMetrics flies = run({"duration_s=2.5", "expect.windows[0].to_s=2.5", "expect.windows[0].airborne_fraction=[0.3, 1]"});
+  ASSERT_EQ(flies.windows.size(), 1u);
+  EXPECT_DOUBLE_EQ(flies.windows[0].airborne_fraction, 0.0);
+  EXPECT_FALSE(flies.passed);
+  bool saw = false;
+  for (const CheckResult& c : flies.checks)
+    if (c.name == "windows[0].airborne_fraction") {
+      saw = true;
+      EXPECT_FALSE(c.passed);
+    }
+  EXPECT_TRUE(saw);
+  const RunMetrics grounded = run({"duration_s=2.5", "expect.windows[0].to_s=2.5", "expect.windows[0].airborne_fraction=[0, 0.01]"});
+  EXPECT_TRUE(grounded.passed);
+  EXPECT_EQ(summary_json(grounded)["windows"][0]["airborne_fraction"], 0.0);
+}
+
 TEST(Runner, ChecksReportValuesAndFailures) {
   const RunMetrics r = run({"duration_s=2.5", "expect.windows[0].to_s=2.5", "expect.max_x_m=-1",
                             "expect.final_yaw_deg=[-1, 1]"});

@@ -180,6 +180,7 @@ const FieldTable<WindowExpect>& window_fields() {
       {"pitch_deg", &S::pitch_deg, "deg", {}, "mean pitch"},
       {"max_abs_roll_deg", &S::max_abs_roll_deg, "deg", above(0), "largest |roll| in the window"},
       {"max_abs_pitch_deg", &S::max_abs_pitch_deg, "deg", above(0), "largest |pitch| in the window"},
+      {"airborne_fraction", &S::airborne_fraction, "", {}, "fraction of the window with no foot on the ground (true contacts): a gait with flight phases flies"},
   };
   return t;
 }

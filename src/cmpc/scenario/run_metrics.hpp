@@ -41,6 +41,7 @@ struct WindowMetrics {
   double height_m = 0.0;                ///< trunk COM above the terrain under it
   double roll_deg = 0.0, pitch_deg = 0.0;
   double max_abs_roll_deg = 0.0, max_abs_pitch_deg = 0.0;
+  double airborne_fraction = 0.0;       ///< fraction of the ticks with no foot on the ground (true contacts)
 };
 
 /// The MPC's updates over the run.

@@ -84,7 +84,8 @@ nlohmann::ordered_json summary_json(const RunMetrics& m) {
                             {"height_m", mean(w.height_m, 1e4)}, {"roll_deg", mean(w.roll_deg, 1e3)},
                             {"pitch_deg", mean(w.pitch_deg, 1e3)},
                             {"max_abs_roll_deg", rounded(w.max_abs_roll_deg, 1e3)},
-                            {"max_abs_pitch_deg", rounded(w.max_abs_pitch_deg, 1e3)}});
+                            {"max_abs_pitch_deg", rounded(w.max_abs_pitch_deg, 1e3)},
+                            {"airborne_fraction", mean(w.airborne_fraction, 1e3)}});
   }
   const MpcMetrics& mpc = m.mpc;
   const nlohmann::json solve_us = {{"median", optional_rounded(mpc.solve_us_median, 10)},

@@ -29,6 +29,7 @@ struct WindowSums {
   int samples = 0;
   double vx = 0, vy = 0, yaw_rate_dps = 0, z = 0, height = 0, roll_deg = 0, pitch_deg = 0;
   double max_abs_roll_deg = 0, max_abs_pitch_deg = 0;
+  int airborne = 0;  ///< ticks with no foot on the ground
 };
 
 /// What the run measures on the true state, tick by tick (no allocation: the vectors are sized
@@ -81,6 +82,7 @@ void accumulate(const Scenario& sc, const TickSample& k, Accumulator& m) {
     s.pitch_deg += pitch;
     s.max_abs_roll_deg = std::max(s.max_abs_roll_deg, std::abs(roll));
     s.max_abs_pitch_deg = std::max(s.max_abs_pitch_deg, std::abs(pitch));
+    if (std::none_of(k.foot_contacts.begin(), k.foot_contacts.end(), [](bool c) { return c; })) ++s.airborne;
   }
   if (tel.mpc_solved_this_tick) {
     if (m.mpc_solve_us.size() < m.mpc_solve_us.capacity()) {
@@ -120,7 +122,7 @@ void finish_metrics(const Scenario& sc, Accumulator& a, RunMetrics& m) {
     const double n = std::max(1, s.samples);
     m.windows.push_back({sc.expect.windows[i].from_s, sc.expect.windows[i].to_s, s.samples, s.vx / n, s.vy / n,
                          s.yaw_rate_dps / n, s.z / n, s.height / n, s.roll_deg / n, s.pitch_deg / n,
-                         s.max_abs_roll_deg, s.max_abs_pitch_deg});
+                         s.max_abs_roll_deg, s.max_abs_pitch_deg, s.airborne / n});
   }
   MpcMetrics& mpc = m.mpc;
   mpc.solve_us = std::move(a.mpc_solve_us);
@@ -197,6 +199,7 @@ std::vector<CheckResult> evaluate(const Scenario& sc, const RunMetrics& m) {
     check_range(out, p + "pitch_deg", s.pitch_deg, w.pitch_deg, have);
     check_max(out, p + "max_abs_roll_deg", have ? s.max_abs_roll_deg : INFINITY, w.max_abs_roll_deg);
     check_max(out, p + "max_abs_pitch_deg", have ? s.max_abs_pitch_deg : INFINITY, w.max_abs_pitch_deg);
+    check_range(out, p + "airborne_fraction", s.airborne_fraction, w.airborne_fraction, have);
   }
   const Vec3& p = m.final_state.p_world_m;
   check_min(out, "min_x_m", p.x(), e.min_x_m);

@@ -49,6 +49,7 @@ struct WindowExpect {
   std::optional<Range> height_m;                      ///< trunk COM above the terrain under it
   std::optional<Range> roll_deg, pitch_deg;
   std::optional<double> max_abs_roll_deg, max_abs_pitch_deg;  ///< over the window
+  std::optional<Range> airborne_fraction;  ///< fraction of the window with no foot on the ground (a gait with flight: pronk, bound)
 };
 
 struct Expectations {
