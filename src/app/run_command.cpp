@@ -173,6 +173,7 @@ struct SuiteArgs {
   std::string out_root = "out";  ///< each scenario's outputs go to OUT/<name>/
   bool plots = false;
   RunVizOptions viz;             ///< --format for the plots
+  std::vector<std::string> sets;  ///< --set KEY=VALUE, applied to every scenario
 };
 
 int run_suite(const SuiteArgs& args) {
@@ -209,6 +210,7 @@ int run_suite(const SuiteArgs& args) {
     a.out_root = args.out_root;
     a.plots = args.plots;
     a.viz = args.viz;
+    a.sets = args.sets;
     scenario::RunMetrics r;
     const int rc = run_one(a, false, &r);
     std::string failed;
@@ -249,6 +251,10 @@ void add_suite(CLI::App& app, int* exit_code) {
                     "also write a markdown table of the results (peak and mean speeds, max roll and pitch, MPC "
                     "solve median / p99, estimator errors)");
   suite->add_option("--out", args->out_root, "outputs go to DIR/<name>/, name the scenario's `name` (default out)");
+  suite->add_option("--set", args->sets,
+                    "override a field of every scenario: KEY=VALUE, as `cmpc run --set` (repeatable; e.g. "
+                    "estimator=ground_truth, controller_overrides.mpc.weights.theta=[2,2,1]): a change tried "
+                    "on the whole suite")->allow_extra_args(false);
   suite->add_flag("--plots", args->plots, "also write each run's figures to DIR/<name>/plots/");
   suite->add_option("--format", args->viz.plot_format, "file format of the --plots figures: png (default), pdf or svg")
       ->check(CLI::IsMember({"png", "pdf", "svg"}));

@@ -30,5 +30,12 @@ rc=$?
 [ "$rc" -eq 0 ] || { echo "FAIL: suite --out --plots exit $rc"; cat "$dir/three.txt"; fail=1; }
 [ -s "$dir/results/suite_ok/summary.json" ] || { echo "FAIL: no summary under --out"; fail=1; }
 ls "$dir/results/suite_ok/plots/"*.png > /dev/null 2>&1 || { echo "FAIL: no plots under --out"; fail=1; }
+# --set overrides a field of every scenario: a stricter check fails the passing one
+"$cmpc" suite "$dir" --set expect.min_z_m=0.9 > "$dir/four.txt"
+rc=$?
+[ "$rc" -eq 1 ] || { echo "FAIL: suite --set exit $rc"; cat "$dir/four.txt"; fail=1; }
+grep -Eq '^a_ok +FAILED.*min_z_m' "$dir/four.txt" || { echo "FAIL: --set did not reach the scenario"; cat "$dir/four.txt"; fail=1; }
+"$cmpc" suite "$dir" --set no_such_key=1 > "$dir/five.txt" 2>&1
+grep -q 'BAD INPUT' "$dir/five.txt" || { echo "FAIL: a bad --set key is not bad input"; cat "$dir/five.txt"; fail=1; }
 [ "$fail" -eq 0 ] && echo "suite table and exit codes right"
 exit "$fail"
