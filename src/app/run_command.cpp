@@ -1,13 +1,16 @@
 // `cmpc run SCENARIO.yaml` and `cmpc suite [DIR]` (docs/scenarios.md): headless runs
 // of scenario files through the scenario runner (src/cmpc/scenario/runner.hpp).
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <mutex>
 #include <sstream>
+#include <thread>
 
 #include "app/command_registry.hpp"
 #include "app/plot_command.hpp"
@@ -174,6 +177,7 @@ struct SuiteArgs {
   bool plots = false;
   RunVizOptions viz;             ///< --format for the plots
   std::vector<std::string> sets;  ///< --set KEY=VALUE, applied to every scenario
+  int jobs = 1;                   ///< --jobs: scenarios run at once
 };
 
 int run_suite(const SuiteArgs& args) {
@@ -201,18 +205,44 @@ int run_suite(const SuiteArgs& args) {
   markdown << kMarkdownHeader;
   table << pad("scenario", 28) << pad("result", 10) << pad("fell", 6) << pad("sim s", 8) << pad("wall s", 8)
         << pad("RTF", 7) << "failed checks\n";
+  // the runs, in order of the sorted files; with --jobs several at once (each run is independent:
+  // its own MuJoCo model and data, its own output folder), the table in file order all the same
+  struct SuiteRow {
+    int rc = kExitFailed;
+    scenario::RunMetrics metrics;
+  };
+  std::vector<SuiteRow> rows(files.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex print_mutex;
+  const bool parallel = args.jobs > 1 && files.size() > 1;
+  auto worker = [&] {
+    for (std::size_t i = next++; i < files.size(); i = next++) {
+      const std::string stem = fs::path(files[i]).stem().string();
+      if (!parallel) std::cout << "[" << i + 1 << "/" << files.size() << "] " << stem << " ..." << std::flush;
+      RunArgs a;
+      a.scenario = files[i];
+      a.out_root = args.out_root;
+      a.plots = args.plots;
+      a.viz = args.viz;
+      a.sets = args.sets;
+      rows[i].rc = run_one(a, false, &rows[i].metrics);
+      const int rc = rows[i].rc;
+      const char* result = rc == kExitOk ? "passed" : rc == kExitBadInput ? "BAD INPUT" : "FAILED";
+      std::lock_guard<std::mutex> lock(print_mutex);
+      if (parallel) std::cout << "[" << i + 1 << "/" << files.size() << "] " << stem << " ...";
+      std::cout << " " << result << "\n" << std::flush;
+    }
+  };
+  std::vector<std::thread> threads;
+  if (parallel)
+    for (int j = 1; j < std::min<int>(args.jobs, static_cast<int>(files.size())); ++j) threads.emplace_back(worker);
+  worker();
+  for (std::thread& t : threads) t.join();
   int failures = 0;
   for (std::size_t i = 0; i < files.size(); ++i) {
     const std::string stem = fs::path(files[i]).stem().string();
-    std::cout << "[" << i + 1 << "/" << files.size() << "] " << stem << " ..." << std::flush;
-    RunArgs a;
-    a.scenario = files[i];
-    a.out_root = args.out_root;
-    a.plots = args.plots;
-    a.viz = args.viz;
-    a.sets = args.sets;
-    scenario::RunMetrics r;
-    const int rc = run_one(a, false, &r);
+    const int rc = rows[i].rc;
+    const scenario::RunMetrics& r = rows[i].metrics;
     std::string failed;
     for (const auto& c : r.checks) {
       if (c.passed) continue;
@@ -222,7 +252,6 @@ int run_suite(const SuiteArgs& args) {
     if (rc == kExitBadInput) failed = "bad input (see above)";
     if (r.diverged) failed = failed.empty() ? std::string("diverged") : "diverged, " + failed;
     const char* result = rc == kExitOk ? "passed" : rc == kExitBadInput ? "BAD INPUT" : "FAILED";
-    std::cout << " " << result << "\n";
     failures += rc != kExitOk;
     char nums[96];
     std::snprintf(nums, sizeof nums, "%-8.2f%-8.2f%-7.1f", r.sim_time_s, r.wall_time_s, r.realtime_factor);
@@ -255,6 +284,11 @@ void add_suite(CLI::App& app, int* exit_code) {
                     "override a field of every scenario: KEY=VALUE, as `cmpc run --set` (repeatable; e.g. "
                     "estimator=ground_truth, controller_overrides.mpc.weights.theta=[2,2,1]): a change tried "
                     "on the whole suite")->allow_extra_args(false);
+  suite->add_option("--jobs", args->jobs,
+                    "run this many scenarios at once (default 1); the table and the outputs are the same, "
+                    "the progress lines come as runs finish (scenarios must have distinct names: each "
+                    "writes OUT/<name>/)")
+      ->check(CLI::Range(1, 1024));
   suite->add_flag("--plots", args->plots, "also write each run's figures to DIR/<name>/plots/");
   suite->add_option("--format", args->viz.plot_format, "file format of the --plots figures: png (default), pdf or svg")
       ->check(CLI::IsMember({"png", "pdf", "svg"}));

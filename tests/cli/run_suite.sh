@@ -30,6 +30,20 @@ rc=$?
 [ "$rc" -eq 0 ] || { echo "FAIL: suite --out --plots exit $rc"; cat "$dir/three.txt"; fail=1; }
 [ -s "$dir/results/suite_ok/summary.json" ] || { echo "FAIL: no summary under --out"; fail=1; }
 ls "$dir/results/suite_ok/plots/"*.png > /dev/null 2>&1 || { echo "FAIL: no plots under --out"; fail=1; }
+# --jobs 2 runs two at once: the same table and, bit for bit, the same logs
+sed -e 's/^name: suite_ok/name: suite_ok2/' "$dir/a_ok.yaml" > "$dir/c_ok.yaml"
+"$cmpc" suite "$dir" --out "$dir/seq" > "$dir/seq.txt"
+"$cmpc" suite "$dir" --out "$dir/par" --jobs 2 > "$dir/par.txt"
+rc=$?
+[ "$rc" -eq 0 ] || { echo "FAIL: suite --jobs 2 exit $rc"; cat "$dir/par.txt"; fail=1; }
+diff <(sed -n '/^scenario /,$p' "$dir/seq.txt" | awk '{print $1, $2, $3, $4}') \
+     <(sed -n '/^scenario /,$p' "$dir/par.txt" | awk '{print $1, $2, $3, $4}') > /dev/null ||
+  { echo "FAIL: --jobs 2 table differs"; cat "$dir/seq.txt" "$dir/par.txt"; fail=1; }
+for n in suite_ok suite_ok2; do
+  cmp -s "$dir/seq/$n/log.csv" "$dir/par/$n/log.csv" || { echo "FAIL: --jobs 2 log of $n differs"; fail=1; }
+done
+grep -q '2 of 2 scenarios passed' "$dir/par.txt" || { echo "FAIL: --jobs 2 total"; cat "$dir/par.txt"; fail=1; }
+rm "$dir/c_ok.yaml"
 # --set overrides a field of every scenario: a stricter check fails the passing one
 "$cmpc" suite "$dir" --set expect.min_z_m=0.9 > "$dir/four.txt"
 rc=$?
