@@ -180,6 +180,9 @@ struct SuiteArgs {
   int jobs = 1;                   ///< --jobs: scenarios run at once
 };
 
+/// A run's exit code as the suite's result column.
+const char* result_word(int rc) { return rc == kExitOk ? "passed" : rc == kExitBadInput ? "BAD INPUT" : "FAILED"; }
+
 int run_suite(const SuiteArgs& args) {
   const std::string& dir = args.dir;
   const std::string& markdown_path = args.markdown;
@@ -226,11 +229,9 @@ int run_suite(const SuiteArgs& args) {
       a.viz = args.viz;
       a.sets = args.sets;
       rows[i].rc = run_one(a, false, &rows[i].metrics);
-      const int rc = rows[i].rc;
-      const char* result = rc == kExitOk ? "passed" : rc == kExitBadInput ? "BAD INPUT" : "FAILED";
       std::lock_guard<std::mutex> lock(print_mutex);
       if (parallel) std::cout << "[" << i + 1 << "/" << files.size() << "] " << stem << " ...";
-      std::cout << " " << result << "\n" << std::flush;
+      std::cout << " " << result_word(rows[i].rc) << "\n" << std::flush;
     }
   };
   std::vector<std::thread> threads;
@@ -251,7 +252,7 @@ int run_suite(const SuiteArgs& args) {
     }
     if (rc == kExitBadInput) failed = "bad input (see above)";
     if (r.diverged) failed = failed.empty() ? std::string("diverged") : "diverged, " + failed;
-    const char* result = rc == kExitOk ? "passed" : rc == kExitBadInput ? "BAD INPUT" : "FAILED";
+    const char* result = result_word(rc);
     failures += rc != kExitOk;
     char nums[96];
     std::snprintf(nums, sizeof nums, "%-8.2f%-8.2f%-7.1f", r.sim_time_s, r.wall_time_s, r.realtime_factor);
