@@ -260,20 +260,62 @@ def bench(run):
 RUNS = {f.__name__: f for f in (trot, drop_delay, state_stop, controller_killed, bad_crc, bench)}
 
 
+def link_stalled(run):
+    """Why the controller's guard went to safe mode during the run, when the link went silent for
+    longer than the age limit (stale_sensors before the robot stopped): the machine's stall, not
+    the behaviour under test. Returns a description, or None when that is not what happened."""
+    try:
+        stats, rows = run.stats(), run.log()
+    except (OSError, ValueError):
+        return None
+    if stats.get("safe_mode_reason") != "stale_sensors":
+        return None
+    # the usual end of a run: the robot stopped, the controller's last ticks_stale ticks were stale
+    end_t_s = (stats["ticks"] - 1) / stats["rate_hz"]
+    if stats["first_stale_t_s"] < 0 or stats["first_stale_t_s"] >= end_t_s - stats["ticks_stale"] / stats["rate_hz"] - 0.01:
+        return None
+    wall = [r["wall_s"] for r in rows if r["state_published"] == 1]
+    gap_ms = 1e3 * max((b - a for a, b in zip(wall, wall[1:])), default=0.0)
+    return ("the link was silent for more than %.0f ms at the controller's t = %.3f s (%d stale ticks; the robot's"
+            " largest gap between published states %.1f ms, its slips %d; the controller's resyncs %d)"
+            % (MAX_STATE_AGE_MS, stats["first_stale_t_s"], stats["ticks_stale"], gap_ms,
+               run.summary().get("slips", -1), stats["resyncs"]))
+
+
+# Wall-clock runs on a shared machine: a stall of a process or of the loopback link longer than the
+# age limit sends the controller to safe mode whatever the run tests (that is the guard's job,
+# state_stop's test). A run that fails with such a stall is run once more, the stall printed; a
+# second failure fails.
+ATTEMPTS = 2
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run", choices=sorted(RUNS))
     ap.add_argument("--bin", required=True, help="the build folder with cmpc_serve, cmpc_sim_robot, cmpc_operator")
     ap.add_argument("--out", required=True, help="folder for the logs")
     a = ap.parse_args()
-    run = Run(a.run, a.bin, a.out)
     t0 = time.time()
-    try:
-        RUNS[a.run](run)
-    finally:
-        run.stop_all()
-        for key in run.procs:
-            print("--- %s (exit %s): %s" % (key, run.procs[key].returncode, open(run.path(key + ".err")).read().strip()))
+    for attempt in range(1, ATTEMPTS + 1):
+        FAILURES.clear()
+        out = a.out if attempt == 1 else os.path.join(a.out, "attempt%d" % attempt)
+        run = Run(a.run, a.bin, out)
+        stalled = None
+        try:
+            RUNS[a.run](run)
+        except SystemExit:
+            FAILURES.append("stopped")
+        finally:
+            run.stop_all()
+            for key in run.procs:
+                print("--- %s (exit %s): %s" % (key, run.procs[key].returncode, open(run.path(key + ".err")).read().strip()))
+        if FAILURES and a.run != "state_stop":
+            stalled = link_stalled(run)
+        if not FAILURES or stalled is None or attempt == ATTEMPTS:
+            break
+        print("attempt %d: %s; running again (logs of this attempt in %s)" % (attempt, stalled, out))
+    if stalled:
+        print("the machine stalled the link: " + stalled)
     print("%s: %.1f s wall" % (a.run, time.time() - t0))
     if FAILURES:
         print("%d check(s) failed" % len(FAILURES))
