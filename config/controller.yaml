@@ -59,6 +59,12 @@ contact:
   lost_contact_min_force_N: 100.0   # ... while at least this much is commanded ...
   lost_contact_time_s: 0.01         # ... for this long pushes on nothing: it is not on the ground (back to swing / reaching down)
   touchdown_band_m: 0.03            # a late foot (reaching down after its touch-down time) this close above the believed ground is declared down
+  # The observer's gravity. 0: the nominal g, the trunk held still (in flight, when trunk and legs
+  # fall together, it reads each leg's weight as ground force: Cheetah 3 about 51 N, Go2 22.5 N,
+  # Mini Cheetah 13.8 N). > 0: minus the accelerometer's specific force, low-passed with this time
+  # constant (about 0 in flight). Go2 uses 0.005 (robots/go2.yaml); with 0.005 here Cheetah 3's
+  # suite passed 35 of 36 (three_leg's mean vx 0.5516 against <= 0.55; 0.547 with 0).
+  observer_gravity_filter_s: 0.0
 
 # Locomotion loop.
 locomotion:

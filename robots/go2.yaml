@@ -117,6 +117,8 @@ vendor:                                   # [sdk] JointIndex: 0 FR_hip, 1 FR_thi
 # Cheetah 3's (docs/robot.md): 0.30 m x 0.206 / 0.519 m. The reach is sqrt(l^2 - h^2), l the hip-to-foot
 # distance at the knee's least bend (0.838 rad: 0.389 m); the shared 0.30 m is out of this leg's reach.
 controller:
+  contact:
+    observer_gravity_filter_s: 0.005      # Cheetah 3: 0 (nominal g). In flight the nominal-g observer reads this leg's weight, 22.5 N; with the accelerometer's specific force about 0 (in-place pronk 19 of 20 noise seeds against 5)
   standup:
     kp_Nm_per_rad: 100.0                   # Cheetah 3: 400 N m/rad
     kd_Nms_per_rad: 3.0                   # Cheetah 3: 12 N m s/rad

@@ -102,6 +102,20 @@ TEST(ControllerRealtime, NoAllocationInTenThousandTicksOfATrot) {
   EXPECT_GT(c.distance_m, 3.0);   // and the robot really trotted
 }
 
+// The same with the contact observer's gravity from the accelerometer (Go2's setting).
+TEST(ControllerRealtime, NoAllocationWithTheObserverGravityFromTheAccelerometer) {
+  const RobotModel robot = load_robot_model(kSource + "/robots/cheetah3.yaml");
+  ControllerConfig config = load_controller_config(kSource + "/config");
+  config.contact.observer_gravity_filter_s = 0.005;
+  LocomotionController controller(robot, config, std::make_unique<StandupController>(robot, StandupParams{}),
+                                  sim::kTickPeriod_s);
+  TrotCounts c;
+  counted_trot(controller, robot, true, c);
+  EXPECT_EQ(c.news, 0);
+  EXPECT_EQ(c.mallocs, 0);
+  EXPECT_GT(c.distance_m, 3.0);
+}
+
 // The controller a scenario runs (make_controller: safety guard, locomotion, stand-up) on the
 // real sensor path (`estimator: kalman`: no ground truth, the state estimator runs every tick).
 TEST(ControllerRealtime, NoAllocationInTenThousandTicksOfATrotWithTheKalmanEstimator) {

@@ -7,6 +7,8 @@
 
 #include <limits>
 
+#include <Eigen/LU>
+
 #include "cmpc/config/robot_file.hpp"
 #include "cmpc/math/rotation.hpp"
 #include "cmpc/robot/leg_model.hpp"
@@ -74,6 +76,29 @@ TEST_F(ContactDetector, ASwingingLegIsNotInContact) {
   }
   EXPECT_FALSE(obs.in_contact());
   EXPECT_LT(max_force, 20.0);  // discretisation only, well under the 60 N threshold
+}
+
+TEST_F(ContactDetector, InFlightTheMeasuredGravityReadsNoGroundForce) {
+  // trunk and leg fall together, the leg held still with no torque: the nominal g reads the
+  // leg's weight as ground force (up); minus the measured specific force (0 in free fall) reads 0
+  const Vec3 q = nominal_joint_angles(robot, 1);
+  double leg_mass_kg = 0.0;
+  for (const Inertial& link : robot.link_inertial[1]) leg_mass_kg += link.mass_kg;
+  ContactObserver nominal(ContactObserverParams{80.0, 60.0}), measured(ContactObserverParams{80.0, 60.0});
+  nominal.reset(dyn, Vec3::Zero());
+  measured.reset(dyn, Vec3::Zero());
+  const Vec3 specific_force_body(0, 0, 0);  // free fall
+  const Vec3 g_measured_Nm = gravity_torques_Nm(robot, 1, q, -specific_force_body);
+  for (int i = 0; i < 200; ++i) {
+    nominal.update(dyn, Vec3::Zero(), Vec3::Zero(), Mat3::Identity(), 0.001);
+    measured.update(dyn, g_measured_Nm, Vec3::Zero(), Vec3::Zero(), Mat3::Identity(), 0.001);
+  }
+  const Vec3 weight_read_N = dyn.J.transpose().fullPivLu().solve(dyn.g_Nm);  // J^-T g
+  EXPECT_LT((nominal.force_world_N() - weight_read_N).norm(), 0.01 * weight_read_N.norm());
+  EXPECT_GT(weight_read_N.norm(), 0.1 * leg_mass_kg * 9.81);
+  EXPECT_LT(measured.force_world_N().norm(), 1e-6);
+  // at rest the accelerometer reads +g up: the measured gravity is the nominal one
+  EXPECT_LT((gravity_torques_Nm(robot, 1, q, -Vec3(0, 0, 9.81)) - dyn.g_Nm).norm(), 1e-9);
 }
 
 TEST_F(ContactDetector, ResetAndNonFiniteRatesClearTheEstimate) {

@@ -101,6 +101,11 @@ TEST_F(LegModelVsMujoco, GravityAndCoriolisSplit) {
     const Vec3 g_mj(data->qfrc_bias[3 * leg], data->qfrc_bias[3 * leg + 1], data->qfrc_bias[3 * leg + 2]);
     EXPECT_LT((dyn.g_Nm - g_mj).norm(), 1e-6);
     EXPECT_GT(dyn.c_Nm.norm(), 1e-3);  // nonzero velocity gives Coriolis torques
+    // G(q) alone: the same for the same gravity, linear in it, and 0 without gravity (free fall)
+    const Vec3 q_leg = q.segment<3>(3 * leg);
+    EXPECT_LT((gravity_torques_Nm(robot, leg, q_leg, gravity_body) - g_mj).norm(), 1e-9);
+    EXPECT_LT((gravity_torques_Nm(robot, leg, q_leg, 2.5 * gravity_body) - 2.5 * g_mj).norm(), 1e-9);
+    EXPECT_LT(gravity_torques_Nm(robot, leg, q_leg, Vec3::Zero()).norm(), 1e-12);
   }
 }
 

@@ -154,6 +154,9 @@ const FieldTable<ContactDetectorParams>& contact_fields() {
       {"lost_contact_time_s", &P::lost_contact_time_s, "s", closed(0.001, 0.1), "... for this long is not on the ground"},
       {"touchdown_band_m", &P::touchdown_band_m, "m", closed(0, 0.2),
        "a late foot this close above the believed ground is declared down"},
+      {"observer_gravity_filter_s", &P::observer_gravity_filter_s, "s", closed(0, 1),
+       "the observer's gravity: 0 nominal g (trunk held still: in flight it reads the leg's weight); "
+       "> 0 minus the accelerometer's specific force, low-passed with this time constant"},
   };
   return t;
 }

@@ -44,6 +44,10 @@ struct ContactDetectorParams {
   double lost_contact_min_force_N = 100.0;  ///< ... while the command is above this ...
   double lost_contact_time_s = 0.01;      ///< ... for this long: the foot is not on the ground (0 ratio: off)
   double touchdown_band_m = 0.03;         ///< a late foot this close above the believed ground is down
+  /// The observer's gravity: 0, the nominal g (trunk held still; in flight it reads the leg's
+  /// weight as ground force); > 0, minus the accelerometer's specific force low-passed with this
+  /// time constant (about 0 in flight).
+  double observer_gravity_filter_s = 0.0;
 };
 
 struct LocomotionParams {

@@ -80,6 +80,17 @@ void LocomotionController::begin_locomotion(const BodyState& state) {
 
 void LocomotionController::update_leg_models(const SensorReadings& s, const BodyState& state) {
   const Vec3 g_body = state.R_body_to_world.transpose() * Vec3(0.0, 0.0, -robot_.gravity_mps2);
+  // the contact observer's gravity: the nominal one, or minus the trunk's specific force (the
+  // accelerometer's reading, low-passed: about 0 in flight, when trunk and legs fall together)
+  const double filter_s = config_.contact.observer_gravity_filter_s;
+  if (filter_s > 0.0) {
+    if (!specific_force_lp_started_) {
+      specific_force_lp_body_mps2_ = -g_body;  // at rest
+      specific_force_lp_started_ = true;
+    }
+    if (s.imu_valid && s.accel_body_mps2.allFinite())
+      specific_force_lp_body_mps2_ += std::min(1.0, tick_s_ / filter_s) * (s.accel_body_mps2 - specific_force_lp_body_mps2_);
+  }
   for (int leg = 0; leg < kNumLegs; ++leg) {
     LegState& l = legs_[leg];
     l.dq_radps = leg_vec(s.dq_radps, leg);
@@ -92,7 +103,9 @@ void LocomotionController::update_leg_models(const SensorReadings& s, const Body
         R * shank_angular_velocity_body(R.transpose() * state.omega_world_radps, leg_vec(s.q_rad, leg), l.dq_radps);
     const Vec3 v_centre_world = state.v_world_mps + state.omega_world_radps.cross(r_world_m) + R * l.dyn.v_foot_body_mps;
     l.v_foot_world_mps = v_centre_world - w_shank_world.cross(Vec3(0.0, 0.0, robot_.foot_radius_m));
-    l.observer.update(l.dyn, leg_vec(s.dq_radps, leg), l.tau_prev_Nm, state.R_body_to_world, tick_s_);
+    const Vec3 g_observer_Nm =
+        filter_s > 0.0 ? gravity_torques_Nm(robot_, leg, leg_vec(s.q_rad, leg), -specific_force_lp_body_mps2_) : l.dyn.g_Nm;
+    l.observer.update(l.dyn, g_observer_Nm, l.dq_radps, l.tau_prev_Nm, state.R_body_to_world, tick_s_);
   }
 }
 

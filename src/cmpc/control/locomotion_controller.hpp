@@ -100,6 +100,9 @@ class LocomotionController final : public Controller {
   double time_since_mpc_s_ = kNever_s;
   double mpc_solve_us_ = 0.0;
   bool mpc_ran_ = false;
+  /// contact.observer_gravity_filter_s > 0: the accelerometer's specific force low-passed (body frame)
+  Vec3 specific_force_lp_body_mps2_ = Vec3::Zero();
+  bool specific_force_lp_started_ = false;
   bool replan_pending_ = false;  ///< a foot touched down or lifted off since the last update
   BodyState state_;
   static constexpr double kNever_s = 1e9;  ///< time since an update that never ran: one is due

@@ -143,6 +143,12 @@ void compute_leg_dynamics(const RobotModel& model, int leg, const Vec3& q, const
   out.Lambda = operational_space_inertia(out.J, out.M);
 }
 
+Vec3 gravity_torques_Nm(const RobotModel& model, int leg, const Vec3& q, const Vec3& gravity_body_mps2) {
+  ChainGeometry g;
+  chain_geometry(model, leg, q, g);
+  return rnea(model, leg, g, Vec3::Zero(), Vec3::Zero(), -gravity_body_mps2);
+}
+
 bool inverse_kinematics(const RobotModel& model, int leg, const Vec3& p_foot_body_m, Vec3& q_out) {
   const double side = leg_side_sign(leg);
   // the foot offset's y lies along the hip and knee axes: it lengthens the ab/ad offset; its x and

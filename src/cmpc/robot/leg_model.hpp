@@ -40,6 +40,11 @@ struct LegDynamics {
 void compute_leg_dynamics(const RobotModel& model, int leg, const Vec3& q_rad, const Vec3& dq_radps,
                           const Vec3& gravity_body_mps2, LegDynamics& out);
 
+/// G(q) alone for the gravity `gravity_body_mps2` (body frame): what compute_leg_dynamics puts in
+/// g_Nm for the same gravity (linear in it). The contact observer's gravity when the trunk is not
+/// held still: minus the trunk's specific force (what an accelerometer reads), about 0 in flight.
+Vec3 gravity_torques_Nm(const RobotModel& model, int leg, const Vec3& q_rad, const Vec3& gravity_body_mps2);
+
 /// Analytic inverse kinematics, knee-backward branch (knee angle >= 0, the nominal stance's; the foot offset included):
 /// joint angles that put the foot centre at p_foot_body_m (body frame). Returns false when the
 /// point is out of reach; q_out is then the solution for the nearest reachable point along the
