@@ -5,13 +5,13 @@
 robot: go2
 seeds: 20
 min_held: 19
-measured_at: "fa88189"
+measured_at: "1301f2f"
 gaits:
   stand: {body_height_m: [0.22, 0.367], entry: {vx_mps: 0.128, vy_mps: 0.128, yaw_rate_dps: 23.4}}
   trot:
     vx_mps: [-1.5, 2]
     vy_mps: 1.5
-    yaw_rate_dps: 420
+    yaw_rate_dps: 360
     body_height_m: [0.293, 0.33]
     entry: {vx_mps: 2.57, vy_mps: 1.28, yaw_rate_dps: 280}
   flying_trot:
@@ -32,9 +32,15 @@ gaits:
     yaw_rate_dps: 180
     body_height_m: [0.33, 0.33]
     entry: {vx_mps: 2.57, vy_mps: 0.856, yaw_rate_dps: 280}
+  pronk:
+    vx_mps: [0, 0]
+    vy_mps: 0
+    yaw_rate_dps: 0
+    body_height_m: [0.293, 0.367]
+    entry: {vx_mps: 0.856, vy_mps: 0.428, yaw_rate_dps: 105}
   gallop:
     vx_mps: [-1, 0.5]
-    vy_mps: 0.75
+    vy_mps: 0.5
     yaw_rate_dps: 60
     body_height_m: [0.33, 0.33]
     entry: {vx_mps: 3, vy_mps: 0.856, yaw_rate_dps: 210}
