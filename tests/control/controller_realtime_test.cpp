@@ -89,9 +89,9 @@ void counted_trot(Controller& controller, const RobotModel& robot, bool pass_gro
   out.distance_m = truth.p_world_m.head<2>().norm();
 }
 
-TEST(ControllerRealtime, NoAllocationInTenThousandTicksOfATrot) {
+/// The locomotion controller (ground truth in) over counted_trot: no allocation, the MPC ran, the robot trotted.
+void expect_an_allocation_free_trot(const ControllerConfig& config) {
   const RobotModel robot = load_robot_model(kSource + "/robots/cheetah3.yaml");
-  const ControllerConfig config = load_controller_config(kSource + "/config");
   LocomotionController controller(robot, config, std::make_unique<StandupController>(robot, StandupParams{}),
                                   sim::kTickPeriod_s);
   TrotCounts c;
@@ -102,18 +102,15 @@ TEST(ControllerRealtime, NoAllocationInTenThousandTicksOfATrot) {
   EXPECT_GT(c.distance_m, 3.0);   // and the robot really trotted
 }
 
+TEST(ControllerRealtime, NoAllocationInTenThousandTicksOfATrot) {
+  expect_an_allocation_free_trot(load_controller_config(kSource + "/config"));
+}
+
 // The same with the contact observer's gravity from the accelerometer (Go2's setting).
 TEST(ControllerRealtime, NoAllocationWithTheObserverGravityFromTheAccelerometer) {
-  const RobotModel robot = load_robot_model(kSource + "/robots/cheetah3.yaml");
   ControllerConfig config = load_controller_config(kSource + "/config");
   config.contact.observer_gravity_filter_s = 0.005;
-  LocomotionController controller(robot, config, std::make_unique<StandupController>(robot, StandupParams{}),
-                                  sim::kTickPeriod_s);
-  TrotCounts c;
-  counted_trot(controller, robot, true, c);
-  EXPECT_EQ(c.news, 0);
-  EXPECT_EQ(c.mallocs, 0);
-  EXPECT_GT(c.distance_m, 3.0);
+  expect_an_allocation_free_trot(config);
 }
 
 // The controller a scenario runs (make_controller: safety guard, locomotion, stand-up) on the
