@@ -68,10 +68,10 @@ gaits:
     entry_max_yaw_rate_dps: 90.0
     max_tilt_deg: 5.0            # level ground only: on ramps it fell most (docs/reliability.md)
     max_accel_mps2: 3.0
-  gallop:                       # rotary sequence FR, FL, HR, HL
+  gallop:                       # rotary sequence FR, FL, HL, HR (round the body; MIT's Cheetah-Software gallop, [0, 0.2, 0.7, 0.9], is transverse: it rolled twice as much)
     period_s: 0.3
     horizon_steps: 10
-    offsets: [0.0, 0.2, 0.7, 0.9]
+    offsets: [0.0, 0.2, 0.9, 0.7]
     stance_fractions: [0.4, 0.4, 0.4, 0.4]
     entry_max_vx_mps: 3.5
     entry_max_vy_mps: 1.0

@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # `cmpc qp dump` writes every bench case's condensed QP in the dump format; `cmpc qp solve` reads
-# it back and both of our solvers find the U the dump carries (to 1e-6); bad cases exit 2.
+# it back and our solvers find the U the dump carries: the active-set ones to 1e-6 relative (they
+# land on 1e-12), the interior point to 1e-5 (it stops at a 1e-9 relative residual and gap, which
+# along the Hessian's flattest directions leaves 1e-7..1.1e-6 in U; the rotary gallop's case is the
+# 1.1e-6, with the objective equal to 4e-14 relative); bad cases exit 2.
 # Usage (from the repository root): bash tests/cli/qp_dump.sh /path/to/cmpc
 set -u
 CMPC=${1:?usage: qp_dump.sh /path/to/cmpc}
@@ -20,8 +23,9 @@ for case in stand trot bound gallop stand16; do
   for solver in least_distance active_set ipm; do
     "$CMPC" qp solve "$TMP/$case.qp" --solver "$solver" --out "$TMP/$case.$solver.qp" > "$TMP/$case.$solver.log" 2>&1 \
       || { fail "solve $case with $solver: exit $?"; cat "$TMP/$case.$solver.log"; continue; }
+    tol=1e-6; [ "$solver" = ipm ] && tol=1e-5
     paste <(u_line "$TMP/$case.qp" | tr ' ' '\n') <(u_line "$TMP/$case.$solver.qp" | tr ' ' '\n') |
-      awk -v c="$case" -v s="$solver" '{ d = $1 - $2; if (d < 0) d = -d; if (d > 1e-6 * (1 + ($1 < 0 ? -$1 : $1))) bad++ }
+      awk -v c="$case" -v s="$solver" -v tol="$tol" '{ d = $1 - $2; if (d < 0) d = -d; if (d > tol * (1 + ($1 < 0 ? -$1 : $1))) bad++ }
                                       END { if (NR == 0 || bad > 0) { print "FAIL: " c " " s ": " bad " of " NR " entries differ"; exit 1 } }' \
       || failures=$((failures + 1))
   done

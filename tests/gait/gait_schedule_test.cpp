@@ -114,14 +114,14 @@ TEST(GaitSchedule, ContactTablesOfTheFlyingTrotAndTheGallop) {
   int flight = 0;
   for (int n = 0; n < 10; ++n) flight += !t[n][0] && !t[n][1] && !t[n][2] && !t[n][3];
   EXPECT_EQ(flight, 2);
-  // gallop (0.3 s, 10 steps, offsets 0/0.2/0.7/0.9, stance 0.4): the rotary sequence FR, FL, HR, HL
+  // gallop (0.3 s, 10 steps, offsets 0/0.2/0.9/0.7, stance 0.4): the rotary sequence FR, FL, HL, HR
   const GaitParams& gallop = g[static_cast<int>(GaitId::kGallop)];
   contact_table(gallop, 0.0, gallop.horizon_steps, gallop.mpc_dt_s(), t);
   EXPECT_EQ(row(t, 0, 10), "1111000000");  // FR touches down at phase 0
   EXPECT_EQ(row(t, 1, 10), "0011110000");  // FL at 0.2
-  EXPECT_EQ(row(t, 2, 10), "1000000111");  // HR at 0.7 (its stance wraps into the next cycle)
-  EXPECT_EQ(row(t, 3, 10), "1110000001");  // HL at 0.9
-  for (int n = 0; n < 10; ++n)  // one gathered flight, after FL lifts off and before HR lands
+  EXPECT_EQ(row(t, 2, 10), "1110000001");  // HR at 0.9 (its stance wraps into the next cycle)
+  EXPECT_EQ(row(t, 3, 10), "1000000111");  // HL at 0.7
+  for (int n = 0; n < 10; ++n)  // one gathered flight, after FL lifts off and before HL lands
     EXPECT_EQ(t[n][0] + t[n][1] + t[n][2] + t[n][3] == 0, n == 6) << "step " << n;
   // and from every start phase, both agree with the table computed from the YAML
   for (const auto& [name, id] : {std::pair<std::string, GaitId>{"flying_trot", GaitId::kFlyingTrot},
