@@ -53,7 +53,7 @@ docs: build
 	/usr/bin/python3 tools/gen_docs.py --cmpc $(BUILD_DIR)/cmpc
 
 # Every published figure re-run and rewritten in docs/results.md, README.md and the docs pages
-# (tools/results.py; about 2.5 hours on a quiet 2-core machine, 1.5 of them the envelopes; not part of `make test`).
+# (tools/results.py; 36 minutes on a quiet 2-core machine, 25 of them the envelopes; not part of `make test`).
 # RESULTS_ONLY=suite,bench runs some of the parts: envelope, friction, suite, estimator, sweeps, bench, horizons, operator, robots.
 RESULTS_ONLY ?= envelope,friction,suite,estimator,sweeps,bench,horizons,operator,robots
 results: build

@@ -1,5 +1,5 @@
 name: gallop_30radps
-description: "Top gallop with 30 rad/s legs: 4.0 m/s commanded, the fastest held (4.5 m/s is tracked at 4.2 but rolls 44 deg; 5 m/s falls). The paper reached 6 m/s in its simulation"
+description: "Fast gallop with 30 rad/s legs: 4.0 m/s commanded (the rotary gallop holds 4.5 m/s on 19 of 20 noise seeds and 5 m/s on 1; the transverse one rolled 44 deg at 4.5). The paper reached 6 m/s in its simulation"
 robot: cheetah3
 duration_s: 14
 seed: 1

@@ -4,15 +4,15 @@
 Usage: /usr/bin/python3 tools/results.py [--only PART,PART,...] [--cmpc build/cmpc] [--out out/results]
            [--envelope-sets NAME,...] [--jobs J] [--sweep-runs N] [--bench-repeat N] [--render-only] [--root DIR]
 
-`make results` runs every part (about 2.5 hours on a quiet 2-core machine, 1.5 of them the envelopes):
+`make results` runs every part (36 minutes on a quiet 2-core machine at commit 41a1497, 25 of them the envelopes):
 
   envelope   tools/envelope.py: every robot's operating envelope on 20 noise seeds, written to
              robots/envelopes/<robot>.yaml (what the controller clamps to: it runs first, so the
              other parts run with the new envelope) and tabulated in docs/results.md; Cheetah 3's
-             gallop with the paper's 15 and 30 rad/s legs (about 90 minutes in all)
+             gallop with the paper's 15 and 30 rad/s legs (25 minutes in all)
   friction   each Cheetah 3 gait commanded to its envelope's forward limit on friction 0.4, 20 noise
              seeds, with the envelope's speed limits fixed and following the felt friction
-             (docs/results.md "Operating envelope"; about 5 minutes)
+             (docs/results.md "Operating envelope"; about 1 minute)
   suite      `cmpc suite scenarios --markdown`: the closed-loop table (docs/results.md), the
              paper comparison (README.md) and the MPC solve times in closed loop
   estimator  the estimator table (docs/estimation.md) from seven scenarios' summary.json
@@ -22,10 +22,10 @@ Usage: /usr/bin/python3 tools/results.py [--only PART,PART,...] [--cmpc build/cm
   bench      `cmpc bench --repeat 3000`, three times back to back, pinned to core 0 with taskset
              when it can be (docs/benchmark.md)
   horizons   the look-ahead study of issue 21 (docs/results.md "Horizon"): five suite scenarios and
-             three 40-run sweeps at mpc.horizon_steps = 10, 16, 24, 32 (about 10 minutes)
+             three 40-run sweeps at mpc.horizon_steps = 10, 16, 24, 32 (about 2 minutes)
   operator   the random operator (issue 19): `cmpc sweep scenarios/trot_forward.yaml --runs 400 --vary
              operator` (Cheetah 3, Kalman estimator, lying start, 20-40 s each; about 12000 s of
-             simulation, 10-30 minutes with --jobs 2): survival overall, on flat ground, per gait,
+             simulation, about 4 minutes with --jobs 2): survival overall, on flat ground, per gait,
              per terrain and per event type, and the runs that fell with their last event
              (docs/reliability.md "The random operator")
   robots     each other robot's suite (`cmpc suite scenarios/<robot>`: closed loop, estimator errors

@@ -5,7 +5,7 @@
 robot: cheetah3
 seeds: 20
 min_held: 19
-measured_at: "e464ba9"
+measured_at: "41a1497"
 gaits:
   stand: {body_height_m: [0.3, 0.525], entry: {vx_mps: 0.15, vy_mps: 0.15, yaw_rate_dps: 20}}
   trot:
@@ -39,10 +39,10 @@ gaits:
     body_height_m: [0.425, 0.45]
     entry: {vx_mps: 1, vy_mps: 0.5, yaw_rate_dps: 90}
   gallop:
-    vx_mps: [-2, 3]
+    vx_mps: [-2, 3.5]
     vy_mps: 2
-    yaw_rate_dps: 300
-    body_height_m: [0.375, 0.525]
+    yaw_rate_dps: 420
+    body_height_m: [0.425, 0.5]
     entry: {vx_mps: 3.5, vy_mps: 1, yaw_rate_dps: 180}
   three_leg:
     vx_mps: [-1, 1.5]

@@ -5,7 +5,7 @@
 robot: go2
 seeds: 20
 min_held: 19
-measured_at: "1301f2f"
+measured_at: "41a1497"
 gaits:
   stand: {body_height_m: [0.22, 0.367], entry: {vx_mps: 0.128, vy_mps: 0.128, yaw_rate_dps: 23.4}}
   trot:
@@ -39,8 +39,8 @@ gaits:
     body_height_m: [0.293, 0.367]
     entry: {vx_mps: 0.856, vy_mps: 0.428, yaw_rate_dps: 105}
   gallop:
-    vx_mps: [-1, 0.5]
-    vy_mps: 0.5
-    yaw_rate_dps: 60
+    vx_mps: [-1, 0]
+    vy_mps: 0.75
+    yaw_rate_dps: 420
     body_height_m: [0.33, 0.33]
     entry: {vx_mps: 3, vy_mps: 0.856, yaw_rate_dps: 210}

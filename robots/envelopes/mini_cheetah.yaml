@@ -5,7 +5,7 @@
 robot: mini_cheetah
 seeds: 20
 min_held: 19
-measured_at: "fa88189"
+measured_at: "41a1497"
 gaits:
   stand: {body_height_m: [0.193, 0.322], entry: {vx_mps: 0.12, vy_mps: 0.12, yaw_rate_dps: 24.9}}
   trot:
@@ -39,8 +39,8 @@ gaits:
     body_height_m: [0.29, 0.322]
     entry: {vx_mps: 0.803, vy_mps: 0.401, yaw_rate_dps: 112}
   gallop:
-    vx_mps: [-2, 1.5]
-    vy_mps: 1.25
+    vx_mps: [-1.5, 1.5]
+    vy_mps: 1.5
     yaw_rate_dps: 300
-    body_height_m: [0.193, 0.29]
+    body_height_m: [0.193, 0.322]
     entry: {vx_mps: 2.81, vy_mps: 0.803, yaw_rate_dps: 224}
